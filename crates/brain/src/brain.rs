@@ -1,0 +1,68 @@
+//! The `Brain` trait: senses in, a motor command out.
+//!
+//! It lives here rather than in `animat-sim` because the brains of this crate implement
+//! it and this crate must not depend on the simulator.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use crate::senses::{Motor, Needs, Senses};
+
+/// A brain's failure, e.g. a user's Python controller raising.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BrainError(pub String);
+
+impl fmt::Display for BrainError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BrainError {}
+
+/// Per-step values a brain exports to the trace: named vectors of fixed width, and events.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Exports {
+    /// Named vectors exported at this step.
+    pub values: BTreeMap<String, Vec<f32>>,
+    /// Named events (with a value) that happened at this step.
+    pub events: Vec<(String, f64)>,
+}
+
+impl Exports {
+    /// Exports a vector under `name`.
+    pub fn set(&mut self, name: &str, values: &[f32]) {
+        match self.values.get_mut(name) {
+            Some(v) => {
+                v.clear();
+                v.extend_from_slice(values);
+            }
+            None => {
+                self.values.insert(name.to_string(), values.to_vec());
+            }
+        }
+    }
+
+    /// Records an event.
+    pub fn event(&mut self, name: &str, value: f64) {
+        self.events.push((name.to_string(), value));
+    }
+}
+
+/// A controller in the loop world → senses → brain → motor → world.
+pub trait Brain: Send {
+    /// A short name for traces and recordings.
+    fn name(&self) -> &str;
+
+    /// The senses this brain reads; the simulator computes only those.
+    fn needs(&self) -> Needs;
+
+    /// One decision.
+    fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError>;
+
+    /// Forgets the episode's transient state (not what was learned).
+    fn reset(&mut self);
+
+    /// Writes this step's exported values (called after `step`).
+    fn export(&self, _out: &mut Exports) {}
+}

@@ -1,0 +1,15 @@
+//! animat-brain: the neural engine. Its own `Senses` and `Motor` types, the `Brain`
+//! trait, and the brains: for now the simple controllers `RandomWalk` and `Commands`.
+//! Knows nothing of the physics world or of Python.
+
+#![warn(missing_docs)]
+
+pub mod brain;
+pub mod commands;
+pub mod random_walk;
+pub mod senses;
+
+pub use brain::{Brain, BrainError, Exports};
+pub use commands::Commands;
+pub use random_walk::{RandomWalk, RandomWalkParams};
+pub use senses::{Image, Landmark, Motor, Needs, Range, Senses};

@@ -1,0 +1,13 @@
+//! animat-sim: the closed loop world → senses → brain → motor → world, run for N steps
+//! in Rust and recorded as a [`Trace`]; batches of independent runs in parallel.
+
+#![warn(missing_docs)]
+
+pub mod batch;
+pub mod run;
+pub mod trace;
+
+pub use animat_brain::{Brain, BrainError, Exports, Motor, Needs, Senses};
+pub use batch::{run_batch, Job};
+pub use run::{run, run_into, to_senses, RunError, RunOptions};
+pub use trace::{Channel, Event, RangeTrace, Trace};

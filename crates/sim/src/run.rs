@@ -1,0 +1,158 @@
+//! The closed loop: sense, decide, act, N steps without returning to Python.
+
+use animat_brain::{Brain, BrainError, Exports, Image, Landmark, Range, Senses};
+use animat_world::{Percept, SenseRequest, World};
+
+use crate::trace::{Event, RangeTrace, Trace};
+
+/// What to record besides poses and commands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Record a camera frame every this many steps (0: never). The camera is rendered on
+    /// those steps even if the brain does not need it.
+    pub camera_every: usize,
+    /// Sense and record the range fans every step even if the brain does not need them.
+    pub record_range: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self { camera_every: 0, record_range: true }
+    }
+}
+
+/// Why a run stopped early.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunError {
+    /// The brain failed (its message).
+    Brain(BrainError),
+    /// The world refused a command (e.g. a non-finite speed).
+    World(animat_world::Error),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Brain(e) => write!(f, "the brain failed: {e}"),
+            RunError::World(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// Copies a world percept into a brain's senses, reusing `out`'s buffers.
+pub fn to_senses(p: &Percept, dt: f64, out: &mut Senses) {
+    out.time = p.time;
+    out.dt = dt;
+    out.compass = p.compass;
+    out.odometry = p.odometry.delta;
+    out.odometry_pose = p.odometry.pose;
+    out.range.resize_with(p.range.len(), Range::default);
+    for (dst, src) in out.range.iter_mut().zip(&p.range) {
+        if dst.name != src.name {
+            dst.name.clone_from(&src.name);
+            dst.angles.clone_from(&src.angles);
+        }
+        dst.max_range = src.max_range;
+        dst.values.clone_from(&src.values);
+    }
+    out.landmarks.clear();
+    out.landmarks
+        .extend(p.landmarks.iter().map(|l| Landmark { id: l.id, azimuth: l.azimuth, distance: l.distance }));
+    match &p.panorama {
+        Some(pano) => {
+            let img = out.camera.get_or_insert_with(Image::default);
+            img.rows = pano.rows;
+            img.columns = pano.columns;
+            img.pixels.clone_from(&pano.pixels);
+            img.depth.clone_from(&pano.depth);
+            img.hit.clone_from(&pano.hit);
+        }
+        None => out.camera = None,
+    }
+    out.bump = p.bump;
+    out.zones.clone_from(&p.zones);
+}
+
+/// Runs `steps` steps of `brain` in `world`, recording a [`Trace`].
+pub fn run(world: &mut World, brain: &mut dyn Brain, steps: usize, options: &RunOptions) -> Result<Trace, RunError> {
+    let mut trace = Trace { brain: brain.name().to_string(), dt: world.options().dt, ..Trace::default() };
+    run_into(world, brain, steps, options, &mut trace)?;
+    Ok(trace)
+}
+
+/// Like [`run`], appending to `trace` (for chunked runs with progress reports).
+pub fn run_into(
+    world: &mut World,
+    brain: &mut dyn Brain,
+    steps: usize,
+    options: &RunOptions,
+    trace: &mut Trace,
+) -> Result<(), RunError> {
+    let needs = brain.needs();
+    let dt = world.options().dt;
+    let mut percept = Percept::default();
+    let mut senses = Senses::default();
+    let mut exports = Exports::default();
+    // Zone events are changes; a continued trace starts from where the robot stands.
+    let mut zones_before: Vec<u32> = Vec::new();
+    if !trace.is_empty() {
+        let pose = world.pose();
+        animat_world::sensors::zones_at(&world.config().zones, [pose[0], pose[1]], &mut zones_before);
+    }
+    trace.time.reserve(steps);
+    trace.pose.reserve(steps);
+    for _ in 0..steps {
+        let step = world.steps();
+        let frame = options.camera_every > 0 && step % options.camera_every as u64 == 0;
+        let request = SenseRequest {
+            camera: needs.camera || frame,
+            landmarks: needs.landmarks,
+            range: needs.range || options.record_range,
+        };
+        world.sense_into(request, &mut percept);
+        to_senses(&percept, dt, &mut senses);
+        let motor = brain.step(&senses).map_err(RunError::Brain)?;
+        exports.events.clear();
+        brain.export(&mut exports);
+
+        trace.step.push(step);
+        trace.time.push(world.time());
+        trace.pose.push(world.pose());
+        trace.odometry_pose.push(percept.odometry.pose);
+        trace.bump.push(percept.bump);
+        for r in &percept.range {
+            let e = trace.range.entry(r.name.clone()).or_insert_with(|| RangeTrace {
+                angles: r.angles.clone(),
+                max_range: r.max_range,
+                values: Vec::new(),
+            });
+            e.values.extend_from_slice(&r.values);
+        }
+        if frame {
+            if let Some(img) = &senses.camera {
+                trace.frames.push((step, img.clone()));
+            }
+        }
+        for (name, v) in &exports.values {
+            trace.push_channel(name, step, v);
+        }
+        for (name, value) in &exports.events {
+            trace.events.push(Event { step, name: name.clone(), value: *value });
+        }
+        if percept.zones != zones_before {
+            for &z in percept.zones.iter().filter(|z| !zones_before.contains(z)) {
+                trace.events.push(Event { step, name: "zone.enter".into(), value: z as f64 });
+            }
+            for &z in zones_before.iter().filter(|z| !percept.zones.contains(z)) {
+                trace.events.push(Event { step, name: "zone.exit".into(), value: z as f64 });
+            }
+            zones_before.clone_from(&percept.zones);
+        }
+
+        world.step(motor.forward, motor.turn).map_err(RunError::World)?;
+        trace.command.push(world.last_command());
+    }
+    Ok(())
+}

@@ -1,0 +1,168 @@
+//! The 2.5-D panoramic camera: one ray per column, each row's elevation decides
+//! wall, floor or sky.
+//!
+//! Convention: angles are counter-clockwise, heading 0 is +x; column `j` looks at the
+//! relative azimuth `+fov/2 − (j + 0.5)·fov/columns` (the image's left is the robot's
+//! left, the middle column looks ahead); row `i` looks at the elevation
+//! `+vfov/2 − (i + 0.5)·vfov/rows` (row 0 is the top).
+
+use rapier2d::prelude::*;
+
+use crate::robot_config::CameraConfig;
+use crate::scene::{EntityKind, Scene};
+
+/// No entity was hit by a column's ray within the camera's range.
+pub const NO_HIT: i32 = -1;
+
+/// One panoramic image with its per-column depth and hit identity.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Panorama {
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub columns: usize,
+    /// rows × columns × 3 RGB bytes, row-major.
+    pub pixels: Vec<u8>,
+    /// Distance (m) from the camera centre to the first hit along each column's ray;
+    /// `f32::INFINITY` when nothing is within range.
+    pub depth: Vec<f32>,
+    /// Entity id of the first hit of each column, or [`NO_HIT`].
+    pub hit: Vec<i32>,
+}
+
+/// A camera with its ray directions and row elevations precomputed.
+#[derive(Clone, Debug)]
+pub struct Camera {
+    config: CameraConfig,
+    /// (cos, sin) of each column's relative azimuth.
+    columns: Vec<(f32, f32)>,
+    /// tan(elevation) of each row.
+    rows_tan: Vec<f32>,
+}
+
+/// Up to this many surfaces are composited along one column (a low object in front of a
+/// taller one shows both).
+const MAX_LAYERS: usize = 4;
+
+impl Camera {
+    /// Precomputes the rays of `config` (already validated).
+    pub fn new(config: CameraConfig) -> Self {
+        let fov = config.fov.to_radians();
+        let vfov = config.vfov.to_radians();
+        let columns = (0..config.columns)
+            .map(|j| {
+                let a = fov / 2.0 - (j as f64 + 0.5) * fov / config.columns as f64;
+                (a.cos() as f32, a.sin() as f32)
+            })
+            .collect();
+        let rows_tan = (0..config.rows)
+            .map(|i| (vfov / 2.0 - (i as f64 + 0.5) * vfov / config.rows as f64).tan() as f32)
+            .collect();
+        Self { config, columns, rows_tan }
+    }
+
+    /// The camera's configuration.
+    pub fn config(&self) -> &CameraConfig {
+        &self.config
+    }
+
+    /// Relative azimuth (radians) of column `j`.
+    pub fn column_azimuth(&self, j: usize) -> f32 {
+        let (c, s) = self.columns[j];
+        s.atan2(c)
+    }
+
+    /// Renders the view from `origin` with heading `heading` into `out`.
+    /// `qp` must exclude the carrying robot's own collider.
+    pub fn render(&self, scene: &Scene, qp: &QueryPipeline<'_>, origin: Vector, heading: f32, out: &mut Panorama) {
+        let (rows, cols) = (self.config.rows, self.config.columns);
+        out.rows = rows;
+        out.columns = cols;
+        out.pixels.resize(rows * cols * 3, 0);
+        out.depth.resize(cols, f32::INFINITY);
+        out.hit.resize(cols, NO_HIT);
+        let (ch, sh) = (heading.cos(), heading.sin());
+        let range = self.config.range as f32;
+        let cam_h = self.config.height as f32;
+        let mut filled = vec![false; rows];
+        for (j, &(ca, sa)) in self.columns.iter().enumerate() {
+            // World direction = heading rotated by the column's azimuth.
+            let dir = Vector::new(ch * ca - sh * sa, sh * ca + ch * sa);
+            filled.iter_mut().for_each(|f| *f = false);
+            let mut remaining = rows;
+            let mut excluded: [Option<ColliderHandle>; MAX_LAYERS] = [None; MAX_LAYERS];
+            out.depth[j] = f32::INFINITY;
+            out.hit[j] = NO_HIT;
+            for layer in 0..MAX_LAYERS {
+                let ray = Ray::new(origin, dir);
+                let hit = if layer == 0 {
+                    qp.cast_ray(&ray, range, true)
+                } else {
+                    let pred = |h: ColliderHandle, _: &Collider| !excluded.contains(&Some(h));
+                    let mut q = *qp;
+                    q.filter = q.filter.predicate(&pred);
+                    q.cast_ray(&ray, range, true)
+                };
+                let Some((handle, toi)) = hit else { break };
+                let Some(collider) = qp.colliders.get(handle) else { break };
+                let id = collider.user_data as usize;
+                let entity = &scene.entities[id];
+                let p = origin + dir * toi;
+                let (s, side) = scene.surface_coordinate(id, p);
+                let length = scene.surface_length(id);
+                if layer == 0 {
+                    out.depth[j] = toi;
+                    out.hit[j] = id as i32;
+                    if entity.kind == EntityKind::Wall || entity.kind == EntityKind::OuterWall {
+                        for &c in &entity.cards {
+                            let card = &scene.cards[c];
+                            if s >= card.s0 && s <= card.s1 && (card.side == 0 || card.side == side) {
+                                out.hit[j] = card.landmark as i32;
+                            }
+                        }
+                    }
+                }
+                for (i, &t) in self.rows_tan.iter().enumerate() {
+                    if filled[i] {
+                        continue;
+                    }
+                    let z = cam_h + toi * t;
+                    if z < 0.0 || z > entity.height {
+                        continue;
+                    }
+                    let mut color = entity.material.sample(s, z, length, entity.height);
+                    for &c in &entity.cards {
+                        let card = &scene.cards[c];
+                        if s >= card.s0
+                            && s <= card.s1
+                            && z >= card.z0
+                            && z <= card.z1
+                            && (card.side == 0 || card.side == side)
+                        {
+                            color = card.material.sample(s - card.s0, z - card.z0, card.s1 - card.s0, card.z1 - card.z0);
+                        }
+                    }
+                    let k = (i * cols + j) * 3;
+                    out.pixels[k..k + 3].copy_from_slice(&color.0);
+                    filled[i] = true;
+                    remaining -= 1;
+                }
+                // Something taller may show above this surface only if it is lower than
+                // the tallest surface and some upper row is still empty.
+                let top_row_free = filled.first().is_some_and(|f| !f);
+                if remaining == 0 || entity.height >= scene.max_height || !top_row_free {
+                    break;
+                }
+                excluded[layer] = Some(handle);
+            }
+            // What no surface covers is floor below the horizon and sky above it.
+            for (i, &t) in self.rows_tan.iter().enumerate() {
+                if !filled[i] {
+                    let color = if t < 0.0 { scene.floor } else { scene.sky };
+                    let k = (i * cols + j) * 3;
+                    out.pixels[k..k + 3].copy_from_slice(&color.0);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,76 @@
+//! Metrics over the free space: geodesic distances, distance fields and coverage.
+
+use crate::error::{finite, Error, Result};
+use crate::geodesic::FreeGrid;
+use crate::world::World;
+
+/// Default cell side of the metric grid (m).
+pub const DEFAULT_RESOLUTION: f64 = 0.05;
+
+impl World {
+    /// The free-space grid of this arena for the robot's radius, at `resolution` m.
+    pub fn free_grid(&self, resolution: f64) -> Result<FreeGrid> {
+        finite("resolution", resolution)?;
+        let size = self.config().arena.size;
+        if resolution <= 0.0 || resolution > size[0].min(size[1]) {
+            return Err(Error::value("resolution", format!("must be in (0, {}] m, got {resolution}", size[0].min(size[1]))));
+        }
+        Ok(FreeGrid::new(size, resolution, |x, y| self.is_free(x, y)))
+    }
+
+    /// Shortest collision-free path length from `a` to `b` for the robot (m), or `None`
+    /// when one of them is not free or they are not connected.
+    pub fn geodesic_distance(&self, a: [f64; 2], b: [f64; 2], resolution: f64) -> Result<Option<f64>> {
+        for (name, p) in [("a", a), ("b", b)] {
+            finite(&format!("{name}[0]"), p[0])?;
+            finite(&format!("{name}[1]"), p[1])?;
+        }
+        Ok(self.free_grid(resolution)?.distance(a, b))
+    }
+
+    /// Geodesic distance from every cell of the grid to `goal` (infinite where unreachable),
+    /// row-major with `ny` rows of `nx` cells.
+    pub fn distance_field(&self, goal: [f64; 2], resolution: f64) -> Result<(FreeGrid, Vec<f64>)> {
+        finite("goal[0]", goal[0])?;
+        finite("goal[1]", goal[1])?;
+        let grid = self.free_grid(resolution)?;
+        let cell = grid
+            .nearest_free(goal[0], goal[1])
+            .ok_or_else(|| Error::value("goal", format!("({}, {}) is not in the free space", goal[0], goal[1])))?;
+        let field = grid.distance_field(cell);
+        Ok((grid, field))
+    }
+}
+
+/// Fraction of the free cells reachable from the first point that a disc of `radius`
+/// following `path` swept.
+pub fn coverage(grid: &FreeGrid, path: &[[f64; 2]], radius: f64) -> f64 {
+    let Some(first) = path.first().and_then(|p| grid.nearest_free(p[0], p[1])) else { return 0.0 };
+    let reachable = grid.reachable(first);
+    let mut seen = vec![false; grid.free.len()];
+    let r = (radius / grid.resolution).ceil() as i64;
+    for p in path {
+        let Some(c) = grid.cell(p[0], p[1]) else { continue };
+        let (ix, iy) = ((c % grid.nx) as i64, (c / grid.nx) as i64);
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let (jx, jy) = (ix + dx, iy + dy);
+                if jx < 0 || jy < 0 || jx >= grid.nx as i64 || jy >= grid.ny as i64 {
+                    continue;
+                }
+                let k = jy as usize * grid.nx + jx as usize;
+                let q = grid.centre(k);
+                if (q[0] - p[0]).hypot(q[1] - p[1]) <= radius {
+                    seen[k] = true;
+                }
+            }
+        }
+    }
+    let total = reachable.iter().filter(|&&r| r).count();
+    let hit = reachable.iter().zip(&seen).filter(|(&r, &s)| r && s).count();
+    if total == 0 {
+        0.0
+    } else {
+        hit as f64 / total as f64
+    }
+}

@@ -1,0 +1,329 @@
+//! The world: an arena in rapier2d with one differential-drive robot and its senses.
+
+use rand_chacha::ChaCha8Rng;
+use rapier2d::prelude::*;
+
+use crate::camera::{Camera, Panorama};
+use crate::config::ArenaConfig;
+use crate::error::{finite, Error, Result};
+use crate::geometry::wrap_angle;
+use crate::material::Material;
+use crate::odometry::Odometry;
+use crate::rng::{normal, stream, Stream};
+use crate::scene::{build, Entity, EntityKind, Scene, SurfaceShape};
+use crate::sensors::{self, LandmarkSighting, RangeReading};
+
+/// Which senses to compute on a `sense` call (the camera is by far the dearest).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SenseRequest {
+    /// Render the panoramic camera.
+    pub camera: bool,
+    /// Run the landmark sensor.
+    pub landmarks: bool,
+    /// Cast the range fans.
+    pub range: bool,
+}
+
+impl Default for SenseRequest {
+    fn default() -> Self {
+        Self { camera: true, landmarks: true, range: true }
+    }
+}
+
+/// Everything the robot senses at one instant.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Percept {
+    /// Simulated time (s).
+    pub time: f64,
+    /// Compass heading (rad, in (−π, π]), with noise.
+    pub compass: f64,
+    /// Odometry.
+    pub odometry: Odometry,
+    /// Range fans, in the order of `robot.range`.
+    pub range: Vec<RangeReading>,
+    /// Landmarks in line of sight.
+    pub landmarks: Vec<LandmarkSighting>,
+    /// The panorama, when requested.
+    pub panorama: Option<Panorama>,
+    /// Touching an obstacle now.
+    pub bump: bool,
+    /// Indices of the zones the robot's centre is in.
+    pub zones: Vec<u32>,
+}
+
+/// Physics and sensing parameters of a world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorldOptions {
+    /// Seed of the world's noise stream.
+    pub seed: u64,
+    /// Time step (s).
+    pub dt: f64,
+}
+
+impl Default for WorldOptions {
+    fn default() -> Self {
+        Self { seed: 0, dt: 0.05 }
+    }
+}
+
+/// An arena with a robot in it.
+pub struct World {
+    config: ArenaConfig,
+    options: WorldOptions,
+    physics: PhysicsWorld,
+    scene: Scene,
+    robot: RigidBodyHandle,
+    camera: Camera,
+    rng: ChaCha8Rng,
+    odometry: Odometry,
+    time: f64,
+    steps: u64,
+    last_command: [f64; 2],
+    range_template: Vec<RangeReading>,
+}
+
+impl World {
+    /// Builds a world from a validated arena.
+    pub fn new(config: ArenaConfig, options: WorldOptions) -> Result<Self> {
+        finite("dt", options.dt)?;
+        if options.dt <= 0.0 || options.dt > 1.0 {
+            return Err(Error::value("dt", format!("must be in (0, 1] seconds, got {}", options.dt)));
+        }
+        crate::validate::validate(&config)?;
+        let mut physics = PhysicsWorld::new();
+        physics.gravity = Vector::ZERO;
+        physics.integration_parameters.dt = options.dt as f32;
+        let mut scene = build(&config, &mut physics);
+        let r = &config.robot;
+        let start = r.start.unwrap_or([config.arena.size[0] / 2.0, config.arena.size[1] / 2.0, 0.0]);
+        if r.start.is_none() {
+            let (segs, pillars) = crate::validate::obstacles(&config);
+            crate::validate::check_free("robot.start", [start[0], start[1]], r.radius, config.arena.size, &segs, &pillars)?;
+        }
+        let robot_id = scene.entities.len();
+        let body = RigidBodyBuilder::dynamic()
+            .translation(Vector::new(start[0] as f32, start[1] as f32))
+            .rotation(start[2].to_radians() as f32)
+            .ccd_enabled(true)
+            .can_sleep(false)
+            .build();
+        let robot = physics.insert_body(body);
+        let collider = ColliderBuilder::ball(r.radius as f32)
+            .density(1.0)
+            .friction(0.0)
+            .restitution(0.0)
+            .user_data(robot_id as u128);
+        physics.insert_collider(collider, Some(robot));
+        scene.entities.push(Entity {
+            kind: EntityKind::Robot,
+            label: "robot".into(),
+            material: Material::solid(r.color),
+            height: r.height as f32,
+            shape: SurfaceShape::Disc { centre: Vector::ZERO, radius: r.radius as f32 },
+            cards: Vec::new(),
+        });
+        // One step with no motion fills the query BVH; later steps keep it current.
+        physics.step();
+        let range_template = r
+            .range
+            .iter()
+            .map(|g| RangeReading {
+                name: g.name.clone(),
+                angles: g.angles.iter().map(|a| a.to_radians() as f32).collect(),
+                values: vec![g.max_range as f32; g.angles.len()],
+                max_range: g.max_range as f32,
+            })
+            .collect();
+        let mut world = Self {
+            camera: Camera::new(r.camera),
+            rng: stream(options.seed, Stream::World),
+            odometry: Odometry::default(),
+            time: 0.0,
+            steps: 0,
+            last_command: [0.0; 2],
+            range_template,
+            config,
+            options,
+            physics,
+            scene,
+            robot,
+        };
+        world.odometry = Odometry::at(world.pose());
+        Ok(world)
+    }
+
+    /// The arena this world was built from.
+    pub fn config(&self) -> &ArenaConfig {
+        &self.config
+    }
+
+    /// The options this world was built with.
+    pub fn options(&self) -> WorldOptions {
+        self.options
+    }
+
+    /// The static scene: entities, cards, colours.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The camera.
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The last command applied, after clamping: forward (m/s), turn (rad/s).
+    pub fn last_command(&self) -> [f64; 2] {
+        self.last_command
+    }
+
+    /// The true pose: x, y (m), heading (rad, in (−π, π]).
+    pub fn pose(&self) -> [f64; 3] {
+        let b = &self.physics.bodies[self.robot];
+        let t = b.translation();
+        [t.x as f64, t.y as f64, wrap_angle(b.rotation().angle() as f64)]
+    }
+
+    /// The odometry state.
+    pub fn odometry(&self) -> Odometry {
+        self.odometry
+    }
+
+    fn query(&self) -> QueryPipeline<'_> {
+        self.physics.query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot))
+    }
+
+    /// Advances one time step with a command: forward speed (m/s) and turn rate (rad/s),
+    /// each clamped to the robot's limits. Walls stop the robot; it slides along them.
+    pub fn step(&mut self, forward: f64, turn: f64) -> Result<()> {
+        finite("forward", forward)?;
+        finite("turn", turn)?;
+        let r = &self.config.robot;
+        let v = forward.clamp(-r.max_speed, r.max_speed);
+        let max_turn = r.max_turn.to_radians();
+        let w = turn.clamp(-max_turn, max_turn);
+        let before = self.pose();
+        {
+            let body = &mut self.physics.bodies[self.robot];
+            let th = body.rotation().angle();
+            body.set_linvel(Vector::new(th.cos(), th.sin()) * v as f32, true);
+            body.set_angvel(w as f32, true);
+        }
+        self.physics.step();
+        let after = self.pose();
+        let noise = self.config.robot.noise;
+        self.odometry.integrate(before, after, &noise, &mut self.rng);
+        self.last_command = [v, w];
+        self.steps += 1;
+        self.time = self.steps as f64 * self.options.dt;
+        Ok(())
+    }
+
+    /// Whether a disc of the robot's radius at (x, y) lies in the free space.
+    pub fn is_free(&self, x: f64, y: f64) -> bool {
+        let ball = Ball::new(self.config.robot.radius as f32);
+        let pose = Pose::from_translation(Vector::new(x as f32, y as f32));
+        let inside = x >= 0.0 && y >= 0.0 && x <= self.config.arena.size[0] && y <= self.config.arena.size[1];
+        inside && self.query().intersect_shape(pose, &ball).next().is_none()
+    }
+
+    /// Moves the robot to a pose (heading in rad) and stops it; odometry restarts there.
+    pub fn teleport(&mut self, x: f64, y: f64, heading: f64) -> Result<()> {
+        finite("x", x)?;
+        finite("y", y)?;
+        finite("heading", heading)?;
+        if !self.is_free(x, y) {
+            return Err(Error::value(
+                "x, y",
+                format!("({x}, {y}) is not free space for a robot of radius {} m", self.config.robot.radius),
+            ));
+        }
+        let body = &mut self.physics.bodies[self.robot];
+        body.set_position(Pose::new(Vector::new(x as f32, y as f32), heading as f32), true);
+        body.set_linvel(Vector::ZERO, true);
+        body.set_angvel(0.0, true);
+        // Refresh contacts and the query BVH at the new place without moving anything.
+        self.physics.detect_collisions(&(), &());
+        self.odometry = Odometry::at(self.pose());
+        Ok(())
+    }
+
+    /// Senses the world now, into `out` (its buffers are reused).
+    pub fn sense_into(&mut self, request: SenseRequest, out: &mut Percept) {
+        let pose = self.pose();
+        let origin = Vector::new(pose[0] as f32, pose[1] as f32);
+        let heading = pose[2] as f32;
+        let noise = self.config.robot.noise;
+        let radius = self.config.robot.radius as f32;
+        // Borrow the physics immutably and the generator mutably at the same time.
+        let qp = self.physics.query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot));
+        let rng = &mut self.rng;
+        out.time = self.time;
+        out.compass = pose[2];
+        if noise.compass > 0.0 {
+            out.compass = wrap_angle(pose[2] + noise.compass.to_radians() * normal(rng));
+        }
+        out.odometry = self.odometry;
+        if request.range {
+            if out.range.len() != self.range_template.len() {
+                out.range = self.range_template.clone();
+            }
+            for g in out.range.iter_mut() {
+                sensors::range_fan(&qp, origin, heading, radius, noise.range as f32, rng, g);
+            }
+        } else {
+            out.range.clear();
+        }
+        if request.landmarks {
+            let range = self.config.robot.camera.range as f32;
+            let az_noise = noise.landmark_azimuth.to_radians() as f32;
+            sensors::landmarks(&self.scene, &qp, origin, heading, range, az_noise, rng, &mut out.landmarks);
+        } else {
+            out.landmarks.clear();
+        }
+        if request.camera {
+            let pano = out.panorama.get_or_insert_with(Panorama::default);
+            self.camera.render(&self.scene, &qp, origin, heading, pano);
+            if noise.camera > 0.0 {
+                for p in pano.pixels.iter_mut() {
+                    *p = (*p as f64 + noise.camera * normal(rng)).round().clamp(0.0, 255.0) as u8;
+                }
+            }
+        } else {
+            out.panorama = None;
+        }
+        out.bump = sensors::bump(&qp, origin, radius);
+        sensors::zones_at(&self.config.zones, [pose[0], pose[1]], &mut out.zones);
+    }
+
+    /// Senses the world now.
+    pub fn sense(&mut self, request: SenseRequest) -> Percept {
+        let mut p = Percept::default();
+        self.sense_into(request, &mut p);
+        p
+    }
+
+    /// Renders the robot's camera without touching any noise stream.
+    pub fn render(&self) -> Panorama {
+        let pose = self.pose();
+        let mut pano = Panorama::default();
+        let origin = Vector::new(pose[0] as f32, pose[1] as f32);
+        self.camera.render(&self.scene, &self.query(), origin, pose[2] as f32, &mut pano);
+        pano
+    }
+
+    /// A shared view of the query pipeline that ignores the robot (for metrics).
+    pub fn with_query<T>(&self, f: impl FnOnce(&QueryPipeline<'_>) -> T) -> T {
+        f(&self.query())
+    }
+}
