@@ -73,7 +73,7 @@ mod tests {
         let mut o = Odometry::at([0.0, 0.0, 0.0]);
         let mut rng = stream(0, Stream::World);
         let n = NoiseConfig { odometry_distance: 0.1, odometry_turn: 0.1, ..Default::default() };
-        let mut p = [0.0, 0.0, 0.0];
+        let mut p: [f64; 3] = [0.0, 0.0, 0.0];
         for _ in 0..200 {
             let q = [p[0] + 0.01 * p[2].cos(), p[1] + 0.01 * p[2].sin(), p[2] + 0.02];
             o.integrate(p, q, &n, &mut rng);

@@ -269,7 +269,9 @@ impl Scene {
         match self.entities[id].shape {
             SurfaceShape::Segment { from, dir, length } => {
                 let rel = p - from;
-                let side = if dir.x * rel.y - dir.y * rel.x >= 0.0 { 1 } else { -1 };
+                // The outer wall is seen from inside only; rounding must not flip its side.
+                let inner = self.entities[id].kind == EntityKind::OuterWall;
+                let side = if inner || dir.x * rel.y - dir.y * rel.x >= 0.0 { 1 } else { -1 };
                 (rel.dot(dir).clamp(0.0, length), side)
             }
             SurfaceShape::Disc { centre, radius } => {
