@@ -14,7 +14,11 @@ pub struct Commands {
 impl Commands {
     /// A player for `commands`.
     pub fn new(commands: Vec<Motor>, repeat: bool) -> Self {
-        Self { commands, repeat, next: 0 }
+        Self {
+            commands,
+            repeat,
+            next: 0,
+        }
     }
 
     /// Commands still to play (`None` when repeating).
@@ -58,7 +62,16 @@ mod tests {
 
     #[test]
     fn plays_then_stops_or_repeats() {
-        let seq = vec![Motor { forward: 1.0, turn: 0.0 }, Motor { forward: 0.0, turn: 2.0 }];
+        let seq = vec![
+            Motor {
+                forward: 1.0,
+                turn: 0.0,
+            },
+            Motor {
+                forward: 0.0,
+                turn: 2.0,
+            },
+        ];
         let s = Senses::default();
         let mut once = Commands::new(seq.clone(), false);
         let got: Vec<Motor> = (0..3).map(|_| once.step(&s).unwrap()).collect();

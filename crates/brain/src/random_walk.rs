@@ -28,7 +28,13 @@ pub struct RandomWalkParams {
 
 impl Default for RandomWalkParams {
     fn default() -> Self {
-        Self { speed: 0.2, turn_sigma: 1.0, turn_tau: 1.0, avoid_distance: 0.3, avoid_turn: 3.0 }
+        Self {
+            speed: 0.2,
+            turn_sigma: 1.0,
+            turn_tau: 1.0,
+            avoid_distance: 0.3,
+            avoid_turn: 3.0,
+        }
     }
 }
 
@@ -46,7 +52,14 @@ pub struct RandomWalk {
 impl RandomWalk {
     /// A walker with its own random stream.
     pub fn new(params: RandomWalkParams, seed: u64) -> Self {
-        Self { params, seed, rng: ChaCha8Rng::seed_from_u64(seed), turn: 0.0, escape: 1.0, last: Motor::default() }
+        Self {
+            params,
+            seed,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            turn: 0.0,
+            escape: 1.0,
+            last: Motor::default(),
+        }
     }
 
     /// Its parameters.
@@ -61,7 +74,10 @@ impl Brain for RandomWalk {
     }
 
     fn needs(&self) -> Needs {
-        Needs { range: true, ..Needs::default() }
+        Needs {
+            range: true,
+            ..Needs::default()
+        }
     }
 
     fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
@@ -139,13 +155,22 @@ mod tests {
         let free = w.step(&senses(0.5)).unwrap();
         assert!((free.forward - 0.2).abs() < 1e-12);
         let blocked = w.step(&senses(0.0)).unwrap();
-        assert!(blocked.forward.abs() < 1e-12, "a wall touching the front stops forward motion");
+        assert!(
+            blocked.forward.abs() < 1e-12,
+            "a wall touching the front stops forward motion"
+        );
         assert!(blocked.turn.abs() > 1.0, "and turns away");
     }
 
     #[test]
     fn turns_away_from_the_closer_side() {
-        let mut w = RandomWalk::new(RandomWalkParams { turn_sigma: 0.0, ..Default::default() }, 0);
+        let mut w = RandomWalk::new(
+            RandomWalkParams {
+                turn_sigma: 0.0,
+                ..Default::default()
+            },
+            0,
+        );
         let mut s = senses(0.5);
         s.range[0].values = vec![0.5, 0.05, 0.5]; // obstacle on the left
         assert!(w.step(&s).unwrap().turn < 0.0);

@@ -1,1 +1,28 @@
+//! animat._animat: thin PyO3 bindings over animat-world, animat-brain and animat-sim.
+//! The public API is the `animat` Python package; this module is private.
 
+use pyo3::prelude::*;
+
+mod arena;
+mod brains;
+mod errors;
+mod senses;
+mod simulate;
+mod trace;
+mod world;
+
+#[pymodule]
+fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::register(m)?;
+    m.add_class::<arena::Arena>()?;
+    m.add_class::<world::World>()?;
+    m.add_class::<senses::Senses>()?;
+    m.add_class::<trace::Trace>()?;
+    m.add_class::<brains::RandomWalk>()?;
+    m.add_class::<brains::Commands>()?;
+    m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::run_batch, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -14,7 +14,10 @@ fn bench(c: &mut Criterion) {
     c.bench_function("loop_random_walk_1000_steps", |b| {
         b.iter(|| run(&mut world, &mut brain, 1000, &opts).unwrap())
     });
-    let cam = RunOptions { camera_every: 1, record_range: true };
+    let cam = RunOptions {
+        camera_every: 1,
+        record_range: true,
+    };
     c.bench_function("loop_random_walk_camera_100_steps", |b| {
         b.iter(|| run(&mut world, &mut brain, 100, &cam).unwrap())
     });

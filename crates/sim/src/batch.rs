@@ -19,13 +19,22 @@ pub struct Job<'a> {
 }
 
 /// Runs every job, on `threads` threads (0: all cores).
-pub fn run_batch(jobs: Vec<Job<'_>>, options: &RunOptions, threads: usize) -> Vec<Result<Trace, RunError>> {
+pub fn run_batch(
+    jobs: Vec<Job<'_>>,
+    options: &RunOptions,
+    threads: usize,
+) -> Vec<Result<Trace, RunError>> {
     let go = |jobs: Vec<Job<'_>>| -> Vec<Result<Trace, RunError>> {
-        jobs.into_par_iter().map(|j| run(j.world, j.brain, j.steps, options)).collect()
+        jobs.into_par_iter()
+            .map(|j| run(j.world, j.brain, j.steps, options))
+            .collect()
     };
     match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
         Ok(pool) => pool.install(|| go(jobs)),
         // Could not start a pool (e.g. no threads available): run here, in order.
-        Err(_) => jobs.into_iter().map(|j| run(j.world, j.brain, j.steps, options)).collect(),
+        Err(_) => jobs
+            .into_iter()
+            .map(|j| run(j.world, j.brain, j.steps, options))
+            .collect(),
     }
 }

@@ -17,7 +17,10 @@ pub struct RunOptions {
 
 impl Default for RunOptions {
     fn default() -> Self {
-        Self { camera_every: 0, record_range: true }
+        Self {
+            camera_every: 0,
+            record_range: true,
+        }
     }
 }
 
@@ -58,8 +61,11 @@ pub fn to_senses(p: &Percept, dt: f64, out: &mut Senses) {
         dst.values.clone_from(&src.values);
     }
     out.landmarks.clear();
-    out.landmarks
-        .extend(p.landmarks.iter().map(|l| Landmark { id: l.id, azimuth: l.azimuth, distance: l.distance }));
+    out.landmarks.extend(p.landmarks.iter().map(|l| Landmark {
+        id: l.id,
+        azimuth: l.azimuth,
+        distance: l.distance,
+    }));
     match &p.panorama {
         Some(pano) => {
             let img = out.camera.get_or_insert_with(Image::default);
@@ -76,8 +82,17 @@ pub fn to_senses(p: &Percept, dt: f64, out: &mut Senses) {
 }
 
 /// Runs `steps` steps of `brain` in `world`, recording a [`Trace`].
-pub fn run(world: &mut World, brain: &mut dyn Brain, steps: usize, options: &RunOptions) -> Result<Trace, RunError> {
-    let mut trace = Trace { brain: brain.name().to_string(), dt: world.options().dt, ..Trace::default() };
+pub fn run(
+    world: &mut World,
+    brain: &mut dyn Brain,
+    steps: usize,
+    options: &RunOptions,
+) -> Result<Trace, RunError> {
+    let mut trace = Trace {
+        brain: brain.name().to_string(),
+        dt: world.options().dt,
+        ..Trace::default()
+    };
     run_into(world, brain, steps, options, &mut trace)?;
     Ok(trace)
 }
@@ -99,13 +114,17 @@ pub fn run_into(
     let mut zones_before: Vec<u32> = Vec::new();
     if !trace.is_empty() {
         let pose = world.pose();
-        animat_world::sensors::zones_at(&world.config().zones, [pose[0], pose[1]], &mut zones_before);
+        animat_world::sensors::zones_at(
+            &world.config().zones,
+            [pose[0], pose[1]],
+            &mut zones_before,
+        );
     }
     trace.time.reserve(steps);
     trace.pose.reserve(steps);
     for _ in 0..steps {
         let step = world.steps();
-        let frame = options.camera_every > 0 && step % options.camera_every as u64 == 0;
+        let frame = options.camera_every > 0 && step.is_multiple_of(options.camera_every as u64);
         let request = SenseRequest {
             camera: needs.camera || frame,
             landmarks: needs.landmarks,
@@ -123,11 +142,14 @@ pub fn run_into(
         trace.odometry_pose.push(percept.odometry.pose);
         trace.bump.push(percept.bump);
         for r in &percept.range {
-            let e = trace.range.entry(r.name.clone()).or_insert_with(|| RangeTrace {
-                angles: r.angles.clone(),
-                max_range: r.max_range,
-                values: Vec::new(),
-            });
+            let e = trace
+                .range
+                .entry(r.name.clone())
+                .or_insert_with(|| RangeTrace {
+                    angles: r.angles.clone(),
+                    max_range: r.max_range,
+                    values: Vec::new(),
+                });
             e.values.extend_from_slice(&r.values);
         }
         if frame {
@@ -139,19 +161,33 @@ pub fn run_into(
             trace.push_channel(name, step, v);
         }
         for (name, value) in &exports.events {
-            trace.events.push(Event { step, name: name.clone(), value: *value });
+            trace.events.push(Event {
+                step,
+                name: name.clone(),
+                value: *value,
+            });
         }
         if percept.zones != zones_before {
             for &z in percept.zones.iter().filter(|z| !zones_before.contains(z)) {
-                trace.events.push(Event { step, name: "zone.enter".into(), value: z as f64 });
+                trace.events.push(Event {
+                    step,
+                    name: "zone.enter".into(),
+                    value: z as f64,
+                });
             }
             for &z in zones_before.iter().filter(|z| !percept.zones.contains(z)) {
-                trace.events.push(Event { step, name: "zone.exit".into(), value: z as f64 });
+                trace.events.push(Event {
+                    step,
+                    name: "zone.exit".into(),
+                    value: z as f64,
+                });
             }
             zones_before.clone_from(&percept.zones);
         }
 
-        world.step(motor.forward, motor.turn).map_err(RunError::World)?;
+        world
+            .step(motor.forward, motor.turn)
+            .map_err(RunError::World)?;
         trace.command.push(world.last_command());
     }
     Ok(())

@@ -19,7 +19,11 @@ pub struct Channel {
 impl Channel {
     /// The common width of every row, if all rows have the same width.
     pub fn width(&self) -> Option<usize> {
-        let w = self.offsets.windows(2).map(|w| w[1] - w[0]).collect::<Vec<_>>();
+        let w = self
+            .offsets
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .collect::<Vec<_>>();
         match w.first() {
             Some(&first) if w.iter().all(|&x| x == first) => Some(first),
             None => Some(0),

@@ -13,7 +13,11 @@ fn bench(c: &mut Criterion) {
     let mut w = open_field();
     c.bench_function("world_step", |b| b.iter(|| w.step(0.2, 0.3).unwrap()));
     let mut w = open_field();
-    let range_only = SenseRequest { camera: false, landmarks: false, range: true };
+    let range_only = SenseRequest {
+        camera: false,
+        landmarks: false,
+        range: true,
+    };
     let mut p = animat_world::Percept::default();
     c.bench_function("world_step_and_range", |b| {
         b.iter(|| {

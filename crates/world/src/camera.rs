@@ -58,7 +58,11 @@ impl Camera {
         let rows_tan = (0..config.rows)
             .map(|i| (vfov / 2.0 - (i as f64 + 0.5) * vfov / config.rows as f64).tan() as f32)
             .collect();
-        Self { config, columns, rows_tan }
+        Self {
+            config,
+            columns,
+            rows_tan,
+        }
     }
 
     /// The camera's configuration.
@@ -74,7 +78,14 @@ impl Camera {
 
     /// Renders the view from `origin` with heading `heading` into `out`.
     /// `qp` must exclude the carrying robot's own collider.
-    pub fn render(&self, scene: &Scene, qp: &QueryPipeline<'_>, origin: Vector, heading: f32, out: &mut Panorama) {
+    pub fn render(
+        &self,
+        scene: &Scene,
+        qp: &QueryPipeline<'_>,
+        origin: Vector,
+        heading: f32,
+        out: &mut Panorama,
+    ) {
         let (rows, cols) = (self.config.rows, self.config.columns);
         out.rows = rows;
         out.columns = cols;
@@ -104,19 +115,23 @@ impl Camera {
                     q.cast_ray(&ray, range, true)
                 };
                 let Some((handle, toi)) = hit else { break };
-                let Some(collider) = qp.colliders.get(handle) else { break };
+                let Some(collider) = qp.colliders.get(handle) else {
+                    break;
+                };
                 let id = collider.user_data as usize;
                 let entity = &scene.entities[id];
                 let p = origin + dir * toi;
                 let (s, side) = scene.surface_coordinate(id, p);
                 let length = scene.surface_length(id);
+                let is_wall = matches!(entity.kind, EntityKind::Wall | EntityKind::OuterWall);
                 if layer == 0 {
                     out.depth[j] = toi;
                     out.hit[j] = id as i32;
-                    if entity.kind == EntityKind::Wall || entity.kind == EntityKind::OuterWall {
+                    if is_wall {
                         for &c in &entity.cards {
                             let card = &scene.cards[c];
-                            if s >= card.s0 && s <= card.s1 && (card.side == 0 || card.side == side) {
+                            if s >= card.s0 && s <= card.s1 && (card.side == 0 || card.side == side)
+                            {
                                 out.hit[j] = card.landmark as i32;
                             }
                         }
@@ -130,7 +145,10 @@ impl Camera {
                     if z < 0.0 || z > entity.height {
                         continue;
                     }
-                    let mut color = entity.material.sample(s, z, length, entity.height);
+                    // Seen from the left of its direction a wall's `s` runs to the viewer's
+                    // left: mirror it so that glyphs read the right way round.
+                    let s_view = if side > 0 && is_wall { length - s } else { s };
+                    let mut color = entity.material.sample(s_view, z, length, entity.height);
                     for &c in &entity.cards {
                         let card = &scene.cards[c];
                         if s >= card.s0
@@ -139,7 +157,13 @@ impl Camera {
                             && z <= card.z1
                             && (card.side == 0 || card.side == side)
                         {
-                            color = card.material.sample(s - card.s0, z - card.z0, card.s1 - card.s0, card.z1 - card.z0);
+                            let u = if side > 0 { card.s1 - s } else { s - card.s0 };
+                            color = card.material.sample(
+                                u,
+                                z - card.z0,
+                                card.s1 - card.s0,
+                                card.z1 - card.z0,
+                            );
                         }
                     }
                     let k = (i * cols + j) * 3;

@@ -27,17 +27,29 @@ pub struct Error {
 impl Error {
     /// An arena-description error at `field`.
     pub fn arena(field: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { kind: ErrorKind::Arena, field: field.into(), message: message.into() }
+        Self {
+            kind: ErrorKind::Arena,
+            field: field.into(),
+            message: message.into(),
+        }
     }
 
     /// A bad runtime value for the argument `field`.
     pub fn value(field: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { kind: ErrorKind::Value, field: field.into(), message: message.into() }
+        Self {
+            kind: ErrorKind::Value,
+            field: field.into(),
+            message: message.into(),
+        }
     }
 
     /// A file-system error about `path`.
     pub fn io(path: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { kind: ErrorKind::Io, field: path.into(), message: message.into() }
+        Self {
+            kind: ErrorKind::Io,
+            field: path.into(),
+            message: message.into(),
+        }
     }
 }
 
@@ -61,6 +73,9 @@ pub fn finite(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::value(field, format!("must be a finite number, got {v}")))
+        Err(Error::value(
+            field,
+            format!("must be a finite number, got {v}"),
+        ))
     }
 }

@@ -22,10 +22,22 @@ pub struct FreeGrid {
 }
 
 const MOVES: [(i32, i32); 16] = [
-    (1, 0), (-1, 0), (0, 1), (0, -1),
-    (1, 1), (1, -1), (-1, 1), (-1, -1),
-    (2, 1), (2, -1), (-2, 1), (-2, -1),
-    (1, 2), (1, -2), (-1, 2), (-1, -2),
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+    (2, 1),
+    (2, -1),
+    (-2, 1),
+    (-2, -1),
+    (1, 2),
+    (1, -2),
+    (-1, 2),
+    (-1, -2),
 ];
 
 #[derive(PartialEq)]
@@ -51,11 +63,19 @@ impl FreeGrid {
         let mut free = vec![false; nx * ny];
         for iy in 0..ny {
             for ix in 0..nx {
-                let (x, y) = ((ix as f64 + 0.5) * resolution, (iy as f64 + 0.5) * resolution);
+                let (x, y) = (
+                    (ix as f64 + 0.5) * resolution,
+                    (iy as f64 + 0.5) * resolution,
+                );
                 free[iy * nx + ix] = is_free(x, y);
             }
         }
-        Self { resolution, nx, ny, free }
+        Self {
+            resolution,
+            nx,
+            ny,
+            free,
+        }
     }
 
     /// The cell containing (x, y), if it is inside the grid.
@@ -63,14 +83,20 @@ impl FreeGrid {
         if !(x >= 0.0 && y >= 0.0) {
             return None;
         }
-        let (ix, iy) = ((x / self.resolution) as usize, (y / self.resolution) as usize);
+        let (ix, iy) = (
+            (x / self.resolution) as usize,
+            (y / self.resolution) as usize,
+        );
         (ix < self.nx && iy < self.ny).then_some(iy * self.nx + ix)
     }
 
     /// Centre of cell `c`.
     pub fn centre(&self, c: usize) -> [f64; 2] {
         let (ix, iy) = (c % self.nx, c / self.nx);
-        [(ix as f64 + 0.5) * self.resolution, (iy as f64 + 0.5) * self.resolution]
+        [
+            (ix as f64 + 0.5) * self.resolution,
+            (iy as f64 + 0.5) * self.resolution,
+        ]
     }
 
     /// The free cell nearest to (x, y) within two cells, if any.
@@ -172,7 +198,10 @@ impl FreeGrid {
 
     /// Cells reachable from cell `from` (a flood fill of the free space).
     pub fn reachable(&self, from: usize) -> Vec<bool> {
-        self.distance_field(from).iter().map(|d| d.is_finite()).collect()
+        self.distance_field(from)
+            .iter()
+            .map(|d| d.is_finite())
+            .collect()
     }
 }
 
@@ -200,7 +229,10 @@ mod tests {
         let leg = |p: [f64; 2]| (p[0] - 2.0).hypot(p[1] - 1.6);
         let exact = leg(a) + leg(b);
         let d = g.distance(a, b).unwrap();
-        assert!(d >= exact * 0.98 && d <= exact * 1.05, "d = {d}, closed form = {exact}");
+        assert!(
+            d >= exact * 0.98 && d <= exact * 1.05,
+            "d = {d}, closed form = {exact}"
+        );
     }
 
     #[test]

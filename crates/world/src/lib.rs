@@ -24,7 +24,10 @@ pub mod world;
 
 pub use camera::{Camera, Panorama, NO_HIT};
 pub use color::Rgb;
-pub use config::{ArenaConfig, LandmarkConfig, LandmarkKind, Pattern, RoomConfig, WallConfig, ZoneConfig, ZoneKind};
+pub use config::{
+    ArenaConfig, LandmarkConfig, LandmarkKind, Pattern, RoomConfig, WallConfig, ZoneConfig,
+    ZoneKind,
+};
 pub use error::{Error, ErrorKind, Result};
 pub use geodesic::FreeGrid;
 pub use odometry::Odometry;

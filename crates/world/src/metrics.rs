@@ -13,14 +13,25 @@ impl World {
         finite("resolution", resolution)?;
         let size = self.config().arena.size;
         if resolution <= 0.0 || resolution > size[0].min(size[1]) {
-            return Err(Error::value("resolution", format!("must be in (0, {}] m, got {resolution}", size[0].min(size[1]))));
+            return Err(Error::value(
+                "resolution",
+                format!(
+                    "must be in (0, {}] m, got {resolution}",
+                    size[0].min(size[1])
+                ),
+            ));
         }
         Ok(FreeGrid::new(size, resolution, |x, y| self.is_free(x, y)))
     }
 
     /// Shortest collision-free path length from `a` to `b` for the robot (m), or `None`
     /// when one of them is not free or they are not connected.
-    pub fn geodesic_distance(&self, a: [f64; 2], b: [f64; 2], resolution: f64) -> Result<Option<f64>> {
+    pub fn geodesic_distance(
+        &self,
+        a: [f64; 2],
+        b: [f64; 2],
+        resolution: f64,
+    ) -> Result<Option<f64>> {
         for (name, p) in [("a", a), ("b", b)] {
             finite(&format!("{name}[0]"), p[0])?;
             finite(&format!("{name}[1]"), p[1])?;
@@ -34,9 +45,12 @@ impl World {
         finite("goal[0]", goal[0])?;
         finite("goal[1]", goal[1])?;
         let grid = self.free_grid(resolution)?;
-        let cell = grid
-            .nearest_free(goal[0], goal[1])
-            .ok_or_else(|| Error::value("goal", format!("({}, {}) is not in the free space", goal[0], goal[1])))?;
+        let cell = grid.nearest_free(goal[0], goal[1]).ok_or_else(|| {
+            Error::value(
+                "goal",
+                format!("({}, {}) is not in the free space", goal[0], goal[1]),
+            )
+        })?;
         let field = grid.distance_field(cell);
         Ok((grid, field))
     }
@@ -45,12 +59,16 @@ impl World {
 /// Fraction of the free cells reachable from the first point that a disc of `radius`
 /// following `path` swept.
 pub fn coverage(grid: &FreeGrid, path: &[[f64; 2]], radius: f64) -> f64 {
-    let Some(first) = path.first().and_then(|p| grid.nearest_free(p[0], p[1])) else { return 0.0 };
+    let Some(first) = path.first().and_then(|p| grid.nearest_free(p[0], p[1])) else {
+        return 0.0;
+    };
     let reachable = grid.reachable(first);
     let mut seen = vec![false; grid.free.len()];
     let r = (radius / grid.resolution).ceil() as i64;
     for p in path {
-        let Some(c) = grid.cell(p[0], p[1]) else { continue };
+        let Some(c) = grid.cell(p[0], p[1]) else {
+            continue;
+        };
         let (ix, iy) = ((c % grid.nx) as i64, (c / grid.nx) as i64);
         for dy in -r..=r {
             for dx in -r..=r {
@@ -67,7 +85,11 @@ pub fn coverage(grid: &FreeGrid, path: &[[f64; 2]], radius: f64) -> f64 {
         }
     }
     let total = reachable.iter().filter(|&&r| r).count();
-    let hit = reachable.iter().zip(&seen).filter(|(&r, &s)| r && s).count();
+    let hit = reachable
+        .iter()
+        .zip(&seen)
+        .filter(|(&r, &s)| r && s)
+        .count();
     if total == 0 {
         0.0
     } else {

@@ -20,11 +20,20 @@ pub struct Odometry {
 impl Odometry {
     /// Odometry that starts at `pose`.
     pub fn at(pose: [f64; 3]) -> Self {
-        Self { delta: [0.0; 3], pose }
+        Self {
+            delta: [0.0; 3],
+            pose,
+        }
     }
 
     /// Integrates the true motion `before` → `after` (x, y, heading), with noise.
-    pub fn integrate(&mut self, before: [f64; 3], after: [f64; 3], noise: &NoiseConfig, rng: &mut ChaCha8Rng) {
+    pub fn integrate(
+        &mut self,
+        before: [f64; 3],
+        after: [f64; 3],
+        noise: &NoiseConfig,
+        rng: &mut ChaCha8Rng,
+    ) {
         let (dx, dy) = (after[0] - before[0], after[1] - before[1]);
         let (c, s) = (before[2].cos(), before[2].sin());
         let mut fwd = c * dx + s * dy;
@@ -58,7 +67,13 @@ mod tests {
         let mut o = Odometry::at([1.0, 2.0, 0.5]);
         let mut rng = stream(0, Stream::World);
         let n = NoiseConfig::default();
-        let path = [[1.0, 2.0, 0.5], [1.1, 2.05, 0.6], [1.15, 2.2, 1.2], [1.0, 2.3, 3.1], [0.9, 2.3, -3.0]];
+        let path = [
+            [1.0, 2.0, 0.5],
+            [1.1, 2.05, 0.6],
+            [1.15, 2.2, 1.2],
+            [1.0, 2.3, 3.1],
+            [0.9, 2.3, -3.0],
+        ];
         for w in path.windows(2) {
             o.integrate(w[0], w[1], &n, &mut rng);
         }
@@ -72,14 +87,25 @@ mod tests {
     fn noisy_odometry_drifts() {
         let mut o = Odometry::at([0.0, 0.0, 0.0]);
         let mut rng = stream(0, Stream::World);
-        let n = NoiseConfig { odometry_distance: 0.1, odometry_turn: 0.1, ..Default::default() };
+        let n = NoiseConfig {
+            odometry_distance: 0.1,
+            odometry_turn: 0.1,
+            ..Default::default()
+        };
         let mut p: [f64; 3] = [0.0, 0.0, 0.0];
         for _ in 0..200 {
-            let q = [p[0] + 0.01 * p[2].cos(), p[1] + 0.01 * p[2].sin(), p[2] + 0.02];
+            let q = [
+                p[0] + 0.01 * p[2].cos(),
+                p[1] + 0.01 * p[2].sin(),
+                p[2] + 0.02,
+            ];
             o.integrate(p, q, &n, &mut rng);
             p = q;
         }
         let err = ((o.pose[0] - p[0]).powi(2) + (o.pose[1] - p[1]).powi(2)).sqrt();
-        assert!(err > 1e-4, "noise must move the estimate away from the truth");
+        assert!(
+            err > 1e-4,
+            "noise must move the estimate away from the truth"
+        );
     }
 }

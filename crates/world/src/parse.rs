@@ -57,13 +57,20 @@ fn toml_error(text: &str, path: &str, e: &toml::de::Error) -> Error {
     if let Some(unknown) = msg.strip_prefix("unknown field `") {
         // Name the unknown key itself, not only its parent table.
         if let Some(name) = unknown.split('`').next() {
-            field = if field.is_empty() { name.to_string() } else { format!("{field}.{name}") };
+            field = if field.is_empty() {
+                name.to_string()
+            } else {
+                format!("{field}.{name}")
+            };
         }
     }
     let location = e
         .span()
         .map(|s| {
-            let line = 1 + text.as_bytes()[..s.start.min(text.len())].iter().filter(|&&b| b == b'\n').count();
+            let line = 1 + text.as_bytes()[..s.start.min(text.len())]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
             format!(" (line {line})")
         })
         .unwrap_or_default();

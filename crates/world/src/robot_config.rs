@@ -58,7 +58,14 @@ pub struct CameraConfig {
 
 impl Default for CameraConfig {
     fn default() -> Self {
-        Self { columns: 360, rows: 48, fov: 360.0, vfov: 60.0, height: 0.3, range: 30.0 }
+        Self {
+            columns: 360,
+            rows: 48,
+            fov: 360.0,
+            vfov: 60.0,
+            height: 0.3,
+            range: 30.0,
+        }
     }
 }
 

@@ -113,7 +113,13 @@ pub struct Scene {
     pub max_height: f32,
 }
 
-fn material(color: Rgb, color2: Option<Rgb>, pattern: Pattern, period: f64, glyph: &Option<String>) -> Material {
+fn material(
+    color: Rgb,
+    color2: Option<Rgb>,
+    pattern: Pattern,
+    period: f64,
+    glyph: &Option<String>,
+) -> Material {
     Material {
         color,
         color2: color2.unwrap_or_else(|| color.contrast()),
@@ -154,7 +160,10 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
                     label,
                     material: mat,
                     height: l.height.unwrap_or(a.wall_height) as f32,
-                    shape: SurfaceShape::Disc { centre: v(l.at), radius: r },
+                    shape: SurfaceShape::Disc {
+                        centre: v(l.at),
+                        radius: r,
+                    },
                     cards: Vec::new(),
                 });
             }
@@ -164,7 +173,10 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
                 material: mat,
                 height: l.height.unwrap_or(0.8 * a.wall_height) as f32,
                 // Replaced by the carrying wall's geometry below.
-                shape: SurfaceShape::Disc { centre: v(l.at), radius: 0.0 },
+                shape: SurfaceShape::Disc {
+                    centre: v(l.at),
+                    radius: 0.0,
+                },
                 cards: Vec::new(),
             }),
         }
@@ -186,7 +198,11 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
             label: format!("walls[{i}]"),
             material: material(wc.color, wc.color2, wc.pattern, wc.period, &wc.glyph),
             height: wc.height.unwrap_or(a.wall_height) as f32,
-            shape: SurfaceShape::Segment { from: p, dir, length: len },
+            shape: SurfaceShape::Segment {
+                from: p,
+                dir,
+                length: len,
+            },
             cards: Vec::new(),
         });
     }
@@ -196,14 +212,50 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
     let t = a.wall_thickness as f32;
     let outer_mat = material(a.wall_color, None, a.wall_pattern, 0.25, &None);
     let sides = [
-        ("outer wall (y = 0)", Vector::new(0.0, 0.0), Vector::new(1.0, 0.0), w, Vector::new(w / 2.0, -t / 2.0), w / 2.0 + t, t / 2.0),
-        ("outer wall (x = width)", Vector::new(w, 0.0), Vector::new(0.0, 1.0), h, Vector::new(w + t / 2.0, h / 2.0), t / 2.0, h / 2.0 + t),
-        ("outer wall (y = height)", Vector::new(w, h), Vector::new(-1.0, 0.0), w, Vector::new(w / 2.0, h + t / 2.0), w / 2.0 + t, t / 2.0),
-        ("outer wall (x = 0)", Vector::new(0.0, h), Vector::new(0.0, -1.0), h, Vector::new(-t / 2.0, h / 2.0), t / 2.0, h / 2.0 + t),
+        (
+            "outer wall (y = 0)",
+            Vector::new(0.0, 0.0),
+            Vector::new(1.0, 0.0),
+            w,
+            Vector::new(w / 2.0, -t / 2.0),
+            w / 2.0 + t,
+            t / 2.0,
+        ),
+        (
+            "outer wall (x = width)",
+            Vector::new(w, 0.0),
+            Vector::new(0.0, 1.0),
+            h,
+            Vector::new(w + t / 2.0, h / 2.0),
+            t / 2.0,
+            h / 2.0 + t,
+        ),
+        (
+            "outer wall (y = height)",
+            Vector::new(w, h),
+            Vector::new(-1.0, 0.0),
+            w,
+            Vector::new(w / 2.0, h + t / 2.0),
+            w / 2.0 + t,
+            t / 2.0,
+        ),
+        (
+            "outer wall (x = 0)",
+            Vector::new(0.0, h),
+            Vector::new(0.0, -1.0),
+            h,
+            Vector::new(-t / 2.0, h / 2.0),
+            t / 2.0,
+            h / 2.0 + t,
+        ),
     ];
     for (label, from, dir, length, centre, hx, hy) in sides {
         let id = entities.len();
-        add_collider(physics, ColliderBuilder::cuboid(hx, hy).translation(centre), id);
+        add_collider(
+            physics,
+            ColliderBuilder::cuboid(hx, hy).translation(centre),
+            id,
+        );
         entities.push(Entity {
             kind: EntityKind::OuterWall,
             label: label.to_string(),
@@ -223,7 +275,9 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
         let at = v(l.at);
         let mut best: Option<(usize, f32, f32, i8, Vector)> = None; // (entity, |gap|, s, side, normal)
         for (id, e) in entities.iter().enumerate().skip(nl) {
-            let SurfaceShape::Segment { from, dir, length } = e.shape else { continue };
+            let SurfaceShape::Segment { from, dir, length } = e.shape else {
+                continue;
+            };
             let half_t = match e.kind {
                 EntityKind::Wall => cfg.walls[id - nl].thickness as f32 / 2.0,
                 _ => 0.0,
@@ -231,15 +285,23 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
             let rel = at - from;
             let s = rel.dot(dir).clamp(0.0, length);
             let off = dir.x * rel.y - dir.y * rel.x; // signed distance to the centre line
-            let side: i8 = if e.kind == EntityKind::OuterWall || off >= 0.0 { 1 } else { -1 };
+            let side: i8 = if e.kind == EntityKind::OuterWall || off >= 0.0 {
+                1
+            } else {
+                -1
+            };
             let gap = (off.abs() - half_t).abs() + (rel.dot(dir) - s).abs();
             let normal = Vector::new(-dir.y, dir.x) * side as f32;
             if best.is_none_or(|b| gap < b.1) {
                 best = Some((id, gap, s, side, normal * half_t.max(0.0)));
             }
         }
-        let Some((wall, _, s, side, offset)) = best else { continue };
-        let SurfaceShape::Segment { from, dir, length } = entities[wall].shape else { continue };
+        let Some((wall, _, s, side, offset)) = best else {
+            continue;
+        };
+        let SurfaceShape::Segment { from, dir, length } = entities[wall].shape else {
+            continue;
+        };
         let half = l.width as f32 / 2.0;
         let z1 = l.height.unwrap_or(0.8 * a.wall_height) as f32;
         let z0 = l.bottom.unwrap_or(0.2 * a.wall_height) as f32;
@@ -260,7 +322,13 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
     }
 
     let max_height = entities.iter().map(|e| e.height).fold(wall_h, f32::max);
-    Scene { entities, cards, floor: a.floor_color, sky: a.sky_color, max_height }
+    Scene {
+        entities,
+        cards,
+        floor: a.floor_color,
+        sky: a.sky_color,
+        max_height,
+    }
 }
 
 impl Scene {
@@ -271,7 +339,11 @@ impl Scene {
                 let rel = p - from;
                 // The outer wall is seen from inside only; rounding must not flip its side.
                 let inner = self.entities[id].kind == EntityKind::OuterWall;
-                let side = if inner || dir.x * rel.y - dir.y * rel.x >= 0.0 { 1 } else { -1 };
+                let side = if inner || dir.x * rel.y - dir.y * rel.x >= 0.0 {
+                    1
+                } else {
+                    -1
+                };
                 (rel.dot(dir).clamp(0.0, length), side)
             }
             SurfaceShape::Disc { centre, radius } => {

@@ -44,7 +44,9 @@ pub fn range_fan(
     rng: &mut ChaCha8Rng,
     reading: &mut RangeReading,
 ) {
-    reading.values.resize(reading.angles.len(), reading.max_range);
+    reading
+        .values
+        .resize(reading.angles.len(), reading.max_range);
     for (k, &a) in reading.angles.iter().enumerate() {
         let th = heading + a;
         let ray = Ray::new(origin, Vector::new(th.cos(), th.sin()));
@@ -97,7 +99,15 @@ pub fn landmarks(
                 match e.kind {
                     EntityKind::Pillar => hit_id == Some(id),
                     // The card's wall is hit at the card, not before it.
-                    _ => toi >= dist - slack && hit_id.is_some_and(|w| scene.entities[w].cards.iter().any(|&c| scene.cards[c].landmark == id)),
+                    _ => {
+                        toi >= dist - slack
+                            && hit_id.is_some_and(|w| {
+                                scene.entities[w]
+                                    .cards
+                                    .iter()
+                                    .any(|&c| scene.cards[c].landmark == id)
+                            })
+                    }
                 }
             }
             None => false,
@@ -109,7 +119,11 @@ pub fn landmarks(
         if noise > 0.0 {
             az += noise * normal(rng) as f32;
         }
-        out.push(LandmarkSighting { id: id as u32, azimuth: wrap_angle_f32(az), distance: dist });
+        out.push(LandmarkSighting {
+            id: id as u32,
+            azimuth: wrap_angle_f32(az),
+            distance: dist,
+        });
     }
 }
 
@@ -132,7 +146,13 @@ pub fn in_zone(z: &ZoneConfig, p: [f64; 2]) -> bool {
 /// Indices of the zones containing `p`.
 pub fn zones_at(zones: &[ZoneConfig], p: [f64; 2], out: &mut Vec<u32>) {
     out.clear();
-    out.extend(zones.iter().enumerate().filter(|(_, z)| in_zone(z, p)).map(|(i, _)| i as u32));
+    out.extend(
+        zones
+            .iter()
+            .enumerate()
+            .filter(|(_, z)| in_zone(z, p))
+            .map(|(i, _)| i as u32),
+    );
 }
 
 /// Whether `p` lies in any zone of kind `kind`.

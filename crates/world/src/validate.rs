@@ -12,7 +12,10 @@ fn finite(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::arena(field, format!("must be a finite number, got {v}")))
+        Err(Error::arena(
+            field,
+            format!("must be a finite number, got {v}"),
+        ))
     }
 }
 
@@ -30,7 +33,10 @@ fn non_negative(field: &str, v: f64) -> Result<f64> {
     if v >= 0.0 {
         Ok(v)
     } else {
-        Err(Error::arena(field, format!("must not be negative, got {v}")))
+        Err(Error::arena(
+            field,
+            format!("must not be negative, got {v}"),
+        ))
     }
 }
 
@@ -77,7 +83,10 @@ fn surface(field: &str, pattern: Pattern, glyph: &Option<String>, period: f64) -
         (Pattern::Glyph, Some(g)) => Glyph::parse(g).map(|_| ()).ok_or_else(|| {
             Error::arena(
                 format!("{field}.glyph"),
-                format!("unknown glyph {g:?}; use A–Z, 0–9 or one of {}", Glyph::SHAPES.join(", ")),
+                format!(
+                    "unknown glyph {g:?}; use A–Z, 0–9 or one of {}",
+                    Glyph::SHAPES.join(", ")
+                ),
             )
         }),
         (_, Some(_)) => Err(Error::arena(
@@ -91,11 +100,17 @@ fn surface(field: &str, pattern: Pattern, glyph: &Option<String>, period: f64) -
 /// Checks an arena for everything serde cannot: finite numbers, positive sizes, geometry.
 pub fn validate(cfg: &ArenaConfig) -> Result<()> {
     let a = &cfg.arena;
-    let size = [positive("arena.size[0]", a.size[0])?, positive("arena.size[1]", a.size[1])?];
+    let size = [
+        positive("arena.size[0]", a.size[0])?,
+        positive("arena.size[1]", a.size[1])?,
+    ];
     positive("arena.wall_height", a.wall_height)?;
     positive("arena.wall_thickness", a.wall_thickness)?;
     if a.wall_pattern == Pattern::Glyph {
-        return Err(Error::arena("arena.wall_pattern", "the outer wall cannot carry a glyph"));
+        return Err(Error::arena(
+            "arena.wall_pattern",
+            "the outer wall cannot carry a glyph",
+        ));
     }
 
     // (segment, half thickness) of every wall, for the overlap checks below.
@@ -108,7 +123,10 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
         inside(&format!("{f}.to"), to, size, 0.0)?;
         let len = ((to[0] - from[0]).powi(2) + (to[1] - from[1]).powi(2)).sqrt();
         if len < 1e-6 {
-            return Err(Error::arena(format!("{f}.to"), "the wall has zero length (from == to)"));
+            return Err(Error::arena(
+                format!("{f}.to"),
+                "the wall has zero length (from == to)",
+            ));
         }
         let t = positive(&format!("{f}.thickness"), w.thickness)?;
         if let Some(h) = w.height {
@@ -147,7 +165,10 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
                     }
                 }
                 if l.bottom.is_some() {
-                    return Err(Error::arena(format!("{f}.bottom"), "only a card has a bottom edge"));
+                    return Err(Error::arena(
+                        format!("{f}.bottom"),
+                        "only a card has a bottom edge",
+                    ));
                 }
                 pillars.push((f, at, r));
             }
@@ -155,7 +176,10 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
                 inside(&format!("{f}.at"), at, size, 0.0)?;
                 positive(&format!("{f}.width"), l.width)?;
                 let top = l.height.unwrap_or(0.8 * a.wall_height);
-                let bottom = non_negative(&format!("{f}.bottom"), l.bottom.unwrap_or(0.2 * a.wall_height))?;
+                let bottom = non_negative(
+                    &format!("{f}.bottom"),
+                    l.bottom.unwrap_or(0.2 * a.wall_height),
+                )?;
                 if bottom >= top {
                     return Err(Error::arena(
                         format!("{f}.bottom"),
@@ -195,10 +219,16 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
                 positive(&format!("{f}.size[1]"), s[1])?;
             }
             (None, None) => {
-                return Err(Error::arena(&f, "a zone needs either a radius (disc) or a size (rectangle)"))
+                return Err(Error::arena(
+                    &f,
+                    "a zone needs either a radius (disc) or a size (rectangle)",
+                ))
             }
             (Some(_), Some(_)) => {
-                return Err(Error::arena(&f, "a zone has either a radius or a size, not both"))
+                return Err(Error::arena(
+                    &f,
+                    "a zone has either a radius or a size, not both",
+                ))
             }
         }
     }
@@ -209,7 +239,10 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
     positive("robot.max_speed", r.max_speed)?;
     positive("robot.max_turn", r.max_turn)?;
     if radius * 2.0 >= size[0].min(size[1]) {
-        return Err(Error::arena("robot.radius", "the robot does not fit in the arena"));
+        return Err(Error::arena(
+            "robot.radius",
+            "the robot does not fit in the arena",
+        ));
     }
     if let Some(s) = r.start {
         let at = point("robot.start", [s[0], s[1]])?;
@@ -218,18 +251,30 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
     }
     let c = &r.camera;
     if c.columns == 0 || c.columns > 16384 {
-        return Err(Error::arena("robot.camera.columns", format!("must be in 1..=16384, got {}", c.columns)));
+        return Err(Error::arena(
+            "robot.camera.columns",
+            format!("must be in 1..=16384, got {}", c.columns),
+        ));
     }
     if c.rows == 0 || c.rows > 4096 {
-        return Err(Error::arena("robot.camera.rows", format!("must be in 1..=4096, got {}", c.rows)));
+        return Err(Error::arena(
+            "robot.camera.rows",
+            format!("must be in 1..=4096, got {}", c.rows),
+        ));
     }
     let fov = positive("robot.camera.fov", c.fov)?;
     if fov > 360.0 {
-        return Err(Error::arena("robot.camera.fov", format!("must be at most 360 degrees, got {fov}")));
+        return Err(Error::arena(
+            "robot.camera.fov",
+            format!("must be at most 360 degrees, got {fov}"),
+        ));
     }
     let vfov = positive("robot.camera.vfov", c.vfov)?;
     if vfov >= 180.0 {
-        return Err(Error::arena("robot.camera.vfov", format!("must be below 180 degrees, got {vfov}")));
+        return Err(Error::arena(
+            "robot.camera.vfov",
+            format!("must be below 180 degrees, got {vfov}"),
+        ));
     }
     non_negative("robot.camera.height", c.height)?;
     positive("robot.camera.range", c.range)?;
@@ -240,10 +285,16 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
             return Err(Error::arena(format!("{f}.name"), "must not be empty"));
         }
         if !names.insert(g.name.clone()) {
-            return Err(Error::arena(format!("{f}.name"), format!("duplicate range sensor name {:?}", g.name)));
+            return Err(Error::arena(
+                format!("{f}.name"),
+                format!("duplicate range sensor name {:?}", g.name),
+            ));
         }
         if g.angles.is_empty() {
-            return Err(Error::arena(format!("{f}.angles"), "needs at least one ray"));
+            return Err(Error::arena(
+                format!("{f}.angles"),
+                "needs at least one ray",
+            ));
         }
         for (k, a) in g.angles.iter().enumerate() {
             finite(&format!("{f}.angles[{k}]"), *a)?;
@@ -277,20 +328,29 @@ pub(crate) fn check_free(
     inside(field, at, size, radius)?;
     for (name, p, q, half) in segments {
         if point_segment_distance(at, *p, *q) < radius + half {
-            return Err(Error::arena(field, format!("a disc of radius {radius} m here overlaps {name}")));
+            return Err(Error::arena(
+                field,
+                format!("a disc of radius {radius} m here overlaps {name}"),
+            ));
         }
     }
     for (name, c, r) in pillars {
         let d = ((at[0] - c[0]).powi(2) + (at[1] - c[1]).powi(2)).sqrt();
         if d < radius + r {
-            return Err(Error::arena(field, format!("a disc of radius {radius} m here overlaps {name}")));
+            return Err(Error::arena(
+                field,
+                format!("a disc of radius {radius} m here overlaps {name}"),
+            ));
         }
     }
     Ok(())
 }
 
 /// The wall segments and pillars of an arena, in the form `check_free` takes.
-pub(crate) type Obstacles = (Vec<(String, [f64; 2], [f64; 2], f64)>, Vec<(String, [f64; 2], f64)>);
+pub(crate) type Obstacles = (
+    Vec<(String, [f64; 2], [f64; 2], f64)>,
+    Vec<(String, [f64; 2], f64)>,
+);
 
 /// Collects the obstacles of an already validated arena.
 pub(crate) fn obstacles(cfg: &ArenaConfig) -> Obstacles {

@@ -26,7 +26,11 @@ pub struct SenseRequest {
 
 impl Default for SenseRequest {
     fn default() -> Self {
-        Self { camera: true, landmarks: true, range: true }
+        Self {
+            camera: true,
+            landmarks: true,
+            range: true,
+        }
     }
 }
 
@@ -87,7 +91,10 @@ impl World {
     pub fn new(config: ArenaConfig, options: WorldOptions) -> Result<Self> {
         finite("dt", options.dt)?;
         if options.dt <= 0.0 || options.dt > 1.0 {
-            return Err(Error::value("dt", format!("must be in (0, 1] seconds, got {}", options.dt)));
+            return Err(Error::value(
+                "dt",
+                format!("must be in (0, 1] seconds, got {}", options.dt),
+            ));
         }
         crate::validate::validate(&config)?;
         let mut physics = PhysicsWorld::new();
@@ -95,10 +102,19 @@ impl World {
         physics.integration_parameters.dt = options.dt as f32;
         let mut scene = build(&config, &mut physics);
         let r = &config.robot;
-        let start = r.start.unwrap_or([config.arena.size[0] / 2.0, config.arena.size[1] / 2.0, 0.0]);
+        let start =
+            r.start
+                .unwrap_or([config.arena.size[0] / 2.0, config.arena.size[1] / 2.0, 0.0]);
         if r.start.is_none() {
             let (segs, pillars) = crate::validate::obstacles(&config);
-            crate::validate::check_free("robot.start", [start[0], start[1]], r.radius, config.arena.size, &segs, &pillars)?;
+            crate::validate::check_free(
+                "robot.start",
+                [start[0], start[1]],
+                r.radius,
+                config.arena.size,
+                &segs,
+                &pillars,
+            )?;
         }
         let robot_id = scene.entities.len();
         let body = RigidBodyBuilder::dynamic()
@@ -119,7 +135,10 @@ impl World {
             label: "robot".into(),
             material: Material::solid(r.color),
             height: r.height as f32,
-            shape: SurfaceShape::Disc { centre: Vector::ZERO, radius: r.radius as f32 },
+            shape: SurfaceShape::Disc {
+                centre: Vector::ZERO,
+                radius: r.radius as f32,
+            },
             cards: Vec::new(),
         });
         // One step with no motion fills the query BVH; later steps keep it current.
@@ -191,7 +210,11 @@ impl World {
     pub fn pose(&self) -> [f64; 3] {
         let b = &self.physics.bodies[self.robot];
         let t = b.translation();
-        [t.x as f64, t.y as f64, wrap_angle(b.rotation().angle() as f64)]
+        [
+            t.x as f64,
+            t.y as f64,
+            wrap_angle(b.rotation().angle() as f64),
+        ]
     }
 
     /// The odometry state.
@@ -200,7 +223,8 @@ impl World {
     }
 
     fn query(&self) -> QueryPipeline<'_> {
-        self.physics.query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot))
+        self.physics
+            .query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot))
     }
 
     /// Advances one time step with a command: forward speed (m/s) and turn rate (rad/s),
@@ -222,7 +246,8 @@ impl World {
         self.physics.step();
         let after = self.pose();
         let noise = self.config.robot.noise;
-        self.odometry.integrate(before, after, &noise, &mut self.rng);
+        self.odometry
+            .integrate(before, after, &noise, &mut self.rng);
         self.last_command = [v, w];
         self.steps += 1;
         self.time = self.steps as f64 * self.options.dt;
@@ -233,7 +258,10 @@ impl World {
     pub fn is_free(&self, x: f64, y: f64) -> bool {
         let ball = Ball::new(self.config.robot.radius as f32);
         let pose = Pose::from_translation(Vector::new(x as f32, y as f32));
-        let inside = x >= 0.0 && y >= 0.0 && x <= self.config.arena.size[0] && y <= self.config.arena.size[1];
+        let inside = x >= 0.0
+            && y >= 0.0
+            && x <= self.config.arena.size[0]
+            && y <= self.config.arena.size[1];
         inside && self.query().intersect_shape(pose, &ball).next().is_none()
     }
 
@@ -245,11 +273,17 @@ impl World {
         if !self.is_free(x, y) {
             return Err(Error::value(
                 "x, y",
-                format!("({x}, {y}) is not free space for a robot of radius {} m", self.config.robot.radius),
+                format!(
+                    "({x}, {y}) is not free space for a robot of radius {} m",
+                    self.config.robot.radius
+                ),
             ));
         }
         let body = &mut self.physics.bodies[self.robot];
-        body.set_position(Pose::new(Vector::new(x as f32, y as f32), heading as f32), true);
+        body.set_position(
+            Pose::new(Vector::new(x as f32, y as f32), heading as f32),
+            true,
+        );
         body.set_linvel(Vector::ZERO, true);
         body.set_angvel(0.0, true);
         // Refresh contacts and the query BVH at the new place without moving anything.
@@ -266,7 +300,9 @@ impl World {
         let noise = self.config.robot.noise;
         let radius = self.config.robot.radius as f32;
         // Borrow the physics immutably and the generator mutably at the same time.
-        let qp = self.physics.query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot));
+        let qp = self
+            .physics
+            .query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot));
         let rng = &mut self.rng;
         out.time = self.time;
         out.compass = pose[2];
@@ -287,7 +323,16 @@ impl World {
         if request.landmarks {
             let range = self.config.robot.camera.range as f32;
             let az_noise = noise.landmark_azimuth.to_radians() as f32;
-            sensors::landmarks(&self.scene, &qp, origin, heading, range, az_noise, rng, &mut out.landmarks);
+            sensors::landmarks(
+                &self.scene,
+                &qp,
+                origin,
+                heading,
+                range,
+                az_noise,
+                rng,
+                &mut out.landmarks,
+            );
         } else {
             out.landmarks.clear();
         }
@@ -296,7 +341,9 @@ impl World {
             self.camera.render(&self.scene, &qp, origin, heading, pano);
             if noise.camera > 0.0 {
                 for p in pano.pixels.iter_mut() {
-                    *p = (*p as f64 + noise.camera * normal(rng)).round().clamp(0.0, 255.0) as u8;
+                    *p = (*p as f64 + noise.camera * normal(rng))
+                        .round()
+                        .clamp(0.0, 255.0) as u8;
                 }
             }
         } else {
@@ -318,7 +365,13 @@ impl World {
         let pose = self.pose();
         let mut pano = Panorama::default();
         let origin = Vector::new(pose[0] as f32, pose[1] as f32);
-        self.camera.render(&self.scene, &self.query(), origin, pose[2] as f32, &mut pano);
+        self.camera.render(
+            &self.scene,
+            &self.query(),
+            origin,
+            pose[2] as f32,
+            &mut pano,
+        );
         pano
     }
 

@@ -7,7 +7,11 @@ fn room(extra: &str, start: [f64; 3]) -> World {
         "[arena]\nsize = [4.0, 3.0]\n{extra}\n[robot]\nstart = [{}, {}, {}]\nradius = 0.15\nmax_speed = 0.5\n",
         start[0], start[1], start[2]
     );
-    World::new(ArenaConfig::from_toml(&text).unwrap(), WorldOptions::default()).unwrap()
+    World::new(
+        ArenaConfig::from_toml(&text).unwrap(),
+        WorldOptions::default(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -16,11 +20,20 @@ fn pushed_into_a_wall_for_ten_thousand_steps_it_stays_outside() {
     for k in 0..10_000 {
         w.step(0.5, 0.0).unwrap();
         let [x, _, _] = w.pose();
-        assert!(x >= 0.15 - 0.005, "step {k}: centre at x = {x} is inside the wall");
+        assert!(
+            x >= 0.15 - 0.005,
+            "step {k}: centre at x = {x} is inside the wall"
+        );
     }
     let [x, y, _] = w.pose();
-    assert!((x - 0.15).abs() < 0.01, "it rests against the wall: x = {x}");
-    assert!((y - 1.5).abs() < 1e-3, "pushing straight in does not slide it: y = {y}");
+    assert!(
+        (x - 0.15).abs() < 0.01,
+        "it rests against the wall: x = {x}"
+    );
+    assert!(
+        (y - 1.5).abs() < 1e-3,
+        "pushing straight in does not slide it: y = {y}"
+    );
 }
 
 #[test]
@@ -33,7 +46,10 @@ fn pushed_into_an_interior_wall_it_stays_out() {
         w.step(0.5, turn).unwrap();
         let [x, y, _] = w.pose();
         if y < 2.0 {
-            assert!(x <= 2.0 - 0.05 - 0.15 + 0.005 || x >= 2.0 + 0.05 + 0.15 - 0.005, "step {k}: ({x}, {y}) in the wall");
+            assert!(
+                x <= 2.0 - 0.05 - 0.15 + 0.005 || x >= 2.0 + 0.05 + 0.15 - 0.005,
+                "step {k}: ({x}, {y}) in the wall"
+            );
         }
     }
 }
@@ -45,7 +61,7 @@ fn it_slides_along_a_wall_when_pushed_at_an_angle() {
         w.step(0.5, 0.0).unwrap();
     }
     let [x, y, _] = w.pose();
-    assert!(x >= 0.145 && x < 0.2, "against the wall: x = {x}");
+    assert!((0.145..0.2).contains(&x), "against the wall: x = {x}");
     assert!(y > 1.6, "slid up along the wall: y = {y}");
     assert!(w.sense(SenseRequest::default()).bump, "touching the wall");
 }
@@ -66,7 +82,10 @@ fn free_motion_is_exact() {
         w.step(0.2, 0.0).unwrap();
     }
     let [x, y, h] = w.pose();
-    assert!((x - 1.2).abs() < 1e-4 && (y - 1.5).abs() < 1e-5 && h.abs() < 1e-6, "({x}, {y}, {h})");
+    assert!(
+        (x - 1.2).abs() < 1e-4 && (y - 1.5).abs() < 1e-5 && h.abs() < 1e-6,
+        "({x}, {y}, {h})"
+    );
     let mut w = room("", [2.0, 1.5, 0.0]);
     for _ in 0..20 {
         w.step(0.0, 1.0).unwrap();
@@ -83,14 +102,23 @@ fn zero_noise_odometry_equals_the_true_pose() {
         w.step(0.4, turn).unwrap();
     }
     let (o, p) = (w.odometry().pose, w.pose());
-    assert!((o[0] - p[0]).abs() < 1e-6 && (o[1] - p[1]).abs() < 1e-6, "odometry {o:?} vs {p:?}");
+    assert!(
+        (o[0] - p[0]).abs() < 1e-6 && (o[1] - p[1]).abs() < 1e-6,
+        "odometry {o:?} vs {p:?}"
+    );
     assert!(animat_world::geometry::wrap_angle(o[2] - p[2]).abs() < 1e-6);
 }
 
 #[test]
 fn noisy_odometry_drifts_but_same_seed_same_drift() {
     let text = "[arena]\nsize = [4.0, 3.0]\n[robot]\nstart = [1.0, 1.0, 0.0]\nnoise = { odometry_distance = 0.05, odometry_turn = 0.05 }\n";
-    let make = |seed| World::new(ArenaConfig::from_toml(text).unwrap(), WorldOptions { seed, dt: 0.05 }).unwrap();
+    let make = |seed| {
+        World::new(
+            ArenaConfig::from_toml(text).unwrap(),
+            WorldOptions { seed, dt: 0.05 },
+        )
+        .unwrap()
+    };
     let drive = |w: &mut World| {
         for k in 0..1000 {
             w.step(0.3, ((k as f64) * 0.02).cos()).unwrap();

@@ -65,8 +65,22 @@ fn to_box(x: f64, y: f64, a: f64, w: f64, h: f64) -> (f64, usize) {
     let mut best = (f64::INFINITY, 0);
     let cands = [
         (if dy < 0.0 { -y / dy } else { f64::INFINITY }, 0),
-        (if dx > 0.0 { (w - x) / dx } else { f64::INFINITY }, 1),
-        (if dy > 0.0 { (h - y) / dy } else { f64::INFINITY }, 2),
+        (
+            if dx > 0.0 {
+                (w - x) / dx
+            } else {
+                f64::INFINITY
+            },
+            1,
+        ),
+        (
+            if dy > 0.0 {
+                (h - y) / dy
+            } else {
+                f64::INFINITY
+            },
+            2,
+        ),
         (if dx < 0.0 { -x / dx } else { f64::INFINITY }, 3),
     ];
     for c in cands {
@@ -90,13 +104,22 @@ fn pixel(p: &animat_world::Panorama, i: usize, j: usize) -> [u8; 3] {
 #[test]
 fn depth_matches_the_analytic_distance_at_several_poses() {
     let mut w = square_room("");
-    for &(x, y, h) in &[(2.0, 2.0, 0.0), (1.0, 3.0, 0.7), (3.2, 0.9, -2.0), (0.6, 0.5, 3.0)] {
+    for &(x, y, h) in &[
+        (2.0, 2.0, 0.0),
+        (1.0, 3.0, 0.7),
+        (3.2, 0.9, -2.0),
+        (0.6, 0.5, 3.0),
+    ] {
         w.teleport(x, y, h).unwrap();
         let p = w.render();
         assert_eq!(p.depth.len(), 360);
         for j in 0..p.columns {
             let (d, _) = to_box(x, y, h + azimuth(j, p.columns), 4.0, 4.0);
-            assert!((p.depth[j] as f64 - d).abs() < 1e-3, "pose ({x},{y},{h}) column {j}: depth {} vs {d}", p.depth[j]);
+            assert!(
+                (p.depth[j] as f64 - d).abs() < 1e-3,
+                "pose ({x},{y},{h}) column {j}: depth {} vs {d}",
+                p.depth[j]
+            );
         }
     }
 }
@@ -116,7 +139,11 @@ fn each_wall_colour_appears_where_it_should() {
             if side != side2 || d < 0.0 {
                 continue;
             }
-            assert_eq!(pixel(&p, horizon, j), colours[side], "column {j} at ({x},{y},{h})");
+            assert_eq!(
+                pixel(&p, horizon, j),
+                colours[side],
+                "column {j} at ({x},{y},{h})"
+            );
             assert_eq!(p.hit[j], side as i32, "hit id is the card's landmark id");
         }
     }
@@ -190,7 +217,10 @@ color = "#ffffff"
     let percept = w.sense(SenseRequest::default());
     let ids: Vec<u32> = percept.landmarks.iter().map(|l| l.id).collect();
     assert!(ids.contains(&4));
-    assert!(!ids.contains(&1), "the green card's centre is behind the pillar: {ids:?}");
+    assert!(
+        !ids.contains(&1),
+        "the green card's centre is behind the pillar: {ids:?}"
+    );
     assert!(ids.contains(&0) && ids.contains(&2) && ids.contains(&3));
 }
 
@@ -206,12 +236,20 @@ color = "#ffffff"
     let mut w = square_room(pillar);
     w.teleport(1.0, 1.0, 0.5).unwrap();
     let p = w.sense(SenseRequest::default());
-    let l = p.landmarks.iter().find(|l| l.id == 4).expect("pillar in sight");
+    let l = p
+        .landmarks
+        .iter()
+        .find(|l| l.id == 4)
+        .expect("pillar in sight");
     let expected_az = (std::f64::consts::FRAC_PI_4 - 0.5) as f32;
     assert!((l.azimuth - expected_az).abs() < 1e-5);
     assert!((l.distance - 8f32.sqrt()).abs() < 1e-5);
     // The yellow card's centre (0, 2) seen from (1, 1): azimuth 135° − heading.
-    let y = p.landmarks.iter().find(|l| l.id == 3).expect("card in sight");
+    let y = p
+        .landmarks
+        .iter()
+        .find(|l| l.id == 3)
+        .expect("card in sight");
     assert!((y.azimuth as f64 - (3.0 * std::f64::consts::FRAC_PI_4 - 0.5)).abs() < 1e-5);
 }
 
@@ -224,7 +262,11 @@ size = [20.0, 4.0]
 start = [2.0, 2.0, 0.0]
 camera = { columns = 8, rows = 4, fov = 90.0, vfov = 40.0, height = 0.3, range = 5.0 }
 "##;
-    let w = World::new(ArenaConfig::from_toml(text).unwrap(), WorldOptions::default()).unwrap();
+    let w = World::new(
+        ArenaConfig::from_toml(text).unwrap(),
+        WorldOptions::default(),
+    )
+    .unwrap();
     let p = w.render();
     // Ahead, the far wall is 18 m away: beyond the 5 m range.
     assert!(p.depth[3].is_infinite() && p.hit[3] == NO_HIT);

@@ -1,0 +1,183 @@
+//! `simulate` and `run_batch`: N steps in Rust with the GIL released.
+
+use animat_brain::Brain;
+use animat_sim::{run_batch as rust_batch, run_into, Job, RunOptions, Trace as RustTrace};
+use pyo3::prelude::*;
+
+use crate::brains::{lock, Commands, PyBrain, RandomWalk};
+use crate::errors::{Error, Result};
+use crate::trace::Trace;
+use crate::world::World;
+
+/// The brain argument: a native brain of this module, or a Python object with `step`.
+enum BrainArg {
+    Native,
+    Python(PyBrain),
+}
+
+fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
+    if obj.cast::<RandomWalk>().is_ok() || obj.cast::<Commands>().is_ok() {
+        Ok(BrainArg::Native)
+    } else {
+        Ok(BrainArg::Python(PyBrain::new(obj)?))
+    }
+}
+
+fn native_mutex<'a>(obj: &'a Bound<'_, PyAny>) -> &'a crate::brains::Native {
+    if let Ok(r) = obj.cast::<RandomWalk>() {
+        &r.get().inner
+    } else {
+        // brain_arg only accepts these two classes as native.
+        &obj.cast::<Commands>()
+            .expect("checked by brain_arg")
+            .get()
+            .inner
+    }
+}
+
+fn steps_arg(steps: i64) -> Result<usize> {
+    usize::try_from(steps).map_err(|_| {
+        Error::parameter(
+            "steps",
+            format!("must be a non-negative integer, got {steps}"),
+        )
+    })
+}
+
+fn options(camera_every: i64, record_range: bool) -> Result<RunOptions> {
+    let camera_every = usize::try_from(camera_every).map_err(|_| {
+        Error::parameter(
+            "camera_every",
+            format!("must be 0 (never) or a positive step count, got {camera_every}"),
+        )
+    })?;
+    Ok(RunOptions {
+        camera_every,
+        record_range,
+    })
+}
+
+/// Runs `brain` in `world` for `steps` steps and returns the `Trace`. Calls
+/// `progress(done)` between chunks of `chunk` steps when given.
+#[pyfunction]
+#[pyo3(signature = (world, brain, steps, *, camera_every = 0, record_range = true, progress = None, chunk = 2000))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate(
+    py: Python<'_>,
+    world: &World,
+    brain: &Bound<'_, PyAny>,
+    steps: i64,
+    camera_every: i64,
+    record_range: bool,
+    progress: Option<Bound<'_, PyAny>>,
+    chunk: i64,
+) -> PyResult<Trace> {
+    let steps = steps_arg(steps)?;
+    let opts = options(camera_every, record_range)?;
+    let chunk = usize::try_from(chunk)
+        .ok()
+        .filter(|&c| c > 0)
+        .ok_or_else(|| Error::parameter("chunk", "must be a positive step count"))?;
+    let arg = brain_arg(brain)?;
+    let mut w = world.lock()?;
+    let mut trace = RustTrace {
+        dt: w.options().dt,
+        ..RustTrace::default()
+    };
+    let mut done = 0;
+    let mut py_brain = match arg {
+        BrainArg::Python(b) => Some(b),
+        BrainArg::Native => None,
+    };
+    let native = match &py_brain {
+        None => Some(lock(native_mutex(brain))?),
+        Some(_) => None,
+    };
+    let mut native = native;
+    while done < steps || (steps == 0 && trace.brain.is_empty()) {
+        let n = chunk.min(steps - done);
+        let b: &mut dyn Brain = match (&mut py_brain, &mut native) {
+            (Some(p), _) => p,
+            (None, Some(g)) => g.as_mut(),
+            (None, None) => unreachable!("one brain kind is always set"),
+        };
+        trace.brain = b.name().to_string();
+        let wr: &mut animat_world::World = &mut w;
+        let result = py.detach(|| run_into(wr, b, n, &opts, &mut trace));
+        if let Err(e) = result {
+            if let Some(err) = py_brain.as_mut().and_then(|p| p.error.take()) {
+                return Err(err);
+            }
+            return Err(Error::from(e).into());
+        }
+        done += n;
+        if let Some(cb) = &progress {
+            cb.call1((done,))?;
+        }
+        if steps == 0 {
+            break;
+        }
+    }
+    Ok(Trace { inner: trace })
+}
+
+/// Runs independent simulations in parallel with the GIL released: `worlds[i]` with
+/// `brains[i]` for `steps` steps, on `threads` threads (0: all cores). Native brains only.
+#[pyfunction]
+#[pyo3(signature = (worlds, brains, steps, *, threads = 0, camera_every = 0, record_range = true))]
+pub fn run_batch(
+    py: Python<'_>,
+    worlds: Vec<Bound<'_, World>>,
+    brains: Vec<Bound<'_, PyAny>>,
+    steps: i64,
+    threads: i64,
+    camera_every: i64,
+    record_range: bool,
+) -> PyResult<Vec<Trace>> {
+    let steps = steps_arg(steps)?;
+    let opts = options(camera_every, record_range)?;
+    let threads = usize::try_from(threads)
+        .map_err(|_| Error::parameter("threads", "must be 0 (all cores) or positive"))?;
+    if worlds.len() != brains.len() {
+        return Err(Error::parameter(
+            "brains",
+            format!("{} worlds but {} brains", worlds.len(), brains.len()),
+        )
+        .into());
+    }
+    for (i, b) in brains.iter().enumerate() {
+        if !matches!(brain_arg(b)?, BrainArg::Native) {
+            return Err(Error::parameter(
+                format!("brains[{i}]"),
+                "run_batch needs native brains; run a Python brain with simulate()",
+            )
+            .into());
+        }
+    }
+    let mut wguards = Vec::with_capacity(worlds.len());
+    for w in &worlds {
+        wguards.push(w.get().lock()?);
+    }
+    let mut bguards = Vec::with_capacity(brains.len());
+    for b in &brains {
+        bguards.push(lock(native_mutex(b))?);
+    }
+    // The same object twice would be locked twice above and fail there, so jobs are disjoint.
+    let jobs: Vec<Job<'_>> = wguards
+        .iter_mut()
+        .zip(bguards.iter_mut())
+        .map(|(w, b)| Job {
+            world: w,
+            brain: b.as_mut(),
+            steps,
+        })
+        .collect();
+    let results = py.detach(|| rust_batch(jobs, &opts, threads));
+    results
+        .into_iter()
+        .map(|r| {
+            r.map(|t| Trace { inner: t })
+                .map_err(|e| Error::from(e).into())
+        })
+        .collect()
+}

@@ -1,0 +1,245 @@
+//! `World`: an arena in rapier2d with a robot, stepped and sensed from Python.
+
+use std::sync::{Mutex, MutexGuard};
+
+use animat_world::{metrics, SenseRequest, World as RustWorld, WorldOptions};
+use numpy::ndarray::{Array2, Array3};
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use crate::arena::Arena;
+use crate::errors::{Error, Result};
+use crate::senses::Senses;
+
+/// An arena with a robot in it.
+#[pyclass(frozen, module = "animat._animat")]
+pub struct World {
+    inner: Mutex<RustWorld>,
+}
+
+impl World {
+    /// Locks the world; a brain calling back into the world it runs in gets an error.
+    pub fn lock(&self) -> Result<MutexGuard<'_, RustWorld>> {
+        self.inner.try_lock().map_err(|_| {
+            Error::parameter("world", "this world is busy (a simulation is running in it); use the senses passed to step()")
+        })
+    }
+}
+
+fn check_resolution(resolution: f64) -> Result<f64> {
+    if resolution.is_finite() && resolution > 0.0 {
+        Ok(resolution)
+    } else {
+        Err(Error::parameter(
+            "resolution",
+            format!("must be a positive number of metres, got {resolution}"),
+        ))
+    }
+}
+
+#[pymethods]
+impl World {
+    /// A world built from `arena`; `seed` seeds the sensor noise, `dt` is the time step (s).
+    #[new]
+    #[pyo3(signature = (arena, *, seed = 0, dt = 0.05))]
+    fn new(arena: &Arena, seed: u64, dt: f64) -> Result<Self> {
+        let w = RustWorld::new(arena.config.clone(), WorldOptions { seed, dt })?;
+        Ok(Self {
+            inner: Mutex::new(w),
+        })
+    }
+
+    /// The arena this world was built from.
+    #[getter]
+    fn arena(&self) -> Result<Arena> {
+        Ok(Arena {
+            config: self.lock()?.config().clone(),
+        })
+    }
+
+    /// The true pose: (x, y, heading) in metres and radians.
+    #[getter]
+    fn pose(&self) -> Result<(f64, f64, f64)> {
+        let p = self.lock()?.pose();
+        Ok((p[0], p[1], p[2]))
+    }
+
+    /// Odometry's pose estimate: (x, y, heading).
+    #[getter]
+    fn odometry_pose(&self) -> Result<(f64, f64, f64)> {
+        let p = self.lock()?.odometry().pose;
+        Ok((p[0], p[1], p[2]))
+    }
+
+    /// Simulated time (s).
+    #[getter]
+    fn time(&self) -> Result<f64> {
+        Ok(self.lock()?.time())
+    }
+
+    /// Steps taken so far.
+    #[getter]
+    fn steps(&self) -> Result<u64> {
+        Ok(self.lock()?.steps())
+    }
+
+    /// The time step (s).
+    #[getter]
+    fn dt(&self) -> Result<f64> {
+        Ok(self.lock()?.options().dt)
+    }
+
+    /// The seed of the world's noise stream.
+    #[getter]
+    fn seed(&self) -> Result<u64> {
+        Ok(self.lock()?.options().seed)
+    }
+
+    /// Relative azimuth (rad) of each camera column.
+    #[getter]
+    fn camera_azimuths<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyArray1<f32>>> {
+        let w = self.lock()?;
+        let cam = w.camera();
+        let az: Vec<f32> = (0..cam.config().columns)
+            .map(|j| cam.column_azimuth(j))
+            .collect();
+        Ok(PyArray1::from_vec(py, az))
+    }
+
+    /// Advances one step: forward speed (m/s) and turn rate (rad/s), clamped to the limits.
+    fn step(&self, forward: f64, turn: f64) -> Result<()> {
+        Ok(self.lock()?.step(forward, turn)?)
+    }
+
+    /// Moves the robot to (x, y, heading) and stops it; odometry restarts there.
+    fn teleport(&self, x: f64, y: f64, heading: f64) -> Result<()> {
+        Ok(self.lock()?.teleport(x, y, heading)?)
+    }
+
+    /// Whether the robot fits with its centre at (x, y).
+    fn is_free(&self, x: f64, y: f64) -> Result<bool> {
+        Ok(self.lock()?.is_free(x, y))
+    }
+
+    /// Senses the world now. Flags choose the dearer senses.
+    #[pyo3(signature = (*, camera = true, landmarks = true, range = true))]
+    fn sense(
+        &self,
+        py: Python<'_>,
+        camera: bool,
+        landmarks: bool,
+        range: bool,
+    ) -> PyResult<Senses> {
+        let mut w = self.lock()?;
+        let p = w.sense(SenseRequest {
+            camera,
+            landmarks,
+            range,
+        });
+        let mut s = animat_brain::Senses::default();
+        animat_sim::to_senses(&p, w.options().dt, &mut s);
+        drop(w);
+        Senses::from_rust(py, &s)
+    }
+
+    /// The camera image now (rows × columns × 3 uint8), without drawing noise.
+    fn render<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let pano = self.lock()?.render();
+        let a = Array3::from_shape_vec((pano.rows, pano.columns, 3), pano.pixels)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        Ok(a.into_pyarray(py).into_any())
+    }
+
+    /// Shortest collision-free path length (m) from `a` to `b` for this robot; inf when
+    /// they are not connected.
+    #[pyo3(signature = (a, b, *, resolution = metrics::DEFAULT_RESOLUTION))]
+    fn geodesic_distance(&self, a: (f64, f64), b: (f64, f64), resolution: f64) -> Result<f64> {
+        check_resolution(resolution)?;
+        let w = self.lock()?;
+        Ok(w.geodesic_distance([a.0, a.1], [b.0, b.1], resolution)?
+            .unwrap_or(f64::INFINITY))
+    }
+
+    /// Geodesic distance from every grid cell to `goal`: an (ny, nx) array (inf where
+    /// unreachable or occupied); cell (i, j) is centred at ((j + ½)·res, (i + ½)·res).
+    #[pyo3(signature = (goal, *, resolution = 0.1))]
+    fn distance_field<'py>(
+        &self,
+        py: Python<'py>,
+        goal: (f64, f64),
+        resolution: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        check_resolution(resolution)?;
+        let (grid, field) = self
+            .lock()?
+            .distance_field([goal.0, goal.1], resolution)
+            .map_err(Error::from)?;
+        let a = Array2::from_shape_vec((grid.ny, grid.nx), field)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        Ok(a.into_pyarray(py).into_any())
+    }
+
+    /// The free space as an (ny, nx) bool array at `resolution` (same layout as `distance_field`).
+    #[pyo3(signature = (*, resolution = 0.1))]
+    fn free_space<'py>(&self, py: Python<'py>, resolution: f64) -> PyResult<Bound<'py, PyAny>> {
+        check_resolution(resolution)?;
+        let grid = self.lock()?.free_grid(resolution).map_err(Error::from)?;
+        let a = Array2::from_shape_vec((grid.ny, grid.nx), grid.free)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        Ok(a.into_pyarray(py).into_any())
+    }
+
+    /// Fraction of the free space reachable from the path's start that the robot's body
+    /// swept along `path` (an (N, 2+) array of positions).
+    #[pyo3(signature = (path, *, resolution = 0.1))]
+    fn coverage(&self, path: PyReadonlyArray2<'_, f64>, resolution: f64) -> Result<f64> {
+        check_resolution(resolution)?;
+        let a = path.as_array();
+        if a.ncols() < 2 {
+            return Err(Error::parameter(
+                "path",
+                format!("must have at least 2 columns (x, y), got {}", a.ncols()),
+            ));
+        }
+        let pts: Vec<[f64; 2]> = a.rows().into_iter().map(|r| [r[0], r[1]]).collect();
+        if pts.iter().any(|p| !p[0].is_finite() || !p[1].is_finite()) {
+            return Err(Error::parameter("path", "holds a non-finite position"));
+        }
+        let w = self.lock()?;
+        let grid = w.free_grid(resolution)?;
+        Ok(metrics::coverage(&grid, &pts, w.config().robot.radius))
+    }
+
+    /// The visible entities: a list of dicts with `id`, `kind` and `label`; camera `hit`
+    /// values and landmark ids refer to these ids.
+    fn entities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let w = self.lock()?;
+        let list = PyList::empty(py);
+        for (id, e) in w.scene().entities.iter().enumerate() {
+            let d = PyDict::new(py);
+            d.set_item("id", id)?;
+            d.set_item("kind", e.kind.name())?;
+            d.set_item("label", &e.label)?;
+            list.append(d)?;
+        }
+        Ok(list)
+    }
+
+    fn __repr__(&self) -> String {
+        match self.inner.try_lock() {
+            Ok(w) => {
+                let p = w.pose();
+                format!(
+                    "World(arena={:?}, steps={}, pose=({:.3}, {:.3}, {:.3}))",
+                    w.config().arena.name,
+                    w.steps(),
+                    p[0],
+                    p[1],
+                    p[2]
+                )
+            }
+            Err(_) => "World(<running>)".into(),
+        }
+    }
+}

@@ -1,0 +1,52 @@
+"""animat: a laboratory for bio-inspired robot navigation.
+
+A rapier2d world with a ray-cast panoramic camera, range sensors, compass, odometry and
+zones; brains that run in Rust; experiments scripted in Python and recorded for Rerun.
+
+>>> import animat
+>>> arena = animat.Arena.preset("open-field")
+>>> world = animat.World(arena, seed=1)
+>>> trace = animat.simulate(world, animat.RandomWalk(seed=1), 1000)
+>>> trace.pose.shape
+(1000, 3)
+"""
+
+from animat._animat import (
+    AnimatError,
+    AnimatIOError,
+    Arena,
+    ArenaError,
+    BrainError,
+    Commands,
+    ParameterError,
+    RandomWalk,
+    Senses,
+    Trace,
+    World,
+    __version__,
+    presets,
+    run_batch,
+)
+from animat.builder import ArenaBuilder
+from animat.record import record
+from animat.sim import simulate
+
+__all__ = [
+    "AnimatError",
+    "AnimatIOError",
+    "Arena",
+    "ArenaBuilder",
+    "ArenaError",
+    "BrainError",
+    "Commands",
+    "ParameterError",
+    "RandomWalk",
+    "Senses",
+    "Trace",
+    "World",
+    "__version__",
+    "presets",
+    "record",
+    "run_batch",
+    "simulate",
+]

@@ -1,0 +1,29 @@
+"""Shared pieces of the experiment protocols: arenas by name or path, seeds, run folders."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from animat._animat import Arena, ParameterError
+
+__all__ = ["resolve_arena", "split_seed"]
+
+
+def resolve_arena(arena: str | Path | Arena) -> Arena:
+    """An `Arena` from a preset name, a TOML path, or an `Arena`."""
+    if isinstance(arena, Arena):
+        return arena
+    text = str(arena)
+    if text.endswith(".toml") or Path(text).is_file():
+        return Arena.load(text)
+    return Arena.preset(text)
+
+
+def split_seed(seed: int, n: int = 3) -> list[int]:
+    """Independent 64-bit seeds for the world, the brain and the protocol, from one seed."""
+    if not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ParameterError(f"seed: must be a non-negative integer, got {seed!r}")
+    states = np.random.SeedSequence(int(seed)).spawn(n)
+    return [int(s.generate_state(1, np.uint64)[0]) for s in states]

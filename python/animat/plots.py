@@ -1,0 +1,136 @@
+"""Figures: the arena from above, trajectories, panoramas (matplotlib, no display needed)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["draw_arena", "save_arena", "save_panorama", "save_trajectory"]
+
+ZONE_COLORS = {
+    "food": "#e0a030",
+    "water": "#3080e0",
+    "nest": "#a060c0",
+    "danger": "#e03030",
+    "goal": "#30c060",
+    "platform": "#40c0c0",
+}
+
+
+def _figure(size: tuple[float, float]):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    w, h = size
+    scale = 6.0 / max(w, h)
+    fig, ax = plt.subplots(figsize=(w * scale + 1.2, h * scale + 0.8), dpi=110)
+    return fig, ax
+
+
+def draw_arena(ax: Any, arena: Any) -> None:
+    """Draws walls, landmarks and zones of `arena` (an `Arena` or its dict) on `ax`."""
+    from matplotlib.patches import Circle, Polygon, Rectangle
+
+    d = arena.to_dict() if hasattr(arena, "to_dict") else arena
+    room = d["arena"]
+    w, h = room["size"]
+    t = room.get("wall_thickness", 0.1)
+    ax.add_patch(Rectangle((-t, -t), w + 2 * t, h + 2 * t, color=room["wall_color"], zorder=0))
+    ax.add_patch(Rectangle((0, 0), w, h, color=room["floor_color"], alpha=0.35, zorder=1))
+    ax.add_patch(Rectangle((0, 0), w, h, fill=False, color="black", lw=0.8, zorder=1))
+    for z in d.get("zones", []):
+        c = ZONE_COLORS.get(z["kind"], "#888888")
+        if z.get("radius") is not None:
+            patch = Circle(z["at"], z["radius"], color=c, alpha=0.35, zorder=2)
+        else:
+            sw, sh = z["size"]
+            patch = Rectangle((z["at"][0] - sw / 2, z["at"][1] - sh / 2), sw, sh, color=c, alpha=0.35, zorder=2)
+        ax.add_patch(patch)
+        ax.annotate(z.get("name") or z["kind"], z["at"], ha="center", va="center", fontsize=7, zorder=6)
+    for wall in d.get("walls", []):
+        p, q = np.array(wall["from"], float), np.array(wall["to"], float)
+        u = (q - p) / np.linalg.norm(q - p)
+        n = np.array([-u[1], u[0]]) * wall.get("thickness", 0.1) / 2
+        poly = [p + n, q + n, q - n, p - n]
+        ax.add_patch(Polygon(poly, closed=True, color=wall["color"], ec="black", lw=0.5, zorder=3))
+    for i, lm in enumerate(d.get("landmarks", [])):
+        if lm["kind"] == "pillar":
+            ax.add_patch(Circle(lm["at"], lm["radius"], color=lm["color"], ec="black", lw=0.6, zorder=4))
+        else:
+            ax.add_patch(
+                Rectangle(
+                    (lm["at"][0] - 0.06, lm["at"][1] - 0.06), 0.12, 0.12, color=lm["color"], ec="black", lw=0.6, zorder=4
+                )
+            )
+        ax.annotate(str(i), lm["at"], xytext=(3, 3), textcoords="offset points", fontsize=6, zorder=6)
+    ax.set_xlim(-t - 0.1, w + t + 0.1)
+    ax.set_ylim(-t - 0.1, h + t + 0.1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(room.get("name", "arena"))
+
+
+def _save(fig: Any, path: Path) -> Path:
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp.png")
+    fig.tight_layout()
+    fig.savefig(tmp)
+    plt.close(fig)
+    tmp.replace(path)
+    return path
+
+
+def save_arena(arena: Any, path: Path, *, start: bool = True) -> Path:
+    """A top-down PNG of `arena`, with the robot's start pose."""
+    d = arena.to_dict()
+    fig, ax = _figure(tuple(d["arena"]["size"]))
+    draw_arena(ax, d)
+    robot = d.get("robot", {})
+    if start and robot.get("start") is not None:
+        x, y, hd = robot["start"]
+        from matplotlib.patches import Circle
+
+        ax.add_patch(Circle((x, y), robot["radius"], color=robot["color"], zorder=5))
+        r = robot["radius"] * 1.8
+        ax.arrow(x, y, r * np.cos(np.radians(hd)), r * np.sin(np.radians(hd)), width=0.01, color="k", zorder=6)
+    return _save(fig, path)
+
+
+def save_trajectory(arena: Any, trace: Any, path: Path) -> Path:
+    """The arena from above with the true path (coloured by time) and odometry's estimate."""
+    d = arena.to_dict()
+    fig, ax = _figure(tuple(d["arena"]["size"]))
+    draw_arena(ax, d)
+    pose = trace.pose
+    if len(pose):
+        ax.plot(trace.odometry_pose[:, 0], trace.odometry_pose[:, 1], color="0.4", lw=0.6, ls="--", label="odometry", zorder=7)
+        sc = ax.scatter(pose[:, 0], pose[:, 1], c=trace.time, s=1.5, cmap="viridis", zorder=8, label="true path")
+        fig.colorbar(sc, ax=ax, label="time (s)", shrink=0.8)
+        ax.plot(*pose[0, :2], "o", color="white", mec="black", zorder=9, label="start")
+        ax.plot(*pose[-1, :2], "s", color="black", zorder=9, label="end")
+        ax.legend(loc="upper right", fontsize=7)
+    return _save(fig, path)
+
+
+def save_panorama(image: np.ndarray, path: Path, *, title: str = "panorama", fov: float = 360.0) -> Path:
+    """A panorama (rows × columns × 3) with its azimuth axis (left = the robot's left)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows, cols = image.shape[:2]
+    fig, ax = plt.subplots(figsize=(10, 10 * rows / cols + 0.9), dpi=110)
+    ax.imshow(image, extent=(fov / 2, -fov / 2, -0.5, rows - 0.5), aspect="auto", interpolation="nearest")
+    ax.set_xlabel("azimuth relative to heading (deg, left → right)")
+    ax.set_yticks([])
+    ax.set_title(title)
+    return _save(fig, path)

@@ -1,0 +1,55 @@
+"""`simulate`: run a brain in a world for N steps in Rust, with an optional progress bar."""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+from animat import _animat
+
+__all__ = ["simulate"]
+
+#: Runs at least this long show a progress bar by default (when stderr is a terminal).
+PROGRESS_THRESHOLD = 20_000
+
+
+def simulate(
+    world: _animat.World,
+    brain: Any,
+    steps: int,
+    *,
+    camera_every: int = 0,
+    record_range: bool = True,
+    progress: bool | None = None,
+) -> _animat.Trace:
+    """Run `brain` in `world` for `steps` steps and return the `Trace`.
+
+    `brain` is a native brain (`RandomWalk`, `Commands`, …) or any object with a
+    `step(senses) -> (forward, turn)` method (the slow path). `camera_every=k` records a
+    panorama every k steps (0: never). `progress=None` shows a bar for long runs on a
+    terminal; True or False force it.
+    """
+    show = progress if progress is not None else steps >= PROGRESS_THRESHOLD and sys.stderr.isatty()
+    if not show:
+        return _animat.simulate(
+            world, brain, steps, camera_every=camera_every, record_range=record_range
+        )
+    from tqdm import tqdm
+
+    with tqdm(total=steps, unit="step", desc="simulate", leave=False) as bar:
+        last = [0]
+
+        def report(done: int) -> None:
+            bar.update(done - last[0])
+            last[0] = done
+
+        chunk = max(500, min(5000, steps // 100 or 1))
+        return _animat.simulate(
+            world,
+            brain,
+            steps,
+            camera_every=camera_every,
+            record_range=record_range,
+            progress=report,
+            chunk=chunk,
+        )
