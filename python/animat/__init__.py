@@ -28,7 +28,7 @@ from animat._animat import (
     run_batch,
 )
 from animat.builder import ArenaBuilder
-from animat.record import record
+from animat.recording import record
 from animat.sim import simulate
 
 __all__ = [

@@ -32,14 +32,24 @@ class ArenaBuilder:
             "zones": [],
         }
 
-    def wall(self, from_: tuple[float, float], to: tuple[float, float], **options: Any) -> ArenaBuilder:
-        """Adds a wall segment (options: color, pattern, color2, period, glyph, thickness, height)."""
+    def wall(
+        self, from_: tuple[float, float], to: tuple[float, float], **options: Any
+    ) -> ArenaBuilder:
+        """Adds a wall segment.
+
+        Options: color, pattern, color2, period, glyph, thickness, height.
+        """
         self._data["walls"].append({"from": _pair(from_), "to": _pair(to), **options})
         return self
 
     def pillar(self, at: tuple[float, float], *, color: str, **options: Any) -> ArenaBuilder:
-        """Adds a pillar landmark (options: radius, height, pattern, color2, period, glyph, name)."""
-        self._data["landmarks"].append({"kind": "pillar", "at": _pair(at), "color": color, **options})
+        """Adds a pillar landmark.
+
+        Options: radius, height, pattern, color2, period, glyph, name.
+        """
+        self._data["landmarks"].append(
+            {"kind": "pillar", "at": _pair(at), "color": color, **options}
+        )
         return self
 
     def card(self, at: tuple[float, float], *, color: str, **options: Any) -> ArenaBuilder:
@@ -55,7 +65,11 @@ class ArenaBuilder:
         return self
 
     def robot(self, **options: Any) -> ArenaBuilder:
-        """Sets the `[robot]` table (start=(x, y, heading_deg), radius, max_speed, camera={…}, …)."""
+        """Sets the `[robot]` table.
+
+        Options: start=(x, y, heading_deg), radius, max_speed, max_turn, camera={…}, range=[…],
+        noise={…}.
+        """
         if "start" in options:
             options["start"] = _pair(options["start"])
         self._data.setdefault("robot", {}).update(options)

@@ -18,8 +18,10 @@ def _arenas(args: argparse.Namespace) -> int:
     for name in presets():
         a = Arena.preset(name)
         w, h = a.size
-        print(f"{name:12s} {w:g} × {h:g} m, {len(a.to_dict()['walls'])} walls, "
-              f"{len(a.to_dict()['landmarks'])} landmarks, {len(a.zone_kinds)} zones")
+        print(
+            f"{name:12s} {w:g} × {h:g} m, {len(a.to_dict()['walls'])} walls, "
+            f"{len(a.to_dict()['landmarks'])} landmarks, {len(a.zone_kinds)} zones"
+        )
     return 0
 
 
@@ -40,8 +42,14 @@ def _run(args: argparse.Namespace) -> int:
     run = EXPERIMENTS[args.experiment]
     out = Path(args.out or f"runs/{args.experiment}-{Path(str(args.arena)).stem}-seed{args.seed}")
     summary = run(
-        arena=args.arena, steps=args.steps, seed=args.seed, out=out, dt=args.dt,
-        spawn=args.spawn, connect=args.connect, progress=not args.quiet,
+        arena=args.arena,
+        steps=args.steps,
+        seed=args.seed,
+        out=out,
+        dt=args.dt,
+        spawn=args.spawn,
+        connect=args.connect,
+        progress=not args.quiet,
     )
     if not args.quiet:
         print(json.dumps(summary, indent=2, sort_keys=True))
@@ -54,23 +62,41 @@ def parser() -> argparse.ArgumentParser:
     """The argument parser of `animat`."""
     from animat.experiments import EXPERIMENTS
 
-    p = argparse.ArgumentParser(prog="animat", description="A laboratory for bio-inspired robot navigation.")
+    p = argparse.ArgumentParser(
+        prog="animat", description="A laboratory for bio-inspired robot navigation."
+    )
     sub = p.add_subparsers(dest="command", required=True)
-    a = sub.add_parser("arenas", help="list the preset arenas", description="List the preset arenas.")
+    a = sub.add_parser(
+        "arenas", help="list the preset arenas", description="List the preset arenas."
+    )
     a.set_defaults(func=_arenas)
-    s = sub.add_parser("show", help="draw an arena from above to a PNG", description="Draw an arena (preset or TOML file) from above.")
+    s = sub.add_parser(
+        "show",
+        help="draw an arena from above to a PNG",
+        description="Draw an arena (preset or TOML file) from above.",
+    )
     s.add_argument("arena", help="preset name or path to an arena TOML file")
     s.add_argument("--out", help="PNG path (default: ARENA.png)")
     s.set_defaults(func=_show)
-    r = sub.add_parser("run", help="run an experiment into a run folder", description="Run an experiment; writes config.toml, summary.json, recording.rrd and figures/.")
+    r = sub.add_parser(
+        "run",
+        help="run an experiment into a run folder",
+        description=(
+            "Run an experiment; writes config.toml, summary.json, recording.rrd and figures/."
+        ),
+    )
     r.add_argument("experiment", choices=sorted(EXPERIMENTS), help="which experiment")
-    r.add_argument("--arena", default="open-field", help="preset name or arena TOML file (default: open-field)")
+    r.add_argument(
+        "--arena", default="open-field", help="preset name or arena TOML file (default: open-field)"
+    )
     r.add_argument("--steps", type=int, default=6000, help="simulation steps (default: 6000)")
     r.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     r.add_argument("--dt", type=float, default=0.05, help="time step in seconds (default: 0.05)")
     r.add_argument("--out", help="run folder (default: runs/EXPERIMENT-ARENA-seedS)")
     r.add_argument("--spawn", action="store_true", help="also stream to a new Rerun viewer")
-    r.add_argument("--connect", metavar="URL", help="also stream to a running Rerun viewer (gRPC URL)")
+    r.add_argument(
+        "--connect", metavar="URL", help="also stream to a running Rerun viewer (gRPC URL)"
+    )
     r.add_argument("--quiet", action="store_true", help="no progress bar, no summary print")
     r.set_defaults(func=_run)
     return p

@@ -48,9 +48,13 @@ def draw_arena(ax: Any, arena: Any) -> None:
             patch = Circle(z["at"], z["radius"], color=c, alpha=0.35, zorder=2)
         else:
             sw, sh = z["size"]
-            patch = Rectangle((z["at"][0] - sw / 2, z["at"][1] - sh / 2), sw, sh, color=c, alpha=0.35, zorder=2)
+            patch = Rectangle(
+                (z["at"][0] - sw / 2, z["at"][1] - sh / 2), sw, sh, color=c, alpha=0.35, zorder=2
+            )
         ax.add_patch(patch)
-        ax.annotate(z.get("name") or z["kind"], z["at"], ha="center", va="center", fontsize=7, zorder=6)
+        ax.annotate(
+            z.get("name") or z["kind"], z["at"], ha="center", va="center", fontsize=7, zorder=6
+        )
     for wall in d.get("walls", []):
         p, q = np.array(wall["from"], float), np.array(wall["to"], float)
         u = (q - p) / np.linalg.norm(q - p)
@@ -59,14 +63,24 @@ def draw_arena(ax: Any, arena: Any) -> None:
         ax.add_patch(Polygon(poly, closed=True, color=wall["color"], ec="black", lw=0.5, zorder=3))
     for i, lm in enumerate(d.get("landmarks", [])):
         if lm["kind"] == "pillar":
-            ax.add_patch(Circle(lm["at"], lm["radius"], color=lm["color"], ec="black", lw=0.6, zorder=4))
+            ax.add_patch(
+                Circle(lm["at"], lm["radius"], color=lm["color"], ec="black", lw=0.6, zorder=4)
+            )
         else:
             ax.add_patch(
                 Rectangle(
-                    (lm["at"][0] - 0.06, lm["at"][1] - 0.06), 0.12, 0.12, color=lm["color"], ec="black", lw=0.6, zorder=4
+                    (lm["at"][0] - 0.06, lm["at"][1] - 0.06),
+                    0.12,
+                    0.12,
+                    color=lm["color"],
+                    ec="black",
+                    lw=0.6,
+                    zorder=4,
                 )
             )
-        ax.annotate(str(i), lm["at"], xytext=(3, 3), textcoords="offset points", fontsize=6, zorder=6)
+        ax.annotate(
+            str(i), lm["at"], xytext=(3, 3), textcoords="offset points", fontsize=6, zorder=6
+        )
     ax.set_xlim(-t - 0.1, w + t + 0.1)
     ax.set_ylim(-t - 0.1, h + t + 0.1)
     ax.set_aspect("equal")
@@ -100,7 +114,15 @@ def save_arena(arena: Any, path: Path, *, start: bool = True) -> Path:
 
         ax.add_patch(Circle((x, y), robot["radius"], color=robot["color"], zorder=5))
         r = robot["radius"] * 1.8
-        ax.arrow(x, y, r * np.cos(np.radians(hd)), r * np.sin(np.radians(hd)), width=0.01, color="k", zorder=6)
+        ax.arrow(
+            x,
+            y,
+            r * np.cos(np.radians(hd)),
+            r * np.sin(np.radians(hd)),
+            width=0.01,
+            color="k",
+            zorder=6,
+        )
     return _save(fig, path)
 
 
@@ -111,8 +133,18 @@ def save_trajectory(arena: Any, trace: Any, path: Path) -> Path:
     draw_arena(ax, d)
     pose = trace.pose
     if len(pose):
-        ax.plot(trace.odometry_pose[:, 0], trace.odometry_pose[:, 1], color="0.4", lw=0.6, ls="--", label="odometry", zorder=7)
-        sc = ax.scatter(pose[:, 0], pose[:, 1], c=trace.time, s=1.5, cmap="viridis", zorder=8, label="true path")
+        ax.plot(
+            trace.odometry_pose[:, 0],
+            trace.odometry_pose[:, 1],
+            color="0.4",
+            lw=0.6,
+            ls="--",
+            label="odometry",
+            zorder=7,
+        )
+        sc = ax.scatter(
+            pose[:, 0], pose[:, 1], c=trace.time, s=1.5, cmap="viridis", zorder=8, label="true path"
+        )
         fig.colorbar(sc, ax=ax, label="time (s)", shrink=0.8)
         ax.plot(*pose[0, :2], "o", color="white", mec="black", zorder=9, label="start")
         ax.plot(*pose[-1, :2], "s", color="black", zorder=9, label="end")
@@ -120,7 +152,9 @@ def save_trajectory(arena: Any, trace: Any, path: Path) -> Path:
     return _save(fig, path)
 
 
-def save_panorama(image: np.ndarray, path: Path, *, title: str = "panorama", fov: float = 360.0) -> Path:
+def save_panorama(
+    image: np.ndarray, path: Path, *, title: str = "panorama", fov: float = 360.0
+) -> Path:
     """A panorama (rows × columns × 3) with its azimuth axis (left = the robot's left)."""
     import matplotlib
 
@@ -129,7 +163,9 @@ def save_panorama(image: np.ndarray, path: Path, *, title: str = "panorama", fov
 
     rows, cols = image.shape[:2]
     fig, ax = plt.subplots(figsize=(10, 10 * rows / cols + 0.9), dpi=110)
-    ax.imshow(image, extent=(fov / 2, -fov / 2, -0.5, rows - 0.5), aspect="auto", interpolation="nearest")
+    ax.imshow(
+        image, extent=(fov / 2, -fov / 2, -0.5, rows - 0.5), aspect="auto", interpolation="nearest"
+    )
     ax.set_xlabel("azimuth relative to heading (deg, left → right)")
     ax.set_yticks([])
     ax.set_title(title)

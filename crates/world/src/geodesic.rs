@@ -101,7 +101,7 @@ impl FreeGrid {
 
     /// The free cell nearest to (x, y) within two cells, if any.
     pub fn nearest_free(&self, x: f64, y: f64) -> Option<usize> {
-        let c = self.cell(x.max(0.0), y.max(0.0))?;
+        let c = self.cell(x, y)?;
         if self.free[c] {
             return Some(c);
         }

@@ -53,17 +53,8 @@ fn clean_path(path: &str) -> String {
 fn toml_error(text: &str, path: &str, e: &toml::de::Error) -> Error {
     // toml's message carries a source excerpt; keep its first line plus the location.
     let msg = e.message().to_string();
-    let mut field = clean_path(path);
-    if let Some(unknown) = msg.strip_prefix("unknown field `") {
-        // Name the unknown key itself, not only its parent table.
-        if let Some(name) = unknown.split('`').next() {
-            field = if field.is_empty() {
-                name.to_string()
-            } else {
-                format!("{field}.{name}")
-            };
-        }
-    }
+    // serde_path_to_error's path already ends with an unknown key's own name.
+    let field = clean_path(path);
     let location = e
         .span()
         .map(|s| {

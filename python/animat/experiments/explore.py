@@ -11,7 +11,7 @@ import numpy as np
 from animat._animat import Arena, ParameterError, RandomWalk, World
 from animat.experiments.common import resolve_arena, split_seed
 from animat.plots import save_panorama, save_trajectory
-from animat.record import record
+from animat.recording import record
 from animat.runfolder import RunFolder, toml_table
 from animat.sim import simulate
 
@@ -66,8 +66,15 @@ def explore(
         folder = RunFolder(out)
         config = toml_table(
             "experiment",
-            {"name": "explore", "steps": steps, "seed": seed, "dt": dt, "camera_every": every,
-             "world_seed": world_seed, "brain_seed": brain_seed},
+            {
+                "name": "explore",
+                "steps": steps,
+                "seed": seed,
+                "dt": dt,
+                "camera_every": every,
+                "world_seed": world_seed,
+                "brain_seed": brain_seed,
+            },
         )
         config += "\n" + toml_table("brain", {"kind": "random_walk", **brain.params})
         config += "\n# The arena, every default filled in:\n" + arena.to_toml()
@@ -75,7 +82,9 @@ def explore(
         save_trajectory(arena, trace, folder.file("figures/trajectory.png"))
         frames = trace.frames
         image = frames[0] if len(frames) else world.render()
-        save_panorama(image, folder.file("figures/panorama.png"), title=f"{arena.name}: panorama at the start")
+        save_panorama(
+            image, folder.file("figures/panorama.png"), title=f"{arena.name}: panorama at the start"
+        )
         record(trace, arena, path=folder.file("recording.rrd"), spawn=spawn, connect=connect)
         folder.write_json("summary.json", summary)
     else:

@@ -90,6 +90,7 @@ _ZONE_LINE_ALPHA = 200
 
 # Draw order (higher is on top) in the arena view.
 _Z_ZONES = 1.0
+_Z_ODOMETRY_TRAJECTORY = 2.0
 _Z_TRAJECTORY = 3.0
 _Z_WALLS = 5.0
 _Z_LANDMARKS = 6.0
@@ -300,7 +301,9 @@ def _array(value: Any, name: str, dtype: Any, shape: tuple[int | None, ...]) -> 
         a = np.asarray(value, dtype=dtype)
     except (TypeError, ValueError) as e:
         raise ValueError(f"record: trace.{name} is not an array of {np.dtype(dtype)}: {e}") from e
-    if a.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, a.shape)):
+    if a.ndim != len(shape) or any(
+        s is not None and s != d for s, d in zip(shape, a.shape, strict=False)
+    ):
         want = "(" + ", ".join("*" if s is None else str(s) for s in shape) + ")"
         raise ValueError(f"record: trace.{name} has shape {a.shape}, expected {want}")
     return a
@@ -330,9 +333,12 @@ def _read_trace(trace: Any) -> _Run:
     range_d = _get(trace, "range")
     range_angles = _get(trace, "range_angles")
     range_max = _get(trace, "range_max")
-    for mapping, label in ((range_d, "range"), (range_angles, "range_angles"), (range_max, "range_max")):
+    for label, mapping in (("range", range_d), ("angles", range_angles), ("max", range_max)):
         if not isinstance(mapping, Mapping):
-            raise ValueError(f"record: trace.{label} is not a dict (got {type(mapping).__name__})")
+            field_name = label if label == "range" else f"range_{label}"
+            raise ValueError(
+                f"record: trace.{field_name} is not a dict (got {type(mapping).__name__})"
+            )
     for name, values in range_d.items():
         if name not in range_angles:
             raise ValueError(f"record: trace.range_angles has no entry {name!r}")
@@ -418,6 +424,12 @@ def _rgb(value: Any, default: tuple[int, int, int]) -> tuple[int, int, int]:
     return default
 
 
+def _lighten(rgb: tuple[int, int, int], amount: float) -> tuple[int, int, int]:
+    """Blend ``rgb`` towards white by ``amount`` (0: unchanged, 1: white)."""
+    r, g, b = (round(c + (255 - c) * amount) for c in rgb)
+    return (r, g, b)
+
+
 def _read_arena(arena: Any) -> _Scene:
     if isinstance(arena, Mapping):
         d: Any = arena
@@ -491,8 +503,7 @@ def _log_info(rec: rr.RecordingStream, run: _Run, scene: _Scene) -> None:
             "",
             f"- arena: **{scene.name}**, {scene.width:g} × {scene.height:g} m",
             f"- brain: **{run.brain}**",
-            f"- dt: {run.dt:g} s; {run.n} steps ({first}…{last}); "
-            f"{run.frames.shape[0]} panoramas",
+            f"- dt: {run.dt:g} s; {run.n} steps ({first}…{last}); {run.frames.shape[0]} panoramas",
             f"- range fans: {', '.join(run.range) or 'none'}",
             f"- brain exports: {', '.join(run.channels) or 'none'}",
             "",
@@ -503,9 +514,7 @@ def _log_info(rec: rr.RecordingStream, run: _Run, scene: _Scene) -> None:
     rec.log("info", rr.TextDocument(text, media_type="text/markdown"), static=True)
 
 
-def _nearest_face(
-    scene: _Scene, at: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _nearest_face(scene: _Scene, at: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The wall face nearest to ``at``: (foot point on the face, direction along, normal out)."""
     w, h = scene.width, scene.height
     # Outer wall: inner faces, with the normal pointing into the room.
@@ -655,7 +664,7 @@ def _log_motion(rec: rr.RecordingStream, run: _Run, scene: _Scene) -> None:
         rr.LineStrips2D(
             [pos],
             radii=rr.components.Radius.ui_points(1.0),
-            colors=[(*scene.robot_color, 110)],
+            colors=[(*_lighten(scene.robot_color, 0.6), 160)],
             draw_order=_Z_TRAJECTORY,
         ),
         static=True,
@@ -666,8 +675,8 @@ def _log_motion(rec: rr.RecordingStream, run: _Run, scene: _Scene) -> None:
         rr.LineStrips2D(
             [odo],
             radii=rr.components.Radius.ui_points(1.0),
-            colors=[(230, 120, 20, 110)],
-            draw_order=_Z_TRAJECTORY,
+            colors=[(230, 120, 20, 130)],
+            draw_order=_Z_ODOMETRY_TRAJECTORY,
         ),
         static=True,
     )
@@ -741,9 +750,7 @@ def _series(
     color: tuple[int, int, int] | None = None,
 ) -> None:
     style = (
-        rr.SeriesLines(names=name)
-        if color is None
-        else rr.SeriesLines(names=name, colors=[color])
+        rr.SeriesLines(names=name) if color is None else rr.SeriesLines(names=name, colors=[color])
     )
     rec.log(entity, style, static=True)
     rec.send_columns(
@@ -900,9 +907,7 @@ def _default_blueprint(run: _Run, scene: _Scene) -> rrb.Blueprint:
         shares.append(1.0)
     side.append(rrb.TimeSeriesView(origin="plots", name="plots"))
     shares.append(2.0)
-    wide = [
-        name for name, (_, data) in run.channels.items() if data.shape[1] > MAX_SERIES_WIDTH
-    ]
+    wide = [name for name, (_, data) in run.channels.items() if data.shape[1] > MAX_SERIES_WIDTH]
     if wide:
         charts = [
             rrb.BarChartView(origin=f"brain/{rr.escape_entity_path_part(n)}", name=n) for n in wide

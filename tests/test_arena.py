@@ -1,0 +1,177 @@
+"""Arena files: strict parsing, errors naming the field, presets, the builder."""
+
+import math
+
+import pytest
+
+import animat
+
+
+def replace(text: str, old: str, new: str) -> str:
+    assert old in text, old
+    return text.replace(old, new, 1)
+
+
+BAD_CASES = [
+    # (description, edit of the box arena, field named in the error)
+    ("unknown key in a table", ("radius = 0.15", "radius = 0.15\nwheels = 2"), "robot.wheels"),
+    ("unknown top-level table", ("[robot]", "[roobot]\n[robot]"), "roobot"),
+    ("unknown key in a wall", ('color = "#808080"', 'colour = "#808080"'), "walls[0].colour"),
+    ("wrong type", ("size = [4.0, 3.0]", 'size = "big"'), "arena.size"),
+    ("wrong type in a list", ("at = [3.2, 2.2]", 'at = [3.2, "x"]'), "landmarks[0].at[1]"),
+    ("non-finite number", ("at = [3.2, 2.2]", "at = [nan, 2.2]"), "landmarks[0].at[0]"),
+    ("infinite number", ("radius = 0.15", "radius = inf"), "robot.radius"),
+    ("non-positive size", ("size = [4.0, 3.0]", "size = [4.0, 0.0]"), "arena.size[1]"),
+    ("negative size", ("size = [4.0, 3.0]", "size = [-4.0, 3.0]"), "arena.size[0]"),
+    ("zero-length wall", ("to = [2.0, 1.8]", "to = [2.0, 0.0]"), "walls[0].to"),
+    ("wall outside", ("to = [2.0, 1.8]", "to = [2.0, 9.0]"), "walls[0].to"),
+    ("landmark outside", ("at = [3.2, 2.2]", "at = [5.2, 2.2]"), "landmarks[0].at"),
+    ("pillar overlapping a wall", ("at = [3.2, 2.2]", "at = [2.05, 1.0]"), "landmarks[0].at"),
+    ("card not on a wall", ("at = [0.0, 1.5]", "at = [1.0, 1.5]"), "landmarks[1].at"),
+    ("robot start outside", ("start = [1.0, 1.0, 0.0]", "start = [9.0, 1.0, 0.0]"), "robot.start"),
+    (
+        "robot start overlapping a wall",
+        ("start = [1.0, 1.0, 0.0]", "start = [1.9, 1.0, 0.0]"),
+        "robot.start",
+    ),
+    (
+        "robot start overlapping a pillar",
+        ("start = [1.0, 1.0, 0.0]", "start = [3.1, 2.1, 0.0]"),
+        "robot.start",
+    ),
+    ("bad colour", ('color = "#d02020"', 'color = "red"'), "landmarks[0].color"),
+    (
+        "bad pattern",
+        ('color = "#808080"', 'color = "#808080"\npattern = "dots"'),
+        "walls[0].pattern",
+    ),
+    (
+        "glyph without glyph pattern",
+        ('color = "#808080"', 'color = "#808080"\nglyph = "A"'),
+        "walls[0].glyph",
+    ),
+    (
+        "unknown glyph",
+        ('color = "#808080"', 'color = "#808080"\npattern = "glyph"\nglyph = "AB"'),
+        "walls[0].glyph",
+    ),
+    ("zone without shape", ("radius = 0.3", "name = 'x'"), "zones[0]"),
+    ("unknown zone kind", ('kind = "food"', 'kind = "cake"'), "zones[0].kind"),
+    (
+        "bad camera",
+        (
+            "radius = 0.15",
+            "radius = 0.15\ncamera = { columns = 0, rows = 4, fov = 90.0, vfov = 40.0, "
+            "height = 0.3, range = 5.0 }",
+        ),
+        "robot.camera.columns",
+    ),
+    (
+        "negative noise",
+        ("radius = 0.15", "radius = 0.15\nnoise = { compass = -1.0 }"),
+        "robot.noise.compass",
+    ),
+]
+
+
+@pytest.mark.parametrize("desc,edit,field", BAD_CASES, ids=[c[0] for c in BAD_CASES])
+def test_bad_arena_raises_naming_the_field(box_text, desc, edit, field):
+    text = replace(box_text, *edit)
+    with pytest.raises(animat.ArenaError) as info:
+        animat.Arena.parse(text)
+    err = info.value
+    assert isinstance(err, animat.AnimatError) and isinstance(err, ValueError)
+    assert err.field == field, f"{desc}: {err}"
+    assert field in str(err)
+
+
+def test_process_survives_a_burst_of_bad_inputs(box_text):
+    for _ in range(3):
+        for _, edit, _ in BAD_CASES:
+            with pytest.raises(animat.AnimatError):
+                animat.Arena.parse(replace(box_text, *edit))
+    assert animat.Arena.parse(box_text).name == "box"
+
+
+def test_syntax_error_is_an_arena_error():
+    with pytest.raises(animat.ArenaError, match="line"):
+        animat.Arena.parse("[arena]\nsize = [4.0, 3.0\n")
+
+
+def test_missing_required_key():
+    with pytest.raises(animat.ArenaError, match="size"):
+        animat.Arena.parse("[arena]\nname = 'x'\n")
+
+
+def test_toml_round_trip(box):
+    again = animat.Arena.parse(box.to_toml())
+    assert again == box
+    assert again.to_dict() == box.to_dict()
+
+
+def test_load_reads_files_and_reports_missing(tmp_path, box_text):
+    p = tmp_path / "a.toml"
+    p.write_text(box_text)
+    assert animat.Arena.load(p).name == "box"
+    with pytest.raises(animat.AnimatIOError) as info:
+        animat.Arena.load(tmp_path / "missing.toml")
+    assert isinstance(info.value, OSError)
+
+
+def test_presets_all_load_and_round_trip():
+    names = animat.presets()
+    assert {"open-field", "two-rooms", "t-maze", "plus-maze", "home-lab"} <= set(names)
+    for name in names:
+        a = animat.Arena.preset(name)
+        assert a.name == name
+        assert animat.Arena.parse(a.to_toml()) == a
+
+
+def test_unknown_preset_lists_the_known_ones():
+    with pytest.raises(animat.ParameterError, match="open-field"):
+        animat.Arena.preset("no-such-arena")
+
+
+def test_open_field_is_paper_000s_room():
+    d = animat.Arena.preset("open-field").to_dict()
+    assert d["arena"]["size"] == [7.0, 7.0]
+    assert len(d["landmarks"]) >= 10
+    colours = {lm["color"] for lm in d["landmarks"]}
+    assert len(colours) == len(d["landmarks"]), "every cue is distinct"
+
+
+def test_builder_matches_the_file_format(box):
+    built = (
+        animat.ArenaBuilder("box", size=(4, 3))
+        .wall((2, 0), (2, 1.8), color="#808080")
+        .pillar((3.2, 2.2), radius=0.1, color="#d02020")
+        .card((0, 1.5), color="#20c020")
+        .zone("food", (3.3, 0.7), radius=0.3)
+        .robot(start=(1, 1, 0), radius=0.15)
+        .build()
+    )
+    assert built == box
+
+
+def test_builder_errors_name_the_field():
+    b = animat.ArenaBuilder("x", size=(4, 3)).wall((1, 1), (1, 1))
+    with pytest.raises(animat.ArenaError) as info:
+        b.build()
+    assert info.value.field == "walls[0].to"
+    with pytest.raises(animat.ArenaError) as info:
+        animat.ArenaBuilder("x", size=(4, 3)).robot(start=(0.05, 1, 0)).build()
+    assert info.value.field == "robot.start"
+    with pytest.raises(animat.ArenaError) as info:
+        animat.ArenaBuilder("x", size=(4, math.nan)).build()
+    assert info.value.field == "arena.size[1]"
+
+
+def test_default_start_is_the_centre():
+    a = animat.ArenaBuilder("x", size=(4, 3)).build()
+    x, y, h = animat.World(a).pose
+    assert (x, y, h) == pytest.approx((2.0, 1.5, 0.0), abs=1e-6)
+    blocked = (
+        animat.ArenaBuilder("x", size=(4, 3)).pillar((2, 1.5), color="#ffffff", radius=0.3).build()
+    )
+    with pytest.raises(animat.ArenaError, match="robot.start"):
+        animat.World(blocked)

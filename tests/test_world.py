@@ -1,0 +1,136 @@
+"""The world from Python: senses, steps, teleports, geodesic distances, bad values."""
+
+import math
+
+import numpy as np
+import pytest
+
+import animat
+
+
+def test_senses_have_the_documented_shapes(box):
+    w = animat.World(box)
+    s = w.sense()
+    assert s.panorama.shape == (48, 360, 3) and s.panorama.dtype == np.uint8
+    assert s.depth.shape == (360,) and s.hit.shape == (360,)
+    assert set(s.range) == {"ir"} and s.range["ir"].shape == (8,)
+    assert s.range_angles["ir"][2] == pytest.approx(math.pi / 2)
+    assert s.compass == pytest.approx(0.0)
+    assert not s.bump
+    assert list(s.zones) == []
+    cheap = w.sense(camera=False)
+    assert cheap.panorama is None and cheap.depth is None
+
+
+def test_camera_middle_column_sees_the_wall_ahead(box):
+    # From (1, 1) heading +x the interior wall at x = 2 (thickness 0.1) is 0.95 m ahead.
+    w = animat.World(box)
+    s = w.sense()
+    mid = w.camera_azimuths.shape[0] // 2
+    assert abs(w.camera_azimuths[mid]) < 0.01
+    assert s.depth[mid] == pytest.approx(0.95, abs=1e-3)
+    ents = {e["id"]: e for e in w.entities()}
+    assert ents[int(s.hit[mid])]["kind"] == "wall"
+
+
+def test_landmark_sensor_sees_the_card_and_the_pillar(box):
+    w = animat.World(box)
+    w.teleport(1.0, 2.5, 0.0)
+    s = w.sense()
+    ids = list(s.landmark_ids)
+    assert 1 in ids  # the card on x = 0 at y = 1.5
+    k = ids.index(1)
+    expected = math.atan2(1.5 - 2.5, 0.0 - 1.0)
+    assert s.landmark_azimuths[k] == pytest.approx(expected, abs=1e-5)
+    assert s.landmark_distances[k] == pytest.approx(math.hypot(1.0, 1.0), abs=1e-5)
+
+
+def test_zones_are_felt(box):
+    w = animat.World(box)
+    w.teleport(3.3, 0.7, 0.0)
+    assert list(w.sense(camera=False).zones) == [0]
+    assert box.zone_kinds == ["food"]
+
+
+def test_step_moves_and_clamps(box):
+    w = animat.World(box, dt=0.1)
+    w.step(0.2, 0.0)
+    x, y, h = w.pose
+    assert x == pytest.approx(1.02, abs=1e-5) and y == pytest.approx(1.0, abs=1e-6)
+    assert w.time == pytest.approx(0.1) and w.steps == 1
+    w.step(100.0, 0.0)  # clamped to max_speed 0.5
+    assert w.pose[0] == pytest.approx(1.07, abs=1e-4)
+
+
+@pytest.mark.parametrize("args,field", [((math.nan, 0.0), "forward"), ((0.0, math.inf), "turn")])
+def test_step_rejects_non_finite(box, args, field):
+    w = animat.World(box)
+    with pytest.raises(animat.ParameterError) as info:
+        w.step(*args)
+    assert info.value.field == field
+
+
+def test_teleport_rejects_walls_and_outside(box):
+    w = animat.World(box)
+    for x, y in [(2.0, 1.0), (-1.0, 1.0), (3.2, 2.2), (0.05, 1.0)]:
+        with pytest.raises(animat.ParameterError):
+            w.teleport(x, y, 0.0)
+    with pytest.raises(animat.ParameterError) as info:
+        w.teleport(1.0, 1.0, math.nan)
+    assert info.value.field == "heading"
+    w.teleport(3.0, 0.5, 1.0)
+    assert w.pose == pytest.approx((3.0, 0.5, 1.0), abs=1e-6)
+    assert w.odometry_pose == pytest.approx((3.0, 0.5, 1.0), abs=1e-6)
+
+
+def test_world_options_are_checked(box):
+    for dt in (0.0, -0.1, math.nan, 5.0):
+        with pytest.raises(animat.ParameterError) as info:
+            animat.World(box, dt=dt)
+        assert info.value.field == "dt"
+    with pytest.raises(OverflowError):
+        animat.World(box, seed=-1)
+
+
+def test_geodesic_distance_goes_around_the_wall(box):
+    w = animat.World(box)
+    a, b = (1.0, 0.5), (3.0, 0.5)
+    straight = 2.0
+    d = w.geodesic_distance(a, b)
+    # Around the wall's end (2, 1.8) plus the robot's radius and half the thickness.
+    corner = (2.0, 1.8 + 0.15 + 0.05)
+    closed = 2 * math.hypot(1.0, corner[1] - 0.5)
+    assert d > straight * 1.5
+    assert closed * 0.97 < d < closed * 1.06
+    assert w.geodesic_distance((1.0, 2.5), (1.5, 2.5)) == pytest.approx(0.5, abs=1e-9)
+    assert (
+        math.isinf(w.geodesic_distance((1.0, 1.0), (2.0, 1.0)))
+        or w.geodesic_distance((1.0, 1.0), (2.0, 1.0)) > 0
+    )
+    with pytest.raises(animat.ParameterError):
+        w.geodesic_distance((1.0, 1.0), (math.nan, 1.0))
+    with pytest.raises(animat.ParameterError):
+        w.geodesic_distance(a, b, resolution=0.0)
+
+
+def test_distance_field_and_free_space(box):
+    w = animat.World(box)
+    field = w.distance_field((3.3, 0.7), resolution=0.1)
+    free = w.free_space(resolution=0.1)
+    assert field.shape == free.shape == (30, 40)
+    assert np.all(np.isinf(field[~free]))
+    assert np.isfinite(field[free]).mean() > 0.99
+    # Cell of (1.05, 0.55) is 18-ish cells around the wall: farther than the straight 2.25 m.
+    assert field[5, 10] > 2.5
+    with pytest.raises(animat.ParameterError, match="goal"):
+        w.distance_field((-1.0, 1.0))
+
+
+def test_coverage_of_a_path(box):
+    w = animat.World(box)
+    path = np.array([[1.0, 1.0], [1.0, 1.0]])
+    small = w.coverage(path)
+    line = np.column_stack([np.linspace(0.3, 1.7, 50), np.full(50, 1.0)])
+    assert 0 < small < w.coverage(line) < 1
+    with pytest.raises(animat.ParameterError):
+        w.coverage(np.zeros((3, 1)))
