@@ -24,8 +24,9 @@ from typing import Any
 
 os.environ["RAYON_NUM_THREADS"] = "1"
 
-import animat  # noqa: E402
 import numpy as np  # noqa: E402
+
+import animat  # noqa: E402
 
 ROOM = 7.0
 CENTRE = (ROOM / 2, ROOM / 2)
@@ -228,7 +229,13 @@ def table(headers: list[str], rows: list[list[str]]) -> str:
     widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
     line = "  ".join(h.ljust(w) for h, w in zip(headers, widths, strict=True))
     sep = "  ".join("-" * w for w in widths)
-    body = ["  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+    body = [
+        "  ".join(
+            c.ljust(w) if i == 0 else c.rjust(w)
+            for i, (c, w) in enumerate(zip(r, widths, strict=True))
+        )
+        for r in rows
+    ]
     return "\n".join([line, sep, *body])
 
 

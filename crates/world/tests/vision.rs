@@ -272,3 +272,73 @@ camera = { columns = 8, rows = 4, fov = 90.0, vfov = 40.0, height = 0.3, range =
     assert!(p.depth[3].is_infinite() && p.hit[3] == NO_HIT);
     assert!(p.depth[4].is_infinite());
 }
+
+#[test]
+fn glyphs_read_the_right_way_round_on_every_face() {
+    // An "L" (its bar on the left, its foot at the bottom) on the outer wall y = 0 and on
+    // both faces of an interior wall: seen face-on, the bar is on the image's left.
+    let text = r##"
+[arena]
+size = [6.0, 4.0]
+wall_height = 1.0
+
+[[walls]]
+from = [3.0, 1.0]
+to = [3.0, 3.0]
+color = "#000000"
+pattern = "glyph"
+glyph = "L"
+color2 = "#ffffff"
+
+[[landmarks]]
+kind = "card"
+at = [1.5, 0.0]
+width = 1.0
+bottom = 0.0
+height = 1.0
+color = "#000000"
+pattern = "glyph"
+glyph = "L"
+color2 = "#ffffff"
+
+[robot]
+start = [1.5, 2.0, -90.0]
+camera = { columns = 720, rows = 96, fov = 90.0, vfov = 60.0, height = 0.5, range = 20.0 }
+"##;
+    let mut w = World::new(
+        ArenaConfig::from_toml(text).unwrap(),
+        WorldOptions::default(),
+    )
+    .unwrap();
+    for (x, y, h) in [
+        (1.5, 1.0, -std::f64::consts::FRAC_PI_2),
+        (1.8, 2.0, 0.0),
+        (4.2, 2.0, std::f64::consts::PI),
+    ] {
+        w.teleport(x, y, h).unwrap();
+        let p = w.render();
+        // White columns in the upper half of the glyph (only the bar is there).
+        let row = p.rows / 2 - p.rows / 10;
+        let white: Vec<usize> = (0..p.columns)
+            .filter(|&j| pixel(&p, row, j) == [255, 255, 255])
+            .collect();
+        assert!(!white.is_empty(), "pose ({x},{y},{h}): glyph not seen");
+        let bar = white.iter().sum::<usize>() as f64 / white.len() as f64;
+        // Near the foot, the ink spans to the right of the bar.
+        let foot_row = (p.rows / 2..p.rows).rev().find(|&i| {
+            (0..p.columns)
+                .filter(|&j| pixel(&p, i, j) == [255, 255, 255])
+                .count()
+                > white.len() * 2
+        });
+        let foot_row = foot_row.expect("the foot of the L is seen");
+        let foot: Vec<usize> = (0..p.columns)
+            .filter(|&j| pixel(&p, foot_row, j) == [255, 255, 255])
+            .collect();
+        let foot_mid = foot.iter().sum::<usize>() as f64 / foot.len() as f64;
+        assert!(
+            foot_mid > bar,
+            "pose ({x},{y},{h}): the L is mirrored (bar at {bar}, foot centre at {foot_mid})"
+        );
+    }
+}

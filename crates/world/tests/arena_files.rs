@@ -1,0 +1,59 @@
+//! Arena files: presets load, TOML round trips, errors name their field.
+
+use std::path::PathBuf;
+
+use animat_world::{ArenaConfig, ErrorKind, World, WorldOptions};
+
+fn presets() -> Vec<(String, String)> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../python/animat/arenas");
+    let mut out: Vec<(String, String)> = std::fs::read_dir(&dir)
+        .expect("preset folder exists")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| {
+            (
+                p.file_stem().unwrap().to_string_lossy().into_owned(),
+                std::fs::read_to_string(&p).unwrap(),
+            )
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+#[test]
+fn every_preset_loads_builds_and_round_trips() {
+    let all = presets();
+    assert!(all.len() >= 5);
+    for (name, text) in all {
+        let cfg = ArenaConfig::from_toml(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(cfg.arena.name, name);
+        let again = ArenaConfig::from_toml(&cfg.to_toml())
+            .unwrap_or_else(|e| panic!("{name} round trip: {e}"));
+        assert_eq!(again, cfg, "{name}: TOML round trip");
+        let json = serde_json::to_string(&cfg).unwrap();
+        assert_eq!(
+            ArenaConfig::from_json(&json).unwrap(),
+            cfg,
+            "{name}: JSON round trip"
+        );
+        World::new(cfg, WorldOptions::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}
+
+#[test]
+fn errors_name_the_field() {
+    let cases = [
+        ("[arena]\nsize = [3.0, 3.0]\ncolour = 1\n", "arena.colour"),
+        ("[arena]\nsize = [3.0, 0.0]\n", "arena.size[1]"),
+        ("[arena]\nsize = [3.0, nan]\n", "arena.size[1]"),
+        ("[arena]\nsize = [3.0, 3.0]\n[[walls]]\nfrom = [1.0, 1.0]\nto = [1.0, 1.0]\n", "walls[0].to"),
+        ("[arena]\nsize = [3.0, 3.0]\n[[landmarks]]\nkind = \"pillar\"\nat = [4.0, 1.0]\ncolor = \"#ffffff\"\n", "landmarks[0].at"),
+        ("[arena]\nsize = [3.0, 3.0]\n[robot]\nstart = [0.1, 1.0, 0.0]\n", "robot.start"),
+    ];
+    for (text, field) in cases {
+        let e = ArenaConfig::from_toml(text).unwrap_err();
+        assert_eq!(e.kind, ErrorKind::Arena);
+        assert_eq!(e.field, field, "{text}: {e}");
+    }
+}
