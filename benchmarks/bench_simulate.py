@@ -124,6 +124,28 @@ def bench_render(world: animat.World, n: int, repeats: int) -> float:
     return n / best_time(loop, repeats)
 
 
+def bench_render_along_path(n: int, repeats: int) -> float:
+    """Panoramas/s of `world.render()` at the poses of a RandomWalk path (teleport excluded).
+
+    The robot sees more of the near walls and cards along a path than from the centre, so
+    this is the ray-casting cost that `simulate(..., camera_every=1)` pays per step.
+    """
+    poses = animat.simulate(open_field_world(), animat.RandomWalk(seed=0), n).pose
+    world = open_field_world()
+
+    def teleport_only() -> None:
+        for x, y, h in poses:
+            world.teleport(x, y, h)
+
+    def teleport_and_render() -> None:
+        for x, y, h in poses:
+            world.teleport(x, y, h)
+            world.render()
+
+    t = best_time(teleport_and_render, repeats) - best_time(teleport_only, repeats)
+    return n / t
+
+
 def room_builder(name: str, camera: dict[str, Any] | None = None) -> animat.ArenaBuilder:
     """A 7 x 7 m room with open-field's colours, cue cards and pillars, robot at the centre."""
     preset = animat.Arena.preset("open-field").to_dict()
@@ -225,13 +247,14 @@ def bench_ratinabox(steps: int, repeats: int) -> float | None:
 # --- report ---------------------------------------------------------------------------
 
 
-def table(headers: list[str], rows: list[list[str]]) -> str:
+def table(headers: list[str], rows: list[list[str]], left: tuple[int, ...] = (0,)) -> str:
+    """A plain-text table; the columns in `left` are left-aligned, the rest right-aligned."""
     widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
     line = "  ".join(h.ljust(w) for h, w in zip(headers, widths, strict=True))
     sep = "  ".join("-" * w for w in widths)
     body = [
         "  ".join(
-            c.ljust(w) if i == 0 else c.rjust(w)
+            c.ljust(w) if i in left else c.rjust(w)
             for i, (c, w) in enumerate(zip(r, widths, strict=True))
         )
         for r in rows
@@ -267,6 +290,7 @@ def main(argv: list[str] | None = None) -> int:
     no_cam = bench_simulate(steps, repeats, camera_every=0)
     cam = bench_simulate(cam_steps, 3, camera_every=1)
     render = bench_render(open_field_world(), n_render, 3)
+    render_path = bench_render_along_path(n_render, 3)
     rat = bench_ratinabox(rat_steps, 3)
     ratio = None if rat is None else no_cam / rat
     walls = bench_walls(n_render // 2, steps // 2, 3)
@@ -278,13 +302,19 @@ def main(argv: list[str] | None = None) -> int:
         ["animat simulate, camera_every=1", fmt(cam), fmt(cam), f"best of 3 x {cam_steps} steps"],
         ["animat world.render() loop", "", fmt(render), f"best of 3 x {n_render} renders"],
         [
+            "animat world.render() along a path",
+            "",
+            fmt(render_path),
+            f"{n_render} RandomWalk poses, teleport excluded",
+        ],
+        [
             "RatInABox Agent.update()",
             fmt(rat) if rat is not None else "not installed",
             "",
             f"best of 3 x {rat_steps} steps",
         ],
     ]
-    print(table(["benchmark", "steps/s", "panoramas/s", "how"], rows))
+    print(table(["benchmark", "steps/s", "panoramas/s", "how"], rows, left=(0, 3)))
     if ratio is None:
         print("\nratinabox is not importable: the animat / RatInABox ratio is skipped")
     else:
@@ -330,6 +360,7 @@ def main(argv: list[str] | None = None) -> int:
             "simulate_camera_steps_per_s": cam,
             "simulate_camera_panoramas_per_s": cam,
             "render_loop_panoramas_per_s": render,
+            "render_along_path_panoramas_per_s": render_path,
             "ratinabox_steps_per_s": rat,
             "ratio_animat_over_ratinabox": ratio,
             "walls": walls,

@@ -243,3 +243,18 @@ def test_missing_field_is_named(trace: Any, arena: Any, tmp_path: Path) -> None:
     del bad.odometry_pose
     with pytest.raises(ValueError, match="odometry_pose"):
         animat.record(bad, arena, path=tmp_path / "bad.rrd")
+
+
+def test_channel_of_changing_width_is_a_bar_chart(trace: Any, arena: Any, tmp_path: Path) -> None:
+    rows = [np.arange(1, w + 1, dtype=np.float32) * w for w in (1, 2, 3)]
+    steps = np.array([3, 40, 200], dtype=np.int64)
+    duck = _duck(trace, channels={"varying": rows}, channel_steps=lambda name: steps)
+    path = animat.record(duck, arena, path=tmp_path / "varying.rrd")
+    entities = read_rrd(path)
+    assert not [e for e in entities if e.startswith("plots/brain/")]
+    chart = entities["brain/varying"]
+    assert chart.steps == {3, 40, 200}
+    tensors = [row[0] for row in chart.column("BarChart:values")]
+    assert [t["shape"] for t in tensors] == [[1], [2], [3]]
+    for tensor, row in zip(tensors, rows, strict=True):
+        np.testing.assert_array_equal(np.asarray(tensor["buffer"], dtype=np.float32), row)

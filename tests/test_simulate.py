@@ -109,8 +109,13 @@ def test_commands_replay_exactly():
     assert np.allclose(t.command[20:], 0.0)
     x, y, h = w.pose
     assert x == pytest.approx(1.3, abs=1e-4) and h == pytest.approx(0.5, abs=1e-4)
+    assert len(animat.Commands([[0.1, 0.0], [0.2, 1]])) == 2  # any array-like of numbers
     with pytest.raises(animat.ParameterError):
         animat.Commands(np.zeros((3, 3)))
+    with pytest.raises(animat.ParameterError, match="commands"):
+        animat.Commands([[0.1, "fast"]])
+    with pytest.raises(animat.ParameterError, match="2 dimensions"):
+        animat.Commands([0.1, 0.2])
     with pytest.raises(animat.ParameterError, match=r"commands\[1\]"):
         animat.Commands(np.array([[0.0, 0.0], [np.nan, 0.0]]))
 

@@ -88,8 +88,12 @@ def test_world_options_are_checked(box):
         with pytest.raises(animat.ParameterError) as info:
             animat.World(box, dt=dt)
         assert info.value.field == "dt"
-    with pytest.raises(OverflowError):
-        animat.World(box, seed=-1)
+    for seed in (-1, 2**64, 1.5, "seven"):
+        with pytest.raises(animat.ParameterError) as info:
+            animat.World(box, seed=seed)
+        assert info.value.field == "seed"
+    with pytest.raises(animat.ParameterError, match="seed"):
+        animat.RandomWalk(seed=-3)
 
 
 def test_geodesic_distance_goes_around_the_wall(box):

@@ -6,7 +6,6 @@ use animat_brain::{
     Brain, BrainError, Commands as RustCommands, Motor, Needs, RandomWalk as RustRandomWalk,
 };
 use animat_brain::{RandomWalkParams, Senses as RustSenses};
-use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
 
 use crate::errors::{Error, Result};
@@ -36,15 +35,19 @@ impl RandomWalk {
     /// `speed` (m/s); the random turn rate's `turn_sigma` (rad/s) and `turn_tau` (s);
     /// avoidance below `avoid_distance` (m) at up to `avoid_turn` (rad/s); its own `seed`.
     #[new]
-    #[pyo3(signature = (*, speed = 0.2, turn_sigma = 1.0, turn_tau = 1.0, avoid_distance = 0.3, avoid_turn = 3.0, seed = 0))]
+    #[pyo3(signature = (*, speed = 0.2, turn_sigma = 1.0, turn_tau = 1.0, avoid_distance = 0.3, avoid_turn = 3.0, seed = None))]
     fn new(
         speed: f64,
         turn_sigma: f64,
         turn_tau: f64,
         avoid_distance: f64,
         avoid_turn: f64,
-        seed: u64,
-    ) -> Result<Self> {
+        seed: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let seed = seed
+            .map(|s| crate::convert::seed(s, "seed"))
+            .transpose()?
+            .unwrap_or(0);
         let params = RandomWalkParams {
             speed: param("speed", speed, speed >= 0.0, "a non-negative speed (m/s)")?,
             turn_sigma: param(
@@ -123,21 +126,22 @@ impl Commands {
     /// last one the robot stands still, or starts over if `repeat`.
     #[new]
     #[pyo3(signature = (commands, *, repeat = false))]
-    fn new(commands: PyReadonlyArray2<'_, f64>, repeat: bool) -> Result<Self> {
+    fn new(commands: &Bound<'_, PyAny>, repeat: bool) -> PyResult<Self> {
+        let commands = crate::convert::f64_2d(commands, "commands")?;
         let a = commands.as_array();
         if a.ncols() != 2 {
-            return Err(Error::parameter(
+            return Err(PyErr::from(Error::parameter(
                 "commands",
                 format!("must have shape (N, 2), got (N, {})", a.ncols()),
-            ));
+            )));
         }
         let mut seq = Vec::with_capacity(a.nrows());
         for (i, r) in a.rows().into_iter().enumerate() {
             if !r[0].is_finite() || !r[1].is_finite() {
-                return Err(Error::parameter(
+                return Err(PyErr::from(Error::parameter(
                     format!("commands[{i}]"),
                     "holds a non-finite value",
-                ));
+                )));
             }
             seq.push(Motor {
                 forward: r[0],

@@ -5,6 +5,7 @@ use pyo3::prelude::*;
 
 mod arena;
 mod brains;
+mod convert;
 mod errors;
 mod senses;
 mod simulate;

@@ -4,7 +4,7 @@ use std::sync::{Mutex, MutexGuard};
 
 use animat_world::{metrics, SenseRequest, World as RustWorld, WorldOptions};
 use numpy::ndarray::{Array2, Array3};
-use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -42,9 +42,14 @@ fn check_resolution(resolution: f64) -> Result<f64> {
 impl World {
     /// A world built from `arena`; `seed` seeds the sensor noise, `dt` is the time step (s).
     #[new]
-    #[pyo3(signature = (arena, *, seed = 0, dt = 0.05))]
-    fn new(arena: &Arena, seed: u64, dt: f64) -> Result<Self> {
-        let w = RustWorld::new(arena.config.clone(), WorldOptions { seed, dt })?;
+    #[pyo3(signature = (arena, *, seed = None, dt = 0.05))]
+    fn new(arena: &Arena, seed: Option<&Bound<'_, PyAny>>, dt: f64) -> PyResult<Self> {
+        let seed = seed
+            .map(|s| crate::convert::seed(s, "seed"))
+            .transpose()?
+            .unwrap_or(0);
+        let w =
+            RustWorld::new(arena.config.clone(), WorldOptions { seed, dt }).map_err(Error::from)?;
         Ok(Self {
             inner: Mutex::new(w),
         })
@@ -193,21 +198,25 @@ impl World {
     /// Fraction of the free space reachable from the path's start that the robot's body
     /// swept along `path` (an (N, 2+) array of positions).
     #[pyo3(signature = (path, *, resolution = 0.1))]
-    fn coverage(&self, path: PyReadonlyArray2<'_, f64>, resolution: f64) -> Result<f64> {
+    fn coverage(&self, path: &Bound<'_, PyAny>, resolution: f64) -> PyResult<f64> {
         check_resolution(resolution)?;
+        let path = crate::convert::f64_2d(path, "path")?;
         let a = path.as_array();
         if a.ncols() < 2 {
-            return Err(Error::parameter(
+            return Err(PyErr::from(Error::parameter(
                 "path",
                 format!("must have at least 2 columns (x, y), got {}", a.ncols()),
-            ));
+            )));
         }
         let pts: Vec<[f64; 2]> = a.rows().into_iter().map(|r| [r[0], r[1]]).collect();
         if pts.iter().any(|p| !p[0].is_finite() || !p[1].is_finite()) {
-            return Err(Error::parameter("path", "holds a non-finite position"));
+            return Err(PyErr::from(Error::parameter(
+                "path",
+                "holds a non-finite position",
+            )));
         }
         let w = self.lock()?;
-        let grid = w.free_grid(resolution)?;
+        let grid = w.free_grid(resolution).map_err(Error::from)?;
         Ok(metrics::coverage(&grid, &pts, w.config().robot.radius))
     }
 

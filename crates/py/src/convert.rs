@@ -1,0 +1,34 @@
+//! Argument conversions that raise `ParameterError` naming the argument.
+
+use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2};
+use pyo3::prelude::*;
+
+use crate::errors::Error;
+
+/// Any array-like of numbers with two dimensions, as float64.
+pub fn f64_2d<'py>(obj: &Bound<'py, PyAny>, field: &str) -> PyResult<PyReadonlyArray2<'py, f64>> {
+    let py = obj.py();
+    let np = py.import("numpy")?;
+    let arr = np
+        .call_method1("asarray", (obj, "float64"))
+        .map_err(|_| Error::parameter(field, "must be an array of numbers"))?;
+    let ndim: usize = arr.getattr("ndim")?.extract()?;
+    if ndim != 2 {
+        return Err(Error::parameter(field, format!("must have 2 dimensions, got {ndim}")).into());
+    }
+    let arr = arr
+        .cast_into::<PyArray2<f64>>()
+        .map_err(|_| Error::parameter(field, "must be a float64 array"))?;
+    Ok(arr.readonly())
+}
+
+/// A seed: any integer in [0, 2^64).
+pub fn seed(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<u64> {
+    obj.extract::<u64>().map_err(|_| {
+        Error::parameter(
+            field,
+            format!("must be an integer in [0, 2**64), got {obj}"),
+        )
+        .into()
+    })
+}
