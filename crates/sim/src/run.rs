@@ -131,6 +131,12 @@ pub fn run_into(
             range: needs.range || options.record_range,
         };
         world.sense_into(request, &mut percept);
+        // A frame rendered only for the trace is not copied into the brain's senses.
+        let frame_only = if needs.camera {
+            None
+        } else {
+            percept.panorama.take()
+        };
         to_senses(&percept, dt, &mut senses);
         let motor = brain.step(&senses).map_err(RunError::Brain)?;
         exports.events.clear();
@@ -153,7 +159,16 @@ pub fn run_into(
             e.values.extend_from_slice(&r.values);
         }
         if frame {
-            if let Some(img) = &senses.camera {
+            if let Some(p) = frame_only {
+                let img = Image {
+                    rows: p.rows,
+                    columns: p.columns,
+                    pixels: p.pixels,
+                    depth: p.depth,
+                    hit: p.hit,
+                };
+                trace.frames.push((step, img));
+            } else if let Some(img) = &senses.camera {
                 trace.frames.push((step, img.clone()));
             }
         }
