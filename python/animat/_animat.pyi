@@ -173,6 +173,7 @@ def simulate(
     *,
     camera_every: int = 0,
     record_range: bool = True,
+    stop_at: tuple[float, float, float] | None = None,
     progress: Callable[[int], Any] | None = None,
     chunk: int = 2000,
 ) -> Trace: ...

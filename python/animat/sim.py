@@ -20,19 +20,26 @@ def simulate(
     *,
     camera_every: int = 0,
     record_range: bool = True,
+    stop_at: tuple[float, float, float] | None = None,
     progress: bool | None = None,
 ) -> _animat.Trace:
     """Run `brain` in `world` for `steps` steps and return the `Trace`.
 
     `brain` is a native brain (`RandomWalk`, `Commands`, …) or any object with a
     `step(senses) -> (forward, turn)` method (the slow path). `camera_every=k` records a
-    panorama every k steps (0: never). `progress=None` shows a bar for long runs on a
-    terminal; True or False force it.
+    panorama every k steps (0: never). `stop_at=(x, y, radius)` ends the run once the robot
+    is that close to (x, y). `progress=None` shows a bar for long runs on a terminal; True
+    or False force it.
     """
     show = progress if progress is not None else steps >= PROGRESS_THRESHOLD and sys.stderr.isatty()
     if not show:
         return _animat.simulate(
-            world, brain, steps, camera_every=camera_every, record_range=record_range
+            world,
+            brain,
+            steps,
+            camera_every=camera_every,
+            record_range=record_range,
+            stop_at=stop_at,
         )
     from tqdm import tqdm
 
@@ -50,6 +57,7 @@ def simulate(
             steps,
             camera_every=camera_every,
             record_range=record_range,
+            stop_at=stop_at,
             progress=report,
             chunk=chunk,
         )

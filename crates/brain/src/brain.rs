@@ -54,7 +54,8 @@ pub trait Brain: Send {
     /// A short name for traces and recordings.
     fn name(&self) -> &str;
 
-    /// The senses this brain reads; the simulator computes only those.
+    /// The senses this brain reads at its next step; the simulator computes only those.
+    /// Asked before every step, so a brain that looks only now and then pays only then.
     fn needs(&self) -> Needs;
 
     /// One decision.

@@ -8,6 +8,8 @@ pub mod brain;
 pub mod commands;
 pub mod random_walk;
 pub mod senses;
+pub mod transition;
+pub mod vision;
 
 pub use brain::{Brain, BrainError, Exports};
 pub use commands::Commands;

@@ -58,10 +58,15 @@ pub struct Senses {
     pub landmarks: Vec<Landmark>,
     /// The panoramic camera, when the brain asked for it.
     pub camera: Option<Image>,
+    /// The camera's horizontal field of view (rad).
+    pub camera_fov: f32,
     /// Touching an obstacle.
     pub bump: bool,
     /// Indices of the zones the robot stands in.
     pub zones: Vec<u32>,
+    /// The true pose (x, y, heading), only for brains that need it: the "any system
+    /// providing a localisation gradient" of paper 000 (a GPS, an overhead tracker).
+    pub position: Option<[f64; 3]>,
 }
 
 /// Which senses a brain needs (the camera is the costly one).
@@ -73,6 +78,8 @@ pub struct Needs {
     pub landmarks: bool,
     /// The range fans.
     pub range: bool,
+    /// The true pose (a GPS-like oracle, for ideal place cells).
+    pub position: bool,
 }
 
 /// A motor command.

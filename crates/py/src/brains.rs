@@ -203,6 +203,7 @@ impl PyBrain {
             camera: false,
             landmarks: true,
             range: true,
+            position: false,
         };
         if obj.hasattr("needs")? {
             let mut n = Needs::default();
@@ -211,10 +212,13 @@ impl PyBrain {
                     "camera" => n.camera = true,
                     "landmarks" => n.landmarks = true,
                     "range" => n.range = true,
+                    "position" => n.position = true,
                     other => {
                         return Err(Error::parameter(
                             "brain.needs",
-                            format!("unknown sense {other:?}; use camera, landmarks or range"),
+                            format!(
+                                "unknown sense {other:?}; use camera, landmarks, range or position"
+                            ),
                         )
                         .into())
                     }

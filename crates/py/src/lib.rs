@@ -10,6 +10,7 @@ mod errors;
 mod senses;
 mod simulate;
 mod trace;
+mod transition;
 mod world;
 
 #[pymodule]
@@ -21,6 +22,7 @@ fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<trace::Trace>()?;
     m.add_class::<brains::RandomWalk>()?;
     m.add_class::<brains::Commands>()?;
+    m.add_class::<transition::TransitionBrain>()?;
     m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::run_batch, m)?)?;

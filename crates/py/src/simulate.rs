@@ -4,7 +4,10 @@ use animat_brain::Brain;
 use animat_sim::{run_batch as rust_batch, run_into, Job, RunOptions, Trace as RustTrace};
 use pyo3::prelude::*;
 
+use std::sync::MutexGuard;
+
 use crate::brains::{lock, Commands, PyBrain, RandomWalk};
+use crate::transition::TransitionBrain;
 use crate::errors::{Error, Result};
 use crate::trace::Trace;
 use crate::world::World;
@@ -15,23 +18,43 @@ enum BrainArg {
     Python(PyBrain),
 }
 
+fn is_native(obj: &Bound<'_, PyAny>) -> bool {
+    obj.cast::<RandomWalk>().is_ok() || obj.cast::<Commands>().is_ok() || obj.cast::<TransitionBrain>().is_ok()
+}
+
 fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
-    if obj.cast::<RandomWalk>().is_ok() || obj.cast::<Commands>().is_ok() {
+    if is_native(obj) {
         Ok(BrainArg::Native)
     } else {
         Ok(BrainArg::Python(PyBrain::new(obj)?))
     }
 }
 
-fn native_mutex<'a>(obj: &'a Bound<'_, PyAny>) -> &'a crate::brains::Native {
+/// A locked native brain.
+enum Guard<'a> {
+    Boxed(MutexGuard<'a, Box<dyn Brain>>),
+    Transition(MutexGuard<'a, animat_brain::transition::TransitionBrain>),
+}
+
+impl Guard<'_> {
+    fn brain(&mut self) -> &mut dyn Brain {
+        match self {
+            Guard::Boxed(g) => g.as_mut(),
+            Guard::Transition(g) => crate::transition::as_brain(g),
+        }
+    }
+}
+
+/// Locks a native brain (the caller checked `is_native`).
+fn lock_native<'a>(obj: &'a Bound<'_, PyAny>) -> Result<Guard<'a>> {
     if let Ok(r) = obj.cast::<RandomWalk>() {
-        &r.get().inner
+        Ok(Guard::Boxed(lock(&r.get().inner)?))
+    } else if let Ok(c) = obj.cast::<Commands>() {
+        Ok(Guard::Boxed(lock(&c.get().inner)?))
+    } else if let Ok(t) = obj.cast::<TransitionBrain>() {
+        Ok(Guard::Transition(t.get().lock()?))
     } else {
-        // brain_arg only accepts these two classes as native.
-        &obj.cast::<Commands>()
-            .expect("checked by brain_arg")
-            .get()
-            .inner
+        Err(Error::parameter("brain", "not a native brain"))
     }
 }
 
@@ -54,13 +77,27 @@ fn options(camera_every: i64, record_range: bool) -> Result<RunOptions> {
     Ok(RunOptions {
         camera_every,
         record_range,
+        stop_at: None,
     })
+}
+
+fn stop_at_arg(stop_at: Option<(f64, f64, f64)>) -> Result<Option<[f64; 3]>> {
+    match stop_at {
+        None => Ok(None),
+        Some((x, y, r)) if x.is_finite() && y.is_finite() && r.is_finite() && r > 0.0 => {
+            Ok(Some([x, y, r]))
+        }
+        Some(v) => Err(Error::parameter(
+            "stop_at",
+            format!("must be (x, y, radius) with a positive radius, got {v:?}"),
+        )),
+    }
 }
 
 /// Runs `brain` in `world` for `steps` steps and returns the `Trace`. Calls
 /// `progress(done)` between chunks of `chunk` steps when given.
 #[pyfunction]
-#[pyo3(signature = (world, brain, steps, *, camera_every = 0, record_range = true, progress = None, chunk = 2000))]
+#[pyo3(signature = (world, brain, steps, *, camera_every = 0, record_range = true, stop_at = None, progress = None, chunk = 2000))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
@@ -69,11 +106,13 @@ pub fn simulate(
     steps: i64,
     camera_every: i64,
     record_range: bool,
+    stop_at: Option<(f64, f64, f64)>,
     progress: Option<Bound<'_, PyAny>>,
     chunk: i64,
 ) -> PyResult<Trace> {
     let steps = steps_arg(steps)?;
-    let opts = options(camera_every, record_range)?;
+    let mut opts = options(camera_every, record_range)?;
+    opts.stop_at = stop_at_arg(stop_at)?;
     let chunk = usize::try_from(chunk)
         .ok()
         .filter(|&c| c > 0)
@@ -90,7 +129,7 @@ pub fn simulate(
         BrainArg::Native => None,
     };
     let native = match &py_brain {
-        None => Some(lock(native_mutex(brain))?),
+        None => Some(lock_native(brain)?),
         Some(_) => None,
     };
     let mut native = native;
@@ -98,23 +137,26 @@ pub fn simulate(
         let n = chunk.min(steps - done);
         let b: &mut dyn Brain = match (&mut py_brain, &mut native) {
             (Some(p), _) => p,
-            (None, Some(g)) => g.as_mut(),
+            (None, Some(g)) => g.brain(),
             (None, None) => unreachable!("one brain kind is always set"),
         };
         trace.brain = b.name().to_string();
         let wr: &mut animat_world::World = &mut w;
         let result = py.detach(|| run_into(wr, b, n, &opts, &mut trace));
-        if let Err(e) = result {
-            if let Some(err) = py_brain.as_mut().and_then(|p| p.error.take()) {
-                return Err(err);
+        let ran = match result {
+            Ok(ran) => ran,
+            Err(e) => {
+                if let Some(err) = py_brain.as_mut().and_then(|p| p.error.take()) {
+                    return Err(err);
+                }
+                return Err(Error::from(e).into());
             }
-            return Err(Error::from(e).into());
-        }
+        };
         done += n;
         if let Some(cb) = &progress {
             cb.call1((done,))?;
         }
-        if steps == 0 {
+        if steps == 0 || ran < n {
             break;
         }
     }
@@ -160,7 +202,7 @@ pub fn run_batch(
     }
     let mut bguards = Vec::with_capacity(brains.len());
     for b in &brains {
-        bguards.push(lock(native_mutex(b))?);
+        bguards.push(lock_native(b)?);
     }
     // The same object twice would be locked twice above and fail there, so jobs are disjoint.
     let jobs: Vec<Job<'_>> = wguards
@@ -168,7 +210,7 @@ pub fn run_batch(
         .zip(bguards.iter_mut())
         .map(|(w, b)| Job {
             world: w,
-            brain: b.as_mut(),
+            brain: b.brain(),
             steps,
         })
         .collect();

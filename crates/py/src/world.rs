@@ -144,6 +144,7 @@ impl World {
         });
         let mut s = animat_brain::Senses::default();
         animat_sim::to_senses(&p, w.options().dt, &mut s);
+        s.camera_fov = w.camera().config().fov.to_radians() as f32;
         drop(w);
         Senses::from_rust(py, &s)
     }

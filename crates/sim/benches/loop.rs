@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
     });
     let cam = RunOptions {
         camera_every: 1,
-        record_range: true,
+        ..RunOptions::default()
     };
     c.bench_function("loop_random_walk_camera_100_steps", |b| {
         b.iter(|| run(&mut world, &mut brain, 100, &cam).unwrap())

@@ -6,13 +6,16 @@ use animat_world::{Percept, SenseRequest, World};
 use crate::trace::{Event, RangeTrace, Trace};
 
 /// What to record besides poses and commands.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunOptions {
     /// Record a camera frame every this many steps (0: never). The camera is rendered on
     /// those steps even if the brain does not need it.
     pub camera_every: usize,
     /// Sense and record the range fans every step even if the brain does not need them.
     pub record_range: bool,
+    /// Stop early once the robot's centre is within the radius of this point:
+    /// (x, y, radius) in metres. The step that arrives is the last one recorded.
+    pub stop_at: Option<[f64; 3]>,
 }
 
 impl Default for RunOptions {
@@ -20,6 +23,7 @@ impl Default for RunOptions {
         Self {
             camera_every: 0,
             record_range: true,
+            stop_at: None,
         }
     }
 }
@@ -81,6 +85,12 @@ pub fn to_senses(p: &Percept, dt: f64, out: &mut Senses) {
     out.zones.clone_from(&p.zones);
 }
 
+/// Fills the ground-truth pose for brains that asked for it.
+fn set_position(world: &World, needs: animat_brain::Needs, out: &mut Senses) {
+    out.position = needs.position.then(|| world.pose());
+    out.camera_fov = world.camera().config().fov.to_radians() as f32;
+}
+
 /// Runs `steps` steps of `brain` in `world`, recording a [`Trace`].
 pub fn run(
     world: &mut World,
@@ -98,14 +108,14 @@ pub fn run(
 }
 
 /// Like [`run`], appending to `trace` (for chunked runs with progress reports).
+/// Returns the number of steps run (fewer than `steps` when `stop_at` was reached).
 pub fn run_into(
     world: &mut World,
     brain: &mut dyn Brain,
     steps: usize,
     options: &RunOptions,
     trace: &mut Trace,
-) -> Result<(), RunError> {
-    let needs = brain.needs();
+) -> Result<usize, RunError> {
     let dt = world.options().dt;
     let mut percept = Percept::default();
     let mut senses = Senses::default();
@@ -122,7 +132,8 @@ pub fn run_into(
     }
     trace.time.reserve(steps);
     trace.pose.reserve(steps);
-    for _ in 0..steps {
+    for done in 0..steps {
+        let needs = brain.needs();
         let step = world.steps();
         let frame = options.camera_every > 0 && step.is_multiple_of(options.camera_every as u64);
         let request = SenseRequest {
@@ -138,6 +149,7 @@ pub fn run_into(
             percept.panorama.take()
         };
         to_senses(&percept, dt, &mut senses);
+        set_position(world, needs, &mut senses);
         let motor = brain.step(&senses).map_err(RunError::Brain)?;
         exports.events.clear();
         brain.export(&mut exports);
@@ -204,6 +216,12 @@ pub fn run_into(
             .step(motor.forward, motor.turn)
             .map_err(RunError::World)?;
         trace.command.push(world.last_command());
+        if let Some([x, y, r]) = options.stop_at {
+            let p = world.pose();
+            if (p[0] - x).hypot(p[1] - y) <= r {
+                return Ok(done + 1);
+            }
+        }
     }
-    Ok(())
+    Ok(steps)
 }

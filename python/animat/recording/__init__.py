@@ -59,6 +59,7 @@ import os
 import uuid
 import warnings
 from pathlib import Path
+from collections.abc import Callable
 from typing import Any
 
 import rerun as rr
@@ -87,6 +88,7 @@ def record(
     recording_id: str | None = None,
     panorama_every: int | None = None,
     blueprint: bool | rrb.Blueprint = True,
+    extra: Callable[[rr.RecordingStream, Callable[[Any], Any]], None] | None = None,
 ) -> Path | None:
     """Log a run to Rerun.
 
@@ -174,6 +176,9 @@ def record(
     try:
         rec.set_sinks(*sinks, default_blueprint=bp)
         _log_all(rec, run, scene, panorama_every)
+        if extra is not None:
+            # A brain's own entities, logged by the experiment in arena coordinates.
+            extra(rec, scene.flip)
         grpc_error: RuntimeError | None = None
         try:
             rec.flush(timeout_sec=_FLUSH_TIMEOUT_S)

@@ -1,0 +1,338 @@
+//! `TransitionBrain`: paper 000's whole architecture (Figs. 1 and 4) in the loop.
+//!
+//! Each iteration (every `period` seconds): place cells (P, P+) → transition cells TP →
+//! chronology TC and cognitive map C (learning at each realised transition) → goal
+//! gradient when a drive is motivated → T^G, the best transition from the current place
+//! → M^T, its learned movement. Between iterations the heading is held; the
+//! obstacle-avoidance reflex has priority at every world step.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use super::chronology::Chronology;
+use super::cognitive_map::CognitiveMap;
+use super::front_end::{FrontEnd, Scratch};
+use super::movement::{direction, MotorTransitions, MovementField};
+use super::params::TransitionParams;
+use super::transition_cells::TransitionCells;
+use crate::brain::{Brain, BrainError, Exports};
+use crate::senses::{Motor, Needs, Senses};
+
+/// The learned state and the episode's state of paper 000's brain.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TransitionBrain {
+    /// Parameters.
+    pub params: TransitionParams,
+    /// Place code and place cells.
+    pub front_end: FrontEnd,
+    /// TP.
+    pub transitions: TransitionCells,
+    /// TC.
+    pub chronology: Chronology,
+    /// C.
+    pub map: CognitiveMap,
+    /// M^P.
+    pub movement: MovementField,
+    /// ω^TM.
+    pub motor: MotorTransitions,
+    /// Motivation of each drive (the drive neurons d while planning).
+    pub motivation: Vec<f32>,
+    /// Learning on (latent learning runs during homing too).
+    pub learning: bool,
+    /// When set, entering this zone discovers the goal of drive 0 (once).
+    pub goal_zone: Option<u32>,
+    rng: ChaCha8Rng,
+    place: Option<u32>,
+    previous_place: Option<u32>,
+    target: Option<f32>,
+    chosen: Option<usize>,
+    next_time: f64,
+    pending: bool,
+    reflex: bool,
+    #[serde(skip)]
+    scratch: Buffers,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Buffers {
+    front: Scratch,
+    places: Vec<f32>,
+    tp: Vec<f32>,
+    gradient: Vec<f32>,
+}
+
+impl PartialEq for Buffers {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl TransitionBrain {
+    /// A brain that has learned nothing.
+    pub fn new(params: TransitionParams, seed: u64) -> Self {
+        Self {
+            front_end: FrontEnd::new(&params),
+            transitions: TransitionCells::new(params.theta_r),
+            chronology: Chronology::new(params.lambda_t, params.s_b),
+            map: CognitiveMap::new(params.map, params.drives),
+            movement: MovementField::new(params.n_m),
+            motor: MotorTransitions::new(params.motor_rate),
+            motivation: vec![0.0; params.drives],
+            learning: true,
+            goal_zone: None,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            place: None,
+            previous_place: None,
+            target: None,
+            chosen: None,
+            next_time: 0.0,
+            pending: true,
+            reflex: false,
+            scratch: Buffers::default(),
+            params,
+        }
+    }
+
+    /// The current place (winner of P+).
+    pub fn place(&self) -> Option<u32> {
+        self.place
+    }
+
+    /// The transition chosen by T^G at the last iteration.
+    pub fn chosen(&self) -> Option<usize> {
+        self.chosen
+    }
+
+    /// The goal gradient of the last iteration (cognitive map activity per transition).
+    pub fn gradient(&self) -> Vec<f32> {
+        let mut g = Vec::new();
+        self.map.diffuse(&self.motivation, &mut g);
+        g
+    }
+
+    /// Place-cell activities for `senses`, without learning.
+    pub fn place_activities(&mut self, senses: &Senses) -> Vec<f32> {
+        let mut out = Vec::new();
+        let mut s = Scratch::default();
+        self.front_end.perceive(senses, false, false, &mut s, &mut out);
+        out
+    }
+
+    /// Discovers the goal of `drive` here: a place cell is learned at this very spot (if
+    /// none is already centred here), the transition into it and its reflexive
+    /// transition are performed, and the reflexive one is associated with the drive
+    /// (eq 10 with d = 1).
+    pub fn discover_goal(&mut self, drive: usize, senses: &Senses) {
+        if drive >= self.motivation.len() {
+            return;
+        }
+        let mut places = std::mem::take(&mut self.scratch.places);
+        let mut front = std::mem::take(&mut self.scratch.front);
+        self.front_end.perceive(senses, true, true, &mut front, &mut places);
+        let goal = argmax(&places).map(|k| k as u32);
+        self.scratch.places = places;
+        self.scratch.front = front;
+        let Some(goal) = goal else { return };
+        // Enter the goal place, then stay in it: both transitions are realised. Entering
+        // it is a change of place, so the movement made since the last one is learned for
+        // the transition into the goal (eqs 12 and 14 with ε^P = 1).
+        let entered = self.transit(goal);
+        self.movement.update(senses.compass as f32, entered);
+        if entered && self.learning {
+            if let Some(k) = self.chronology.realised {
+                self.motor.learn(k, &self.movement.m);
+            }
+        }
+        self.transit(goal);
+        if let Some(gg) = self.transitions.find(goal, goal) {
+            self.map.associate(drive, gg, 1.0);
+        }
+    }
+
+    /// One pass of TP, TC and C with `place` as the current place. Returns ε^P.
+    fn transit(&mut self, place: u32) -> bool {
+        let previous = self.place.unwrap_or(place);
+        let changed = self.place.is_some_and(|p| p != place);
+        self.previous_place = Some(previous);
+        self.place = Some(place);
+        let mut tp = std::mem::take(&mut self.scratch.tp);
+        self.transitions.activities(previous, place, &mut tp);
+        if self.learning && self.transitions.learn(previous, place, &tp).is_some() {
+            self.transitions.activities(previous, place, &mut tp);
+            self.map.resize(self.transitions.len());
+        }
+        let realised = self.chronology.update(&tp);
+        if realised && self.learning {
+            if let Some(current) = self.chronology.two_most_active().0 {
+                self.map.learn(current, &self.chronology.trace, 0.0);
+            }
+        }
+        self.scratch.tp = tp;
+        changed
+    }
+
+    /// One iteration of the network.
+    fn iterate(&mut self, senses: &Senses, exports_place: &mut Option<usize>) {
+        let mut places = std::mem::take(&mut self.scratch.places);
+        let mut front = std::mem::take(&mut self.scratch.front);
+        *exports_place = self.front_end.perceive(senses, self.learning, false, &mut front, &mut places);
+        let winner = argmax(&places).map(|k| k as u32);
+        self.scratch.places = places;
+        self.scratch.front = front;
+        let Some(place) = winner else {
+            self.target.get_or_insert(senses.compass as f32);
+            return;
+        };
+        let changed = self.transit(place);
+
+        // Goal discovery by zone (the `--goal` protocol).
+        if let Some(z) = self.goal_zone {
+            if senses.zones.contains(&z) {
+                self.goal_zone = None;
+                self.discover_goal(0, senses);
+            }
+        }
+
+        // Eq 12 with θU = the compass; eq 14 at a change of place for the transition
+        // just realised (T^G = T^C+ at ε^T, eq 8's learning regime).
+        self.movement.update(senses.compass as f32, changed);
+        if changed && self.learning {
+            if let Some(k) = self.chronology.realised {
+                self.motor.learn(k, &self.movement.m);
+            }
+        }
+
+        // Planning: the gradient gates the transitions possible from here (T^G).
+        self.chosen = None;
+        let motivated = self.motivation.iter().any(|&m| m > 0.0);
+        if motivated {
+            let mut g = std::mem::take(&mut self.scratch.gradient);
+            self.map.diffuse(&self.motivation, &mut g);
+            let mut best: Option<(usize, f32)> = None;
+            for k in 0..self.transitions.len() {
+                if self.transitions.departure[k] != place {
+                    continue;
+                }
+                let v = g.get(k).copied().unwrap_or(0.0);
+                if v > 0.0 && best.is_none_or(|b| v > b.1) {
+                    best = Some((k, v));
+                }
+            }
+            self.scratch.gradient = g;
+            if let Some((k, _)) = best {
+                self.chosen = Some(k);
+                if self.transitions.arrival[k] != place {
+                    // Eq 13: the movement learned for the chosen transition.
+                    if let Some(dir) = self.motor.recall(k).and_then(direction) {
+                        self.target = Some(dir);
+                    }
+                }
+                // The reflexive goal transition wins in the goal place: hold the heading.
+                return;
+            }
+        }
+        // Exploration (Section IV): a new random direction on entering a new place.
+        if changed || self.target.is_none() {
+            self.target = Some(self.rng.random_range(-std::f32::consts::PI..std::f32::consts::PI));
+        }
+    }
+}
+
+fn argmax(v: &[f32]) -> Option<usize> {
+    let mut best: Option<usize> = None;
+    for (k, &x) in v.iter().enumerate() {
+        if x > 0.0 && best.is_none_or(|b| x > v[b]) {
+            best = Some(k);
+        }
+    }
+    best
+}
+
+fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let r = a.rem_euclid(t);
+    if r > std::f64::consts::PI {
+        r - t
+    } else {
+        r
+    }
+}
+
+impl Brain for TransitionBrain {
+    fn name(&self) -> &str {
+        "transition"
+    }
+
+    fn needs(&self) -> Needs {
+        let mut n = if self.pending { self.front_end.needs() } else { Needs::default() };
+        n.range = true;
+        n
+    }
+
+    fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
+        let p = self.params;
+        if senses.time + 1e-9 >= self.next_time {
+            let mut recruited = None;
+            self.iterate(senses, &mut recruited);
+            self.next_time += p.period;
+            if self.next_time <= senses.time {
+                self.next_time = senses.time + p.period;
+            }
+        }
+        self.pending = senses.time + senses.dt + 1e-9 >= self.next_time;
+
+        // The reflex: the nearest range reading in front turns the robot away.
+        let mut push = 0.0_f64;
+        let mut front = 0.0_f64;
+        for g in &senses.range {
+            for (&a, &d) in g.angles.iter().zip(&g.values) {
+                let c = (a as f64).cos();
+                if d < p.reflex_distance && c > 0.2 {
+                    let w = 1.0 - (d / p.reflex_distance) as f64;
+                    push -= w * (a as f64).sin().signum() * c;
+                    front = front.max(w * c);
+                }
+            }
+        }
+        if front > 0.0 {
+            self.reflex = true;
+            let dir = if push.abs() < 1e-9 { 1.0 } else { push.signum() };
+            return Ok(Motor { forward: p.speed * (1.0 - front).max(0.0) * 0.5, turn: p.reflex_turn * dir });
+        }
+        if self.reflex {
+            // Leaving the reflex: go on the way it turned the robot.
+            self.reflex = false;
+            self.target = Some(senses.compass as f32);
+        }
+        let target = self.target.unwrap_or(senses.compass as f32) as f64;
+        let err = wrap(target - senses.compass);
+        let turn = p.heading_gain * err;
+        let forward = p.speed * err.cos().max(0.0);
+        Ok(Motor { forward, turn })
+    }
+
+    fn reset(&mut self) {
+        self.place = None;
+        self.previous_place = None;
+        self.target = None;
+        self.chosen = None;
+        self.next_time = 0.0;
+        self.pending = true;
+        self.reflex = false;
+        self.movement = MovementField::new(self.params.n_m);
+        self.chronology.realised = None;
+        self.chronology.trace.iter_mut().for_each(|c| *c = 0.0);
+    }
+
+    fn export(&self, out: &mut Exports) {
+        let f = |o: Option<u32>| o.map(|v| v as f32).unwrap_or(-1.0);
+        out.set("transition.place", &[f(self.place)]);
+        out.set("transition.place_cells", &[self.front_end.places() as f32]);
+        out.set("transition.transitions", &[self.transitions.len() as f32]);
+        out.set("transition.chosen", &[self.chosen.map(|k| k as f32).unwrap_or(-1.0)]);
+        out.set("transition.drive", &[self.motivation.first().copied().unwrap_or(0.0)]);
+        out.set("transition.target", &[self.target.unwrap_or(f32::NAN)]);
+        out.set("transition.movement", &self.movement.m);
+    }
+}

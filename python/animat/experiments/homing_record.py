@@ -1,0 +1,54 @@
+"""The recording of `animat run homing`: the run, plus the learned graph of places and
+transitions coloured by goal activity."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from animat.experiments.homing_figures import place_positions
+from animat.recording import record
+
+__all__ = ["record_homing"]
+
+
+def record_homing(
+    trace: Any,
+    arena: Any,
+    brain: Any,
+    explore: Any,
+    goal: tuple[float, float],
+    *,
+    path: Any = None,
+    spawn: bool = False,
+    connect: str | None = None,
+) -> Any:
+    """Records `trace` and the brain's graph; returns the recording's path."""
+    import rerun as rr
+
+    places = place_positions(explore)
+    pairs = brain.transition_pairs()
+    g = brain.gradient()
+    top = max(float(g.max()) if len(g) else 0.0, 1e-9)
+
+    def extra(rec: rr.RecordingStream, flip: Any) -> None:
+        if len(places) == 0:
+            return
+        rec.log(
+            "arena/brain/places",
+            rr.Points2D(flip(places), radii=0.06, colors=[255, 160, 40], labels=[str(i) for i in range(len(places))]),
+            static=True,
+        )
+        strips, colors = [], []
+        for k, (d, a) in enumerate(pairs):
+            if d == a or d >= len(places) or a >= len(places):
+                continue
+            strips.append(flip(np.array([places[d], places[a]])))
+            v = float(g[k]) / top if k < len(g) else 0.0
+            colors.append([int(255 * v), int(80 + 100 * (1 - v)), int(255 * (1 - v))])
+        if strips:
+            rec.log("arena/brain/transitions", rr.LineStrips2D(strips, colors=colors, radii=0.015), static=True)
+        rec.log("arena/brain/goal", rr.Points2D(flip(np.array([goal])), radii=0.12, colors=[40, 110, 255]), static=True)
+
+    return record(trace, arena, path=path, spawn=spawn, connect=connect, extra=extra)
