@@ -70,6 +70,8 @@ fn params(front_end: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Tr
             "heading_gain" => { let v = num(&value)?; check(&key, v, v > 0.0, "positive")?; p.heading_gain = v; }
             "reflex_distance" => { let v = num(&value)?; check(&key, v, v > 0.0, "a positive distance (m)")?; p.reflex_distance = v as f32; }
             "reflex_turn" => { let v = num(&value)?; check(&key, v, v > 0.0, "positive (rad/s)")?; p.reflex_turn = v; }
+            "patience" => { let v = count(&value)?; check(&key, v as f64, v > 0, "positive")?; p.patience = v as u32; }
+            "wander" => { let v = count(&value)?; p.wander = v as u32; }
             other => return Err(Error::parameter(other, "is not a parameter of TransitionBrain").into()),
         }
     }

@@ -47,6 +47,9 @@ pub struct TransitionBrain {
     previous_place: Option<u32>,
     target: Option<f32>,
     chosen: Option<usize>,
+    best_seen: f32,
+    stall: u32,
+    wander: u32,
     next_time: f64,
     pending: bool,
     reflex: bool,
@@ -86,6 +89,9 @@ impl TransitionBrain {
             previous_place: None,
             target: None,
             chosen: None,
+            best_seen: 0.0,
+            stall: 0,
+            wander: 0,
             next_time: 0.0,
             pending: true,
             reflex: false,
@@ -206,7 +212,10 @@ impl TransitionBrain {
         // Planning: the gradient gates the transitions possible from here (T^G).
         self.chosen = None;
         let motivated = self.motivation.iter().any(|&m| m > 0.0);
-        if motivated {
+        if motivated && self.wander > 0 {
+            // Stall recovery: a few iterations of exploration (latent learning goes on).
+            self.wander -= 1;
+        } else if motivated {
             let mut g = std::mem::take(&mut self.scratch.gradient);
             self.map.diffuse(&self.motivation, &mut g);
             let mut best: Option<(usize, f32)> = None;
@@ -220,7 +229,22 @@ impl TransitionBrain {
                 }
             }
             self.scratch.gradient = g;
-            if let Some((k, _)) = best {
+            if let Some((k, v)) = best {
+                // No progress up the gradient for `patience` iterations: a local minimum
+                // of the learned graph; explore for a while.
+                if v > self.best_seen + 1e-6 {
+                    self.best_seen = v;
+                    self.stall = 0;
+                } else {
+                    self.stall += 1;
+                }
+                if self.stall >= self.params.patience {
+                    self.stall = 0;
+                    self.best_seen = 0.0;
+                    self.wander = self.params.wander;
+                    self.target = Some(self.rng.random_range(-std::f32::consts::PI..std::f32::consts::PI));
+                    return;
+                }
                 self.chosen = Some(k);
                 if self.transitions.arrival[k] != place {
                     // Eq 13: the movement learned for the chosen transition.
@@ -317,6 +341,9 @@ impl Brain for TransitionBrain {
         self.previous_place = None;
         self.target = None;
         self.chosen = None;
+        self.best_seen = 0.0;
+        self.stall = 0;
+        self.wander = 0;
         self.next_time = 0.0;
         self.pending = true;
         self.reflex = false;

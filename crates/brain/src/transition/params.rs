@@ -76,6 +76,10 @@ pub struct TransitionParams {
     pub reflex_distance: f32,
     /// Turn rate of the reflex (rad/s).
     pub reflex_turn: f64,
+    /// Homing iterations without progress up the goal gradient before exploring.
+    pub patience: u32,
+    /// Iterations of exploration after a stall.
+    pub wander: u32,
 }
 
 impl TransitionParams {
@@ -84,7 +88,7 @@ impl TransitionParams {
         let vigilance = match front_end {
             FrontEndKind::Ideal => 0.5,
             FrontEndKind::Landmarks => 0.85,
-            FrontEndKind::Visual => 0.5,
+            FrontEndKind::Visual => 0.25,
         };
         Self {
             front_end,
@@ -104,6 +108,8 @@ impl TransitionParams {
             heading_gain: 2.0,
             reflex_distance: 0.2,
             reflex_turn: 2.0,
+            patience: 20,
+            wander: 8,
         }
     }
 }
