@@ -36,14 +36,22 @@ def _show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _goal(text: str) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--goal must be x,y in metres, got {text!r}") from None
+    return (x, y)
+
+
 def _run(args: argparse.Namespace) -> int:
     from animat.experiments import EXPERIMENTS
 
     run = EXPERIMENTS[args.experiment]
-    out = Path(args.out or f"runs/{args.experiment}-{Path(str(args.arena)).stem}-seed{args.seed}")
-    summary = run(
+    stem = Path(str(args.arena)).stem
+    out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
+    common = dict(
         arena=args.arena,
-        steps=args.steps,
         seed=args.seed,
         out=out,
         dt=args.dt,
@@ -51,6 +59,16 @@ def _run(args: argparse.Namespace) -> int:
         connect=args.connect,
         progress=not args.quiet,
     )
+    if args.experiment == "explore":
+        summary = run(steps=6000 if args.steps is None else args.steps, **common)
+    else:
+        summary = run(
+            front_end=args.front_end,
+            iterations=args.iterations,
+            trials=args.trials,
+            goal=args.goal,
+            **common,
+        )
     if not args.quiet:
         print(json.dumps(summary, indent=2, sort_keys=True))
     print(f"run folder: {out}")
@@ -89,7 +107,29 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument(
         "--arena", default="open-field", help="preset name or arena TOML file (default: open-field)"
     )
-    r.add_argument("--steps", type=int, default=6000, help="simulation steps (default: 6000)")
+    r.add_argument(
+        "--steps", type=int, default=None, help="explore: simulation steps (default: 6000)"
+    )
+    r.add_argument(
+        "--front-end",
+        default="visual",
+        choices=["visual", "landmarks", "ideal"],
+        help="homing: the place code (default: visual)",
+    )
+    r.add_argument(
+        "--iterations",
+        type=int,
+        default=3000,
+        help="homing: brain iterations of the random walk (default: 3000, the paper's 45 min)",
+    )
+    r.add_argument("--trials", type=int, default=16, help="homing: start positions (default: 16)")
+    r.add_argument(
+        "--goal",
+        type=_goal,
+        default=None,
+        metavar="X,Y",
+        help="homing: the goal, discovered when first passed (default: where the walk ends)",
+    )
     r.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     r.add_argument("--dt", type=float, default=0.05, help="time step in seconds (default: 0.05)")
     r.add_argument("--out", help="run folder (default: runs/EXPERIMENT-ARENA-seedS)")

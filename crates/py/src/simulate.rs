@@ -7,9 +7,9 @@ use pyo3::prelude::*;
 use std::sync::MutexGuard;
 
 use crate::brains::{lock, Commands, PyBrain, RandomWalk};
-use crate::transition::TransitionBrain;
 use crate::errors::{Error, Result};
 use crate::trace::Trace;
+use crate::transition::TransitionBrain;
 use crate::world::World;
 
 /// The brain argument: a native brain of this module, or a Python object with `step`.
@@ -19,7 +19,9 @@ enum BrainArg {
 }
 
 fn is_native(obj: &Bound<'_, PyAny>) -> bool {
-    obj.cast::<RandomWalk>().is_ok() || obj.cast::<Commands>().is_ok() || obj.cast::<TransitionBrain>().is_ok()
+    obj.cast::<RandomWalk>().is_ok()
+        || obj.cast::<Commands>().is_ok()
+        || obj.cast::<TransitionBrain>().is_ok()
 }
 
 fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {

@@ -23,7 +23,9 @@ pub struct TransitionBrain {
 impl TransitionBrain {
     /// Locks the brain, refusing re-entrant use.
     pub fn lock(&self) -> Result<MutexGuard<'_, Rust>> {
-        self.inner.try_lock().map_err(|_| Error::parameter("brain", "this brain is busy in a simulation"))
+        self.inner
+            .try_lock()
+            .map_err(|_| Error::parameter("brain", "this brain is busy in a simulation"))
     }
 }
 
@@ -37,42 +39,137 @@ fn check(field: &str, v: f64, ok: bool, what: &str) -> Result<()> {
 
 /// Applies keyword overrides to the defaults, naming any bad one.
 fn params(front_end: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<TransitionParams> {
-    let kind = FrontEndKind::parse(front_end)
-        .ok_or_else(|| Error::parameter("front_end", format!("must be \"visual\", \"landmarks\" or \"ideal\", got {front_end:?}")))?;
+    let kind = FrontEndKind::parse(front_end).ok_or_else(|| {
+        Error::parameter(
+            "front_end",
+            format!("must be \"visual\", \"landmarks\" or \"ideal\", got {front_end:?}"),
+        )
+    })?;
     let mut p = TransitionParams::for_front_end(kind);
     let Some(kw) = overrides else { return Ok(p) };
     for (key, value) in kw.iter() {
         let key: String = key.extract()?;
         let num = |v: &Bound<'_, PyAny>| -> PyResult<f64> {
-            v.extract::<f64>().map_err(|_| Error::parameter(key.as_str(), "must be a number").into())
+            v.extract::<f64>()
+                .map_err(|_| Error::parameter(key.as_str(), "must be a number").into())
         };
         let count = |v: &Bound<'_, PyAny>| -> PyResult<usize> {
-            v.extract::<usize>().map_err(|_| Error::parameter(key.as_str(), "must be a positive integer").into())
+            v.extract::<usize>()
+                .map_err(|_| Error::parameter(key.as_str(), "must be a positive integer").into())
         };
         match key.as_str() {
-            "period" => { let v = num(&value)?; check(&key, v, v > 0.0, "a positive time (s)")?; p.period = v; }
-            "vigilance" => { let v = num(&value)?; check(&key, v, v > 0.0 && v <= 1.0, "in (0, 1]")?; p.vigilance = v as f32; }
-            "max_places" => { let v = count(&value)?; check(&key, v as f64, v > 0, "positive")?; p.max_places = v; }
-            "ideal_sigma" => { let v = num(&value)?; check(&key, v, v > 0.0, "a positive width (m)")?; p.ideal_sigma = v as f32; }
-            "azimuth_sigma" => { let v = num(&value)?; check(&key, v, v > 0.0 && v < 180.0, "in (0, 180) degrees")?; p.product.sigma = (v as f32).to_radians(); }
-            "azimuth_bins" => { let v = count(&value)?; check(&key, v as f64, (4..=3600).contains(&v), "in 4..=3600")?; p.product.bins = v as u32; }
-            "theta_r" => { let v = num(&value)?; check(&key, v, v > 0.0 && v < 1.0, "in (0, 1)")?; p.theta_r = v as f32; }
-            "lambda_t" => { let v = num(&value)?; check(&key, v, v > 0.0 && v < 1.0, "in (0, 1)")?; p.lambda_t = v as f32; }
-            "s_b" => { let v = num(&value)?; check(&key, v, v > 0.0 && v < 1.0, "in (0, 1)")?; p.s_b = v as f32; }
-            "gamma_t" => { let v = num(&value)?; check(&key, v, v >= 0.0, "non-negative")?; p.map.gamma_t = v as f32; }
-            "gamma0" => { let v = num(&value)?; check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?; p.map.gamma0 = v as f32; }
-            "gamma1" => { let v = num(&value)?; check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?; p.map.gamma1 = v as f32; }
-            "gamma2" => { let v = num(&value)?; check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?; p.map.gamma2 = v as f32; }
-            "drives" => { let v = count(&value)?; check(&key, v as f64, (1..=64).contains(&v), "in 1..=64")?; p.drives = v; }
-            "n_m" => { let v = count(&value)?; check(&key, v as f64, (3..=3600).contains(&v), "in 3..=3600")?; p.n_m = v; }
-            "motor_rate" => { let v = num(&value)?; check(&key, v, v > 0.0, "positive")?; p.motor_rate = v as f32; }
-            "speed" => { let v = num(&value)?; check(&key, v, v > 0.0, "a positive speed (m/s)")?; p.speed = v; }
-            "heading_gain" => { let v = num(&value)?; check(&key, v, v > 0.0, "positive")?; p.heading_gain = v; }
-            "reflex_distance" => { let v = num(&value)?; check(&key, v, v > 0.0, "a positive distance (m)")?; p.reflex_distance = v as f32; }
-            "reflex_turn" => { let v = num(&value)?; check(&key, v, v > 0.0, "positive (rad/s)")?; p.reflex_turn = v; }
-            "patience" => { let v = count(&value)?; check(&key, v as f64, v > 0, "positive")?; p.patience = v as u32; }
-            "wander" => { let v = count(&value)?; p.wander = v as u32; }
-            other => return Err(Error::parameter(other, "is not a parameter of TransitionBrain").into()),
+            "period" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "a positive time (s)")?;
+                p.period = v;
+            }
+            "vigilance" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0 && v <= 1.0, "in (0, 1]")?;
+                p.vigilance = v as f32;
+            }
+            "max_places" => {
+                let v = count(&value)?;
+                check(&key, v as f64, v > 0, "positive")?;
+                p.max_places = v;
+            }
+            "ideal_sigma" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "a positive width (m)")?;
+                p.ideal_sigma = v as f32;
+            }
+            "azimuth_sigma" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0 && v < 180.0, "in (0, 180) degrees")?;
+                p.product.sigma = (v as f32).to_radians();
+            }
+            "azimuth_bins" => {
+                let v = count(&value)?;
+                check(&key, v as f64, (4..=3600).contains(&v), "in 4..=3600")?;
+                p.product.bins = v as u32;
+            }
+            "theta_r" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0 && v < 1.0, "in (0, 1)")?;
+                p.theta_r = v as f32;
+            }
+            "lambda_t" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0 && v < 1.0, "in (0, 1)")?;
+                p.lambda_t = v as f32;
+            }
+            "s_b" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0 && v < 1.0, "in (0, 1)")?;
+                p.s_b = v as f32;
+            }
+            "gamma_t" => {
+                let v = num(&value)?;
+                check(&key, v, v >= 0.0, "non-negative")?;
+                p.map.gamma_t = v as f32;
+            }
+            "gamma0" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?;
+                p.map.gamma0 = v as f32;
+            }
+            "gamma1" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?;
+                p.map.gamma1 = v as f32;
+            }
+            "gamma2" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?;
+                p.map.gamma2 = v as f32;
+            }
+            "drives" => {
+                let v = count(&value)?;
+                check(&key, v as f64, (1..=64).contains(&v), "in 1..=64")?;
+                p.drives = v;
+            }
+            "n_m" => {
+                let v = count(&value)?;
+                check(&key, v as f64, (3..=3600).contains(&v), "in 3..=3600")?;
+                p.n_m = v;
+            }
+            "motor_rate" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "positive")?;
+                p.motor_rate = v as f32;
+            }
+            "speed" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "a positive speed (m/s)")?;
+                p.speed = v;
+            }
+            "heading_gain" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "positive")?;
+                p.heading_gain = v;
+            }
+            "reflex_distance" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "a positive distance (m)")?;
+                p.reflex_distance = v as f32;
+            }
+            "reflex_turn" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "positive (rad/s)")?;
+                p.reflex_turn = v;
+            }
+            "patience" => {
+                let v = count(&value)?;
+                check(&key, v as f64, v > 0, "positive")?;
+                p.patience = v as u32;
+            }
+            "wander" => {
+                let v = count(&value)?;
+                p.wander = v as u32;
+            }
+            other => {
+                return Err(Error::parameter(other, "is not a parameter of TransitionBrain").into())
+            }
         }
     }
     Ok(p)
@@ -82,7 +179,11 @@ fn params(front_end: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Tr
 fn sense_for(world: &World, brain: &Rust) -> Result<RustSenses> {
     let mut w = world.lock()?;
     let needs = brain.front_end.needs();
-    let p = w.sense(SenseRequest { camera: needs.camera, landmarks: needs.landmarks, range: true });
+    let p = w.sense(SenseRequest {
+        camera: needs.camera,
+        landmarks: needs.landmarks,
+        range: true,
+    });
     let mut s = RustSenses::default();
     animat_sim::to_senses(&p, w.options().dt, &mut s);
     s.position = Some(w.pose());
@@ -96,17 +197,27 @@ impl TransitionBrain {
     /// model as a keyword (see `params`); `seed` for the exploration's random headings.
     #[new]
     #[pyo3(signature = (*, front_end = "visual", seed = None, **overrides))]
-    fn new(front_end: &str, seed: Option<&Bound<'_, PyAny>>, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let seed = seed.map(|s| crate::convert::seed(s, "seed")).transpose()?.unwrap_or(0);
+    fn new(
+        front_end: &str,
+        seed: Option<&Bound<'_, PyAny>>,
+        overrides: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let seed = seed
+            .map(|s| crate::convert::seed(s, "seed"))
+            .transpose()?
+            .unwrap_or(0);
         let p = params(front_end, overrides)?;
-        Ok(Self { inner: Mutex::new(Rust::new(p, seed)) })
+        Ok(Self {
+            inner: Mutex::new(Rust::new(p, seed)),
+        })
     }
 
     /// Every parameter, as a dict.
     #[getter]
     fn params(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let b = self.lock()?;
-        let text = serde_json::to_string(&b.params).map_err(|e| Error::parameter("params", e.to_string()))?;
+        let text = serde_json::to_string(&b.params)
+            .map_err(|e| Error::parameter("params", e.to_string()))?;
         Ok(py.import("json")?.call_method1("loads", (text,))?.unbind())
     }
 
@@ -156,8 +267,11 @@ impl TransitionBrain {
     fn transition_pairs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let b = self.lock()?;
         let t = &b.transitions;
-        let data: Vec<i64> = (0..t.len()).flat_map(|k| [t.departure[k] as i64, t.arrival[k] as i64]).collect();
-        let a = Array2::from_shape_vec((t.len(), 2), data).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        let data: Vec<i64> = (0..t.len())
+            .flat_map(|k| [t.departure[k] as i64, t.arrival[k] as i64])
+            .collect();
+        let a = Array2::from_shape_vec((t.len(), 2), data)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
         Ok(a.into_pyarray(py).into_any())
     }
 
@@ -172,7 +286,10 @@ impl TransitionBrain {
     fn motivate(&self, drive: usize, level: f64) -> Result<()> {
         let mut b = self.lock()?;
         if drive >= b.motivation.len() {
-            return Err(Error::parameter("drive", format!("there are {} drives", b.motivation.len())));
+            return Err(Error::parameter(
+                "drive",
+                format!("there are {} drives", b.motivation.len()),
+            ));
         }
         check("level", level, level >= 0.0, "non-negative")?;
         b.motivation[drive] = level as f32;
@@ -184,7 +301,10 @@ impl TransitionBrain {
     fn discover_goal(&self, world: &World, drive: usize) -> Result<()> {
         let mut b = self.lock()?;
         if drive >= b.motivation.len() {
-            return Err(Error::parameter("drive", format!("there are {} drives", b.motivation.len())));
+            return Err(Error::parameter(
+                "drive",
+                format!("there are {} drives", b.motivation.len()),
+            ));
         }
         let s = sense_for(world, &b)?;
         b.discover_goal(drive, &s);
@@ -211,7 +331,11 @@ impl TransitionBrain {
     }
 
     /// Place-cell activities where the robot of `world` stands, without learning.
-    fn place_activities<'py>(&self, py: Python<'py>, world: &World) -> Result<Bound<'py, PyArray1<f32>>> {
+    fn place_activities<'py>(
+        &self,
+        py: Python<'py>,
+        world: &World,
+    ) -> Result<Bound<'py, PyArray1<f32>>> {
         let mut b = self.lock()?;
         let s = sense_for(world, &b)?;
         Ok(PyArray1::from_vec(py, b.place_activities(&s)))
@@ -231,16 +355,25 @@ impl TransitionBrain {
     /// A brain from `to_json()` text.
     #[staticmethod]
     fn from_json(text: &str) -> Result<Self> {
-        let b: Rust = serde_json::from_str(text)
-            .map_err(|e| Error { kind: Kind::Parameter, field: "text".into(), message: format!("not a saved TransitionBrain: {e}") })?;
-        Ok(Self { inner: Mutex::new(b) })
+        let b: Rust = serde_json::from_str(text).map_err(|e| Error {
+            kind: Kind::Parameter,
+            field: "text".into(),
+            message: format!("not a saved TransitionBrain: {e}"),
+        })?;
+        Ok(Self {
+            inner: Mutex::new(b),
+        })
     }
 
     /// Saves the learned state to a file (JSON), atomically.
     fn save(&self, path: std::path::PathBuf) -> Result<()> {
         let text = self.to_json()?;
         let tmp = path.with_extension("json.tmp");
-        let io = |e: std::io::Error| Error { kind: Kind::Io, field: path.display().to_string(), message: e.to_string() };
+        let io = |e: std::io::Error| Error {
+            kind: Kind::Io,
+            field: path.display().to_string(),
+            message: e.to_string(),
+        };
         std::fs::write(&tmp, text).map_err(io)?;
         std::fs::rename(&tmp, &path).map_err(io)
     }
@@ -248,8 +381,11 @@ impl TransitionBrain {
     /// Loads a brain saved by `save`.
     #[staticmethod]
     fn load(path: std::path::PathBuf) -> Result<Self> {
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| Error { kind: Kind::Io, field: path.display().to_string(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(&path).map_err(|e| Error {
+            kind: Kind::Io,
+            field: path.display().to_string(),
+            message: e.to_string(),
+        })?;
         Self::from_json(&text)
     }
 

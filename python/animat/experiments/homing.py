@@ -57,7 +57,12 @@ def spread_starts(
 def _with_goal_zone(arena: Arena, goal: tuple[float, float]) -> tuple[Arena, int]:
     d = arena.to_dict()
     d["zones"] = list(d.get("zones", [])) + [
-        {"kind": "goal", "at": [float(goal[0]), float(goal[1])], "radius": 0.15, "name": "homing goal"}
+        {
+            "kind": "goal",
+            "at": [float(goal[0]), float(goal[1])],
+            "radius": 0.15,
+            "name": "homing goal",
+        }
     ]
     return Arena.from_dict(d), len(d["zones"]) - 1
 
@@ -95,12 +100,12 @@ def homing(
     if goal is not None:
         if len(goal) != 2 or not all(np.isfinite(goal)):
             raise ParameterError(f"goal: must be two finite coordinates (x, y), got {goal!r}")
+        if not World(arena).is_free(float(goal[0]), float(goal[1])):
+            raise ParameterError(f"goal: ({goal[0]}, {goal[1]}) is not free space for the robot")
         arena, goal_zone = _with_goal_zone(arena, goal)
     world_seed, brain_seed, protocol_seed = split_seed(seed)
     rng = np.random.default_rng(protocol_seed)
     world = World(arena, seed=world_seed, dt=dt)
-    if goal is not None and not world.is_free(*goal):
-        raise ParameterError(f"goal: ({goal[0]}, {goal[1]}) is not free space for the robot")
     brain = TransitionBrain(front_end=front_end, seed=brain_seed, **(brain_params or {}))
     if goal_zone is not None:
         brain.set_goal_zone(goal_zone)
@@ -113,9 +118,9 @@ def homing(
         brain.discover_goal(world)
         gx, gy, _ = world.pose
     else:
-        # Walk on (up to as long again) until the goal has been passed.
+        # Walk on (up to twice as long again) until the goal has been passed.
         extra = 0
-        while brain.goal_pending and extra < steps:
+        while brain.goal_pending and extra < 2 * steps:
             more = simulate(world, brain, steps // 10, progress=False)
             parts.append(more)
             extra += steps // 10
@@ -203,13 +208,21 @@ def homing(
         config += "\n# The arena, every default filled in:\n" + arena.to_toml()
         folder.write_text("config.toml", config)
         folder.write_json("trials.json", results)
-        homing_figures.save_all(folder, world, brain, arena, explore, parts[len(parts) - len(results):], (gx, gy))
+        homing_figures.save_all(
+            folder, world, brain, arena, explore, parts[len(parts) - len(results) :], (gx, gy)
+        )
         brain.save(folder.file("brain.json"))
     from animat.experiments.homing_record import record_homing
 
     record_homing(
-        trace, arena, brain, explore, (gx, gy),
-        path=folder.file("recording.rrd") if out is not None else None, spawn=spawn, connect=connect,
+        trace,
+        arena,
+        brain,
+        explore,
+        (gx, gy),
+        path=folder.file("recording.rrd") if out is not None else None,
+        spawn=spawn,
+        connect=connect,
     )
     if out is not None:
         folder.write_json("summary.json", summary)

@@ -27,7 +27,9 @@ def place_positions(explore: Any) -> np.ndarray:
     return np.array(out).reshape(-1, 2)
 
 
-def _place_fields(folder: RunFolder, world: Any, brain: Any, arena: Any, places: np.ndarray) -> None:
+def _place_fields(
+    folder: RunFolder, world: Any, brain: Any, arena: Any, places: np.ndarray
+) -> None:
     import matplotlib.pyplot as plt
 
     w, h = arena.size
@@ -44,7 +46,11 @@ def _place_fields(folder: RunFolder, world: Any, brain: Any, arena: Any, places:
             maps[: len(a), i, j] = a
     world.teleport(*saved)
     # A 5 × 5 sample: the cells recruited nearest to a regular 5 × 5 grid (Fig. 3).
-    grid = [(gx, gy) for gy in np.linspace(h * 0.85, h * 0.15, 5) for gx in np.linspace(w * 0.15, w * 0.85, 5)]
+    grid = [
+        (gx, gy)
+        for gy in np.linspace(h * 0.85, h * 0.15, 5)
+        for gx in np.linspace(w * 0.15, w * 0.85, 5)
+    ]
     fig, axes = plt.subplots(5, 5, figsize=(10, 10 * h / w), dpi=100)
     for ax, (gx, gy) in zip(axes.flat, grid, strict=True):
         ax.set_xticks([])
@@ -94,7 +100,9 @@ def save_all(
     fig, ax = _figure(size)
     draw_arena(ax, arena)
     ax.plot(explore.pose[:, 0], explore.pose[:, 1], "-", color="0.3", lw=0.3, zorder=7)
-    ax.plot(places[:, 0], places[:, 1], "o", color="tab:orange", ms=3, zorder=8, label="place cells")
+    ax.plot(
+        places[:, 0], places[:, 1], "o", color="tab:orange", ms=3, zorder=8, label="place cells"
+    )
     ax.plot(*goal, "*", color="tab:blue", ms=14, zorder=9, label="goal")
     ax.legend(loc="upper right", fontsize=7)
     ax.set_title("random walk and place-cell recruitment (cf. Fig. 10)")
@@ -131,7 +139,9 @@ def save_all(
         pose = t.pose
         end = pose[-1]
         ok = np.hypot(end[0] - goal[0], end[1] - goal[1]) <= 0.35
-        ax.plot(pose[:, 0], pose[:, 1], "-", color="tab:green" if ok else "tab:red", lw=0.9, zorder=8)
+        ax.plot(
+            pose[:, 0], pose[:, 1], "-", color="tab:green" if ok else "tab:red", lw=0.9, zorder=8
+        )
         ax.plot(*pose[0, :2], "o", color="black", ms=3, zorder=9)
     ax.plot(*goal, "*", color="tab:blue", ms=14, zorder=10)
     ax.set_title("homing trajectories: green reached the goal (cf. Figs. 9, 11)")

@@ -37,7 +37,12 @@ def record_homing(
             return
         rec.log(
             "arena/brain/places",
-            rr.Points2D(flip(places), radii=0.06, colors=[255, 160, 40], labels=[str(i) for i in range(len(places))]),
+            rr.Points2D(
+                flip(places),
+                radii=0.06,
+                colors=[255, 160, 40],
+                labels=[str(i) for i in range(len(places))],
+            ),
             static=True,
         )
         strips, colors = [], []
@@ -48,7 +53,15 @@ def record_homing(
             v = float(g[k]) / top if k < len(g) else 0.0
             colors.append([int(255 * v), int(80 + 100 * (1 - v)), int(255 * (1 - v))])
         if strips:
-            rec.log("arena/brain/transitions", rr.LineStrips2D(strips, colors=colors, radii=0.015), static=True)
-        rec.log("arena/brain/goal", rr.Points2D(flip(np.array([goal])), radii=0.12, colors=[40, 110, 255]), static=True)
+            rec.log(
+                "arena/brain/transitions",
+                rr.LineStrips2D(strips, colors=colors, radii=0.015),
+                static=True,
+            )
+        rec.log(
+            "arena/brain/goal",
+            rr.Points2D(flip(np.array([goal])), radii=0.12, colors=[40, 110, 255]),
+            static=True,
+        )
 
     return record(trace, arena, path=path, spawn=spawn, connect=connect, extra=extra)

@@ -58,8 +58,8 @@ from __future__ import annotations
 import os
 import uuid
 import warnings
-from pathlib import Path
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import rerun as rr

@@ -121,7 +121,8 @@ impl TransitionBrain {
     pub fn place_activities(&mut self, senses: &Senses) -> Vec<f32> {
         let mut out = Vec::new();
         let mut s = Scratch::default();
-        self.front_end.perceive(senses, false, false, &mut s, &mut out);
+        self.front_end
+            .perceive(senses, false, false, &mut s, &mut out);
         out
     }
 
@@ -135,7 +136,8 @@ impl TransitionBrain {
         }
         let mut places = std::mem::take(&mut self.scratch.places);
         let mut front = std::mem::take(&mut self.scratch.front);
-        self.front_end.perceive(senses, true, true, &mut front, &mut places);
+        self.front_end
+            .perceive(senses, true, true, &mut front, &mut places);
         let goal = argmax(&places).map(|k| k as u32);
         self.scratch.places = places;
         self.scratch.front = front;
@@ -182,7 +184,9 @@ impl TransitionBrain {
     fn iterate(&mut self, senses: &Senses, exports_place: &mut Option<usize>) {
         let mut places = std::mem::take(&mut self.scratch.places);
         let mut front = std::mem::take(&mut self.scratch.front);
-        *exports_place = self.front_end.perceive(senses, self.learning, false, &mut front, &mut places);
+        *exports_place =
+            self.front_end
+                .perceive(senses, self.learning, false, &mut front, &mut places);
         let winner = argmax(&places).map(|k| k as u32);
         self.scratch.places = places;
         self.scratch.front = front;
@@ -242,7 +246,10 @@ impl TransitionBrain {
                     self.stall = 0;
                     self.best_seen = 0.0;
                     self.wander = self.params.wander;
-                    self.target = Some(self.rng.random_range(-std::f32::consts::PI..std::f32::consts::PI));
+                    self.target = Some(
+                        self.rng
+                            .random_range(-std::f32::consts::PI..std::f32::consts::PI),
+                    );
                     return;
                 }
                 self.chosen = Some(k);
@@ -258,7 +265,10 @@ impl TransitionBrain {
         }
         // Exploration (Section IV): a new random direction on entering a new place.
         if changed || self.target.is_none() {
-            self.target = Some(self.rng.random_range(-std::f32::consts::PI..std::f32::consts::PI));
+            self.target = Some(
+                self.rng
+                    .random_range(-std::f32::consts::PI..std::f32::consts::PI),
+            );
         }
     }
 }
@@ -289,7 +299,11 @@ impl Brain for TransitionBrain {
     }
 
     fn needs(&self) -> Needs {
-        let mut n = if self.pending { self.front_end.needs() } else { Needs::default() };
+        let mut n = if self.pending {
+            self.front_end.needs()
+        } else {
+            Needs::default()
+        };
         n.range = true;
         n
     }
@@ -321,8 +335,15 @@ impl Brain for TransitionBrain {
         }
         if front > 0.0 {
             self.reflex = true;
-            let dir = if push.abs() < 1e-9 { 1.0 } else { push.signum() };
-            return Ok(Motor { forward: p.speed * (1.0 - front).max(0.0) * 0.5, turn: p.reflex_turn * dir });
+            let dir = if push.abs() < 1e-9 {
+                1.0
+            } else {
+                push.signum()
+            };
+            return Ok(Motor {
+                forward: p.speed * (1.0 - front).max(0.0) * 0.5,
+                turn: p.reflex_turn * dir,
+            });
         }
         if self.reflex {
             // Leaving the reflex: go on the way it turned the robot.
@@ -357,9 +378,92 @@ impl Brain for TransitionBrain {
         out.set("transition.place", &[f(self.place)]);
         out.set("transition.place_cells", &[self.front_end.places() as f32]);
         out.set("transition.transitions", &[self.transitions.len() as f32]);
-        out.set("transition.chosen", &[self.chosen.map(|k| k as f32).unwrap_or(-1.0)]);
-        out.set("transition.drive", &[self.motivation.first().copied().unwrap_or(0.0)]);
+        out.set(
+            "transition.chosen",
+            &[self.chosen.map(|k| k as f32).unwrap_or(-1.0)],
+        );
+        out.set(
+            "transition.drive",
+            &[self.motivation.first().copied().unwrap_or(0.0)],
+        );
         out.set("transition.target", &[self.target.unwrap_or(f32::NAN)]);
         out.set("transition.movement", &self.movement.m);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::senses::{Landmark, Range};
+    use crate::transition::params::FrontEndKind;
+
+    fn senses_at(x: f64, y: f64, t: f64) -> Senses {
+        Senses {
+            time: t,
+            dt: 0.05,
+            compass: 0.3,
+            position: Some([x, y, 0.3]),
+            landmarks: vec![Landmark {
+                id: 0,
+                azimuth: 0.4,
+                distance: 2.0,
+            }],
+            range: vec![Range {
+                name: "ir".into(),
+                angles: vec![0.0],
+                values: vec![0.5],
+                max_range: 0.5,
+            }],
+            ..Senses::default()
+        }
+    }
+
+    fn walk(b: &mut TransitionBrain, n: usize) {
+        for k in 0..n {
+            let t = k as f64 * 0.05;
+            let s = senses_at(1.0 + 0.02 * k as f64, 1.0 + 0.01 * k as f64, t);
+            b.step(&s).unwrap();
+        }
+    }
+
+    #[test]
+    fn iterates_every_period_and_recruits_along_a_walk() {
+        let mut b = TransitionBrain::new(TransitionParams::for_front_end(FrontEndKind::Ideal), 1);
+        assert!(b.needs().position, "the first step is an iteration");
+        b.step(&senses_at(1.0, 1.0, 0.0)).unwrap();
+        assert!(!b.needs().position, "the next one (0.05 s later) is not");
+        walk(&mut b, 400);
+        // 400 steps × 0.05 s over 0.9 s periods: 23 iterations along a 8.9 m line.
+        assert!(b.front_end.places() >= 8, "{} places", b.front_end.places());
+        assert!(
+            b.transitions.len() >= 2 * b.front_end.places() - 2,
+            "reflexive and effective transitions"
+        );
+    }
+
+    #[test]
+    fn saved_state_loads_back_identical() {
+        let mut b = TransitionBrain::new(TransitionParams::for_front_end(FrontEndKind::Ideal), 3);
+        walk(&mut b, 300);
+        let text = serde_json::to_string(&b).unwrap();
+        let c: TransitionBrain = serde_json::from_str(&text).unwrap();
+        assert_eq!(b, c);
+        assert_eq!(text, serde_json::to_string(&c).unwrap());
+        // And it behaves the same afterwards.
+        let (mut b2, mut c2) = (b.clone(), c);
+        for k in 300..400 {
+            let s = senses_at(1.0 + 0.02 * k as f64, 1.0, k as f64 * 0.05);
+            assert_eq!(b2.step(&s).unwrap(), c2.step(&s).unwrap());
+        }
+        assert_eq!(b2, c2);
+    }
+
+    #[test]
+    fn the_reflex_has_priority() {
+        let mut b = TransitionBrain::new(TransitionParams::for_front_end(FrontEndKind::Ideal), 1);
+        let mut s = senses_at(1.0, 1.0, 0.0);
+        s.range[0].values[0] = 0.05;
+        let m = b.step(&s).unwrap();
+        assert!(m.turn.abs() >= b.params.reflex_turn - 1e-9);
     }
 }

@@ -19,7 +19,12 @@ pub struct Chronology {
 impl Chronology {
     /// An empty memory.
     pub fn new(lambda: f32, s_b: f32) -> Self {
-        Self { lambda, s_b, trace: Vec::new(), realised: None }
+        Self {
+            lambda,
+            s_b,
+            trace: Vec::new(),
+            realised: None,
+        }
     }
 
     /// One iteration given TP's activities. Returns ε^T (eq 7): whether the realised

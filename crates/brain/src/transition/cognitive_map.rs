@@ -20,7 +20,12 @@ pub struct MapParams {
 
 impl Default for MapParams {
     fn default() -> Self {
-        Self { gamma_t: 0.0, gamma0: 1e-4, gamma1: 0.02, gamma2: 0.02 }
+        Self {
+            gamma_t: 0.0,
+            gamma0: 1e-4,
+            gamma1: 0.02,
+            gamma2: 0.02,
+        }
     }
 }
 
@@ -57,7 +62,11 @@ impl Ord for Item {
 impl CognitiveMap {
     /// An empty map with `drives` drive neurons.
     pub fn new(params: MapParams, drives: usize) -> Self {
-        Self { params, links: Vec::new(), drives: vec![Vec::new(); drives] }
+        Self {
+            params,
+            links: Vec::new(),
+            drives: vec![Vec::new(); drives],
+        }
     }
 
     /// Grows to `n` transitions.
@@ -72,7 +81,11 @@ impl CognitiveMap {
     pub fn weight(&self, i: usize, j: usize) -> f32 {
         self.links
             .get(i)
-            .and_then(|l| l.binary_search_by_key(&(j as u32), |e| e.0).ok().map(|k| l[k].1))
+            .and_then(|l| {
+                l.binary_search_by_key(&(j as u32), |e| e.0)
+                    .ok()
+                    .map(|k| l[k].1)
+            })
             .unwrap_or(0.0)
     }
 
@@ -94,7 +107,11 @@ impl CognitiveMap {
             let c_i = if i == current { 1.0 } else { 0.0 };
             for (j, w) in row.iter_mut() {
                 let t_j = chronology.get(*j as usize).copied().unwrap_or(0.0);
-                let hebb = if i == current && *j as usize != i { (target - *w) * t_j } else { 0.0 };
+                let hebb = if i == current && *j as usize != i {
+                    (target - *w) * t_j
+                } else {
+                    0.0
+                };
                 *w += hebb - *w * (p.gamma0 + p.gamma1 * t_j + p.gamma2 * c_i);
             }
             row.retain(|e| e.1 > PRUNE);
@@ -193,7 +210,15 @@ mod tests {
     fn goal_reaches_f_through_the_shared_reflexive_transition() {
         let (a, b, c, d, e, f, g, h, i) = (0, 1, 2, 3, 4, 5, 6, 7, 8);
         let mut tp = TransitionCells::new(0.2);
-        let mut map = CognitiveMap::new(MapParams { gamma0: 0.0, gamma1: 0.0, gamma2: 0.0, gamma_t: 0.0 }, 1);
+        let mut map = CognitiveMap::new(
+            MapParams {
+                gamma0: 0.0,
+                gamma1: 0.0,
+                gamma2: 0.0,
+                gamma_t: 0.0,
+            },
+            1,
+        );
         // Each place is held for two iterations, so its reflexive transition is performed.
         let twice = |s: &[u32]| s.iter().flat_map(|&p| [p, p]).collect::<Vec<_>>();
         learn_places(&twice(&[a, b, c, d, e]), &mut tp, &mut map);
@@ -207,7 +232,10 @@ mod tests {
         let cc = tp.find(c, c).unwrap();
         assert!(grad[aa] > 0.0, "the gradient reaches A");
         assert!(grad[ff] > 0.0, "and F, through CC");
-        assert!(grad[cc] > grad[aa] && grad[cc] > grad[ff], "closer transitions are more active");
+        assert!(
+            grad[cc] > grad[aa] && grad[cc] > grad[ff],
+            "closer transitions are more active"
+        );
         // With effective transitions only, the chains AB-BC-CD-DE and FG-GC-CH-HI share
         // no element: E's gradient reaches AB but never FG.
         let mut only = CognitiveMap::new(map.params, 1);
@@ -225,7 +253,15 @@ mod tests {
 
     #[test]
     fn hebbian_weight_is_the_trace_of_the_previous_transition() {
-        let mut map = CognitiveMap::new(MapParams { gamma0: 0.0, gamma1: 0.0, gamma2: 0.0, gamma_t: 0.0 }, 1);
+        let mut map = CognitiveMap::new(
+            MapParams {
+                gamma0: 0.0,
+                gamma1: 0.0,
+                gamma2: 0.0,
+                gamma_t: 0.0,
+            },
+            1,
+        );
         // Transition 1 performed while transition 0's trace is 0.9^3.
         let trace = [0.9f32.powi(3), 1.0];
         map.learn(1, &trace, 0.0);
@@ -239,7 +275,12 @@ mod tests {
 
     #[test]
     fn forgetting_weakens_an_unused_synapse_by_the_equation() {
-        let p = MapParams { gamma0: 0.01, gamma1: 0.1, gamma2: 0.2, gamma_t: 0.0 };
+        let p = MapParams {
+            gamma0: 0.01,
+            gamma1: 0.1,
+            gamma2: 0.2,
+            gamma_t: 0.0,
+        };
         let mut map = CognitiveMap::new(p, 1);
         map.resize(4);
         map.links[1] = vec![(0, 0.5)];

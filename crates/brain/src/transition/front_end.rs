@@ -63,9 +63,18 @@ impl FrontEnd {
     /// The senses it reads.
     pub fn needs(&self) -> Needs {
         match self {
-            FrontEnd::Visual { .. } => Needs { camera: true, ..Needs::default() },
-            FrontEnd::Landmarks { .. } => Needs { landmarks: true, ..Needs::default() },
-            FrontEnd::Ideal(_) => Needs { position: true, ..Needs::default() },
+            FrontEnd::Visual { .. } => Needs {
+                camera: true,
+                ..Needs::default()
+            },
+            FrontEnd::Landmarks { .. } => Needs {
+                landmarks: true,
+                ..Needs::default()
+            },
+            FrontEnd::Ideal(_) => Needs {
+                position: true,
+                ..Needs::default()
+            },
         }
     }
 
@@ -88,26 +97,46 @@ impl FrontEnd {
     /// Place-cell activities for `senses` into `out`; with `learn`, recruits landmarks
     /// and a place cell under the vigilance. Returns the recruited cell, if any.
     /// `force` recruits a cell unless one already reads above 0.95 (goal discovery).
-    pub fn perceive(&mut self, senses: &Senses, learn: bool, force: bool, s: &mut Scratch, out: &mut Vec<f32>) -> Option<usize> {
+    pub fn perceive(
+        &mut self,
+        senses: &Senses,
+        learn: bool,
+        force: bool,
+        s: &mut Scratch,
+        out: &mut Vec<f32>,
+    ) -> Option<usize> {
         let compass = senses.compass as f32;
         match self {
-            FrontEnd::Visual { vision, product, cells } => {
+            FrontEnd::Visual {
+                vision,
+                product,
+                cells,
+            } => {
                 s.sightings.clear();
                 if let Some(img) = &senses.camera {
                     vision.perceive(img, senses.camera_fov, compass, learn, &mut s.sightings);
                 }
-                product.encode(s.sightings.iter().map(|x| (x.id, x.level, x.azimuth)), &mut s.code);
+                product.encode(
+                    s.sightings.iter().map(|x| (x.id, x.level, x.azimuth)),
+                    &mut s.code,
+                );
                 cells.activities(&s.code, out);
                 learn_cells(cells, &s.code, learn, force, out)
             }
             FrontEnd::Landmarks { product, cells } => {
-                let sightings = senses.landmarks.iter().map(|l| (l.id, 1.0, compass + l.azimuth));
+                let sightings = senses
+                    .landmarks
+                    .iter()
+                    .map(|l| (l.id, 1.0, compass + l.azimuth));
                 product.encode(sightings, &mut s.code);
                 cells.activities(&s.code, out);
                 learn_cells(cells, &s.code, learn, force, out)
             }
             FrontEnd::Ideal(cells) => {
-                let p = senses.position.map(|p| [p[0] as f32, p[1] as f32]).unwrap_or([f32::NAN; 2]);
+                let p = senses
+                    .position
+                    .map(|p| [p[0] as f32, p[1] as f32])
+                    .unwrap_or([f32::NAN; 2]);
                 if p[0].is_nan() {
                     out.clear();
                     out.resize(cells.centres.len(), 0.0);
@@ -128,7 +157,13 @@ impl FrontEnd {
     }
 }
 
-fn learn_cells(cells: &mut PlaceCells, code: &Code, learn: bool, force: bool, out: &mut Vec<f32>) -> Option<usize> {
+fn learn_cells(
+    cells: &mut PlaceCells,
+    code: &Code,
+    learn: bool,
+    force: bool,
+    out: &mut Vec<f32>,
+) -> Option<usize> {
     if !learn {
         return None;
     }

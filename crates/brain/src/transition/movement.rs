@@ -32,7 +32,10 @@ pub struct MovementField {
 impl MovementField {
     /// A field of `n` neurons (nM = 61 in the paper).
     pub fn new(n: usize) -> Self {
-        Self { m: vec![0.0; n], reset_pending: false }
+        Self {
+            m: vec![0.0; n],
+            reset_pending: false,
+        }
     }
 
     /// Eq 12: m^P_k(t) = 1 + cos(2πk/nM − θU(t)) + [m^P_k(t − dt) − m^P_max(t − dt)·ε^P(t − dt)]+.
@@ -71,7 +74,10 @@ pub struct MotorTransitions {
 impl MotorTransitions {
     /// No movement learned yet.
     pub fn new(rate: f32) -> Self {
-        Self { rate, w: Vec::new() }
+        Self {
+            rate,
+            w: Vec::new(),
+        }
     }
 
     /// Eq 14 at a change of place (ε^P = 1) for the winning transition `i` (t^G_i = 1):
@@ -89,7 +95,10 @@ impl MotorTransitions {
 
     /// Eq 13 for a single winner (t^G one-hot): m^T_k = ω^TM_ik.
     pub fn recall(&self, i: usize) -> Option<&[f32]> {
-        self.w.get(i).filter(|r| r.iter().any(|&x| x > 0.0)).map(|r| r.as_slice())
+        self.w
+            .get(i)
+            .filter(|r| r.iter().any(|&x| x > 0.0))
+            .map(|r| r.as_slice())
     }
 }
 
@@ -110,11 +119,18 @@ mod tests {
         let dir = direction(&f.m).unwrap().to_degrees();
         assert!((dir - 60.0).abs() < 1e-3, "population vector at {dir}");
         let peak = preferred(f.peak(), 61).to_degrees();
-        assert!((peak - 60.0).abs() <= 360.0 / 61.0 / 2.0 + 1e-3, "peak neuron at {peak}");
+        assert!(
+            (peak - 60.0).abs() <= 360.0 / 61.0 / 2.0 + 1e-3,
+            "peak neuron at {peak}"
+        );
         // Each step adds 1 + cos: after 20 steps the 60° neuron holds 20·(1 + cos 30°).
         let k = (60.0 / (360.0 / 61.0_f32)).round() as usize;
-        let exact: f32 = (0..10).map(|_| 1.0 + (preferred(k, 61) - 30f32.to_radians()).cos()).sum::<f32>()
-            + (0..10).map(|_| 1.0 + (preferred(k, 61) - 90f32.to_radians()).cos()).sum::<f32>();
+        let exact: f32 = (0..10)
+            .map(|_| 1.0 + (preferred(k, 61) - 30f32.to_radians()).cos())
+            .sum::<f32>()
+            + (0..10)
+                .map(|_| 1.0 + (preferred(k, 61) - 90f32.to_radians()).cos())
+                .sum::<f32>();
         assert!((f.m[k] - exact).abs() < 1e-3);
     }
 

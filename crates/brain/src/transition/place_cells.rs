@@ -19,7 +19,10 @@ pub struct ProductSpace {
 
 impl Default for ProductSpace {
     fn default() -> Self {
-        Self { bins: 72, sigma: 10f32.to_radians() }
+        Self {
+            bins: 72,
+            sigma: 10f32.to_radians(),
+        }
     }
 }
 
@@ -82,7 +85,12 @@ pub struct PlaceCells {
 impl PlaceCells {
     /// No cells yet.
     pub fn new(vigilance: f32, max_cells: usize) -> Self {
-        Self { vigilance, max_cells, prototypes: Vec::new(), norms: Vec::new() }
+        Self {
+            vigilance,
+            max_cells,
+            prototypes: Vec::new(),
+            norms: Vec::new(),
+        }
     }
 
     /// Number of cells.
@@ -111,7 +119,11 @@ impl PlaceCells {
                     }
                 }
             }
-            out.push(if norm > 0.0 { (dot / norm).clamp(0.0, 1.0) } else { 0.0 });
+            out.push(if norm > 0.0 {
+                (dot / norm).clamp(0.0, 1.0)
+            } else {
+                0.0
+            });
         }
     }
 
@@ -194,7 +206,12 @@ mod tests {
 
     #[test]
     fn recruitment_obeys_the_vigilance() {
-        let mut cells = IdealPlaceCells { sigma: 0.5, vigilance: 0.6, max_cells: 100, centres: vec![] };
+        let mut cells = IdealPlaceCells {
+            sigma: 0.5,
+            vigilance: 0.6,
+            max_cells: 100,
+            centres: vec![],
+        };
         let mut act = Vec::new();
         cells.activities([1.0, 1.0], &mut act);
         assert_eq!(cells.learn([1.0, 1.0], &mut act), Some(0));

@@ -21,7 +21,11 @@ pub struct TransitionCells {
 impl TransitionCells {
     /// An empty group.
     pub fn new(theta_r: f32) -> Self {
-        Self { theta_r, departure: Vec::new(), arrival: Vec::new() }
+        Self {
+            theta_r,
+            departure: Vec::new(),
+            arrival: Vec::new(),
+        }
     }
 
     /// nT: the number of recruited transitions.

@@ -1,0 +1,135 @@
+"""Paper 000's brain and its homing experiment, at small sizes."""
+
+import json
+
+import numpy as np
+import pytest
+
+import animat
+from animat.experiments import homing
+
+
+@pytest.mark.parametrize("front_end", ["ideal", "landmarks"])
+def test_small_homing_run_succeeds(front_end):
+    s = homing(front_end=front_end, iterations=1500, trials=6, seed=0)
+    assert s["place_cells"] > 20 and s["transitions"] > 2 * s["place_cells"] - 2
+    assert s["homing.trials"] == 6
+    assert s["homing.success_rate"] >= 5 / 6, s["trials"]
+    assert s["homing.path_ratio_median"] < 2.5
+
+
+def test_homing_with_a_given_goal_discovers_it_on_the_way():
+    s = homing(front_end="ideal", iterations=2000, trials=4, seed=1, goal=(4.0, 3.0))
+    assert s["goal"] == [4.0, 3.0]
+    assert s["homing.success_rate"] >= 0.75
+
+
+def test_homing_writes_its_run_folder(tmp_path):
+    out = tmp_path / "run"
+    s = homing(front_end="landmarks", iterations=600, trials=3, seed=3, out=out)
+    names = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    for f in ["config.toml", "summary.json", "recording.rrd", "brain.json", "trials.json"]:
+        assert f in names
+    for fig in ["place_fields", "transitions", "best_transitions", "homing", "exploration"]:
+        assert f"figures/{fig}.png" in names
+    summary = json.loads((out / "summary.json").read_text())
+    for key in [
+        "place_cells",
+        "transitions",
+        "homing.trials",
+        "homing.success_rate",
+        "homing.path_ratio_median",
+        "homing.steps_median",
+    ]:
+        assert key in summary
+    assert summary["place_cells"] == s["place_cells"]
+    brain = animat.TransitionBrain.load(out / "brain.json")
+    assert brain.place_count >= s["place_cells"], "latent learning goes on while homing"
+
+
+def test_brain_exports_to_the_trace():
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    b = animat.TransitionBrain(front_end="landmarks", seed=0)
+    t = animat.simulate(w, b, 2000)
+    ch = t.channels
+    assert ch["transition.movement"].shape == (2000, 61)
+    assert ch["transition.place_cells"][-1, 0] == b.place_count
+    assert ch["transition.transitions"][-1, 0] == b.transition_count
+    assert set(np.unique(ch["transition.place"][:, 0])) <= set(range(-1, b.place_count))
+    assert (ch["transition.chosen"][:, 0] == -1).all(), "no drive, no plan"
+
+
+def test_save_load_round_trip(tmp_path):
+    w = animat.World(animat.Arena.preset("open-field"), seed=4)
+    b = animat.TransitionBrain(front_end="visual", seed=4)
+    animat.simulate(w, b, 1500)
+    b.save(tmp_path / "b.json")
+    c = animat.TransitionBrain.load(tmp_path / "b.json")
+    assert c == b and c.to_json() == b.to_json()
+    assert c.landmark_count == b.landmark_count > 0
+    # Both continue identically in identical worlds.
+    w1 = animat.World(animat.Arena.preset("open-field"), seed=9)
+    w2 = animat.World(animat.Arena.preset("open-field"), seed=9)
+    t1, t2 = animat.simulate(w1, b, 500), animat.simulate(w2, c, 500)
+    assert np.array_equal(t1.pose, t2.pose)
+    with pytest.raises(animat.AnimatIOError):
+        animat.TransitionBrain.load(tmp_path / "missing.json")
+    (tmp_path / "bad.json").write_text("{}")
+    with pytest.raises(animat.ParameterError):
+        animat.TransitionBrain.load(tmp_path / "bad.json")
+
+
+def test_same_seed_same_brain():
+    def run(seed):
+        w = animat.World(animat.Arena.preset("two-rooms"), seed=seed)
+        b = animat.TransitionBrain(front_end="landmarks", seed=seed)
+        return animat.simulate(w, b, 3000), b
+
+    (ta, a), (tb, b), (tc, _) = run(1), run(1), run(2)
+    assert np.array_equal(ta.pose, tb.pose) and a == b
+    assert not np.array_equal(ta.pose, tc.pose)
+
+
+def test_gradient_and_planning_after_goal_discovery():
+    w = animat.World(animat.Arena.preset("open-field"), seed=5)
+    b = animat.TransitionBrain(front_end="ideal", seed=5)
+    animat.simulate(w, b, 20000)
+    assert not b.gradient().any(), "no motivation: no gradient"
+    b.discover_goal(w)
+    b.motivate(0, 1.0)
+    g = b.gradient()
+    pairs = b.transition_pairs()
+    assert g.max() == pytest.approx(1.0)
+    goal_place = b.place
+    assert pairs[np.argmax(g)].tolist() == [goal_place, goal_place], (
+        "the goal is a reflexive transition"
+    )
+    assert (g > 0).mean() > 0.9, "the gradient reaches almost every transition"
+
+
+@pytest.mark.parametrize(
+    "kw,field",
+    [
+        ({"front_end": "sonar"}, "front_end"),
+        ({"vigilance": 1.5}, "vigilance"),
+        ({"lambda_t": 1.0}, "lambda_t"),
+        ({"n_m": 2}, "n_m"),
+        ({"speed": -0.1}, "speed"),
+        ({"gamma1": "x"}, "gamma1"),
+        ({"colour": 1}, "colour"),
+        ({"seed": -1}, "seed"),
+    ],
+)
+def test_bad_parameters_name_the_field(kw, field):
+    with pytest.raises(animat.ParameterError) as info:
+        animat.TransitionBrain(**kw)
+    assert info.value.field == field
+
+
+def test_bad_experiment_arguments():
+    with pytest.raises(animat.ParameterError, match="iterations"):
+        homing(iterations=0)
+    with pytest.raises(animat.ParameterError, match="goal"):
+        homing(front_end="ideal", iterations=10, goal=(-3.0, 1.0))
+    with pytest.raises(animat.ParameterError, match="drive"):
+        animat.TransitionBrain().motivate(3)
