@@ -26,7 +26,7 @@ def test_homing_with_a_given_goal_discovers_it_on_the_way():
 
 def test_homing_writes_its_run_folder(tmp_path):
     out = tmp_path / "run"
-    s = homing(front_end="landmarks", iterations=600, trials=3, seed=3, out=out)
+    s = homing(front_end="visual", iterations=600, trials=3, seed=3, out=out)
     names = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
     for f in ["config.toml", "summary.json", "recording.rrd", "brain.json", "trials.json"]:
         assert f in names
@@ -45,6 +45,17 @@ def test_homing_writes_its_run_folder(tmp_path):
     assert summary["place_cells"] == s["place_cells"]
     brain = animat.TransitionBrain.load(out / "brain.json")
     assert brain.place_count >= s["place_cells"], "latent learning goes on while homing"
+    from rerun.chunk import RrdReader
+
+    entities = {c.entity_path for c in RrdReader(out / "recording.rrd").stream()}
+    for e in [
+        "/arena/brain/places",
+        "/arena/brain/transitions",
+        "/camera/panorama/focus",
+        "/brain/transition.movement",
+        "/plots/brain/transition.place_cells/0",
+    ]:
+        assert e in entities, e
 
 
 def test_brain_exports_to_the_trace():

@@ -64,4 +64,38 @@ def record_homing(
             static=True,
         )
 
+        _log_focus(rec, trace)
+
     return record(trace, arena, path=path, spawn=spawn, connect=connect, extra=extra)
+
+
+def _log_focus(rec: Any, trace: Any) -> None:
+    """The visual front end's focus points over the panorama, at each recorded frame."""
+    import rerun as rr
+
+    if "vision.focus" not in trace.channels or len(trace.frame_steps) == 0:
+        return
+    rows = trace.channels["vision.focus"]
+    rows = list(rows) if not isinstance(rows, list) else rows
+    at = {int(s): k for k, s in enumerate(trace.channel_steps("vision.focus"))}
+    steps, points, lengths = [], [], []
+    for s in trace.frame_steps:
+        k = at.get(int(s))
+        if k is None:
+            continue
+        xy = np.asarray(rows[k], dtype=np.float32).reshape(-1, 2) + 0.5
+        steps.append(int(s))
+        points.append(xy)
+        lengths.append(len(xy))
+    if not steps:
+        return
+    rec.log(
+        "camera/panorama/focus",
+        rr.Points2D.from_fields(radii=2.0, colors=[255, 40, 200]),
+        static=True,
+    )
+    rec.send_columns(
+        "camera/panorama/focus",
+        [rr.TimeColumn("step", sequence=steps)],
+        rr.Points2D.columns(positions=np.concatenate(points)).partition(lengths),
+    )

@@ -388,6 +388,15 @@ impl Brain for TransitionBrain {
         );
         out.set("transition.target", &[self.target.unwrap_or(f32::NAN)]);
         out.set("transition.movement", &self.movement.m);
+        if let FrontEnd::Visual { vision, .. } = &self.front_end {
+            // Focus points of the last perception as (column, row) pairs, for display.
+            let pts: Vec<f32> = vision
+                .focus_points()
+                .iter()
+                .flat_map(|p| [p.column as f32, p.row as f32])
+                .collect();
+            out.set("vision.focus", &pts);
+        }
     }
 }
 
