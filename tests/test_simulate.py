@@ -143,6 +143,25 @@ def test_python_brain_slow_path():
     assert t.command[10, 1] == pytest.approx(1.0 / (1.0 + 10 * 0.05))
 
 
+def test_python_brain_can_ask_for_the_true_position():
+    class Gps:
+        needs = ("position",)
+
+        def __init__(self):
+            self.seen = []
+
+        def step(self, senses):
+            self.seen.append(senses.position)
+            return (0.1, 0.0)
+
+    w = animat.World(animat.ArenaBuilder("g", size=(4, 4)).robot(start=(1, 2, 0)).build())
+    b = Gps()
+    animat.simulate(w, b, 3)
+    assert b.seen[0] == pytest.approx((1.0, 2.0, 0.0), abs=1e-6)
+    assert b.seen[2][0] > 1.0
+    assert animat.simulate(w, Spiral(), 1) is not None
+
+
 def test_python_brain_errors_propagate():
     class Broken:
         def step(self, senses):

@@ -32,15 +32,9 @@ def simulate(
     or False force it.
     """
     show = progress if progress is not None else steps >= PROGRESS_THRESHOLD and sys.stderr.isatty()
+    options = {"camera_every": camera_every, "record_range": record_range, "stop_at": stop_at}
     if not show:
-        return _animat.simulate(
-            world,
-            brain,
-            steps,
-            camera_every=camera_every,
-            record_range=record_range,
-            stop_at=stop_at,
-        )
+        return _animat.simulate(world, brain, steps, **options)
     from tqdm import tqdm
 
     with tqdm(total=steps, unit="step", desc="simulate", leave=False) as bar:
@@ -51,13 +45,4 @@ def simulate(
             last[0] = done
 
         chunk = max(500, min(5000, steps // 100 or 1))
-        return _animat.simulate(
-            world,
-            brain,
-            steps,
-            camera_every=camera_every,
-            record_range=record_range,
-            stop_at=stop_at,
-            progress=report,
-            chunk=chunk,
-        )
+        return _animat.simulate(world, brain, steps, progress=report, chunk=chunk, **options)

@@ -55,6 +55,12 @@ pub struct Senses {
     /// Indices of the zones the robot stands in.
     #[pyo3(get)]
     zones: Py<PyAny>,
+    /// The true pose (x, y, heading) for brains that need "position", else None.
+    #[pyo3(get)]
+    position: Option<(f64, f64, f64)>,
+    /// The camera's horizontal field of view (rad).
+    #[pyo3(get)]
+    camera_fov: f32,
 }
 
 impl Senses {
@@ -100,6 +106,8 @@ impl Senses {
             hit,
             bump: s.bump,
             zones: PyArray1::from_vec(py, zones).into_any().unbind(),
+            position: s.position.map(|p| (p[0], p[1], p[2])),
+            camera_fov: s.camera_fov,
         })
     }
 }
