@@ -29,8 +29,10 @@ impl Default for MapParams {
     }
 }
 
-/// Synapses weaker than this are pruned (they no longer carry a gradient).
-const PRUNE: f32 = 1e-4;
+/// Synapses that have decayed to (nearly) nothing are pruned. Weak synapses still carry
+/// the gradient's ordering (a long stay in a place makes its outgoing link weak, not
+/// wrong), so only vanishing ones go.
+const PRUNE: f32 = 1e-30;
 
 /// ω^CC and ω^MB. `links[i]` holds the synapses ω_ij from transition `j` (performed
 /// before) to transition `i` (performed after); goal activity diffuses from `i` back
@@ -123,10 +125,7 @@ impl CognitiveMap {
             }
             let row = &mut self.links[current];
             if let Err(pos) = row.binary_search_by_key(&(j as u32), |e| e.0) {
-                let w = target * t_j;
-                if w > PRUNE {
-                    row.insert(pos, (j as u32, w));
-                }
+                row.insert(pos, (j as u32, (target * t_j).max(PRUNE * 2.0)));
             }
         }
     }
