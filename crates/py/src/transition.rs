@@ -158,6 +158,11 @@ fn params(front_end: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Tr
                 check(&key, v, v > 0.0, "positive (rad/s)")?;
                 p.reflex_turn = v;
             }
+            "cosine" => {
+                p.cosine = value
+                    .extract::<bool>()
+                    .map_err(|_| Error::parameter("cosine", "must be True or False"))?;
+            }
             "patience" => {
                 let v = count(&value)?;
                 check(&key, v as f64, v > 0, "positive")?;

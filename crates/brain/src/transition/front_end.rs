@@ -45,11 +45,11 @@ impl FrontEnd {
             FrontEndKind::Visual => FrontEnd::Visual {
                 vision: VisualLandmarks::new(VisualParams::default()),
                 product: p.product,
-                cells: PlaceCells::new(p.vigilance, p.max_places),
+                cells: PlaceCells::new(p.vigilance, p.max_places).with_cosine(p.cosine),
             },
             FrontEndKind::Landmarks => FrontEnd::Landmarks {
                 product: p.product,
-                cells: PlaceCells::new(p.vigilance, p.max_places),
+                cells: PlaceCells::new(p.vigilance, p.max_places).with_cosine(p.cosine),
             },
             FrontEndKind::Ideal => FrontEnd::Ideal(IdealPlaceCells {
                 sigma: p.ideal_sigma,

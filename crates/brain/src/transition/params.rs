@@ -48,6 +48,8 @@ pub struct TransitionParams {
     pub period: f64,
     /// Place-cell recruitment threshold (the vigilance of Section II).
     pub vigilance: f32,
+    /// Place cells compare codes by cosine (landmarks) rather than projection (visual).
+    pub cosine: bool,
     /// Largest number of place cells.
     pub max_places: usize,
     /// Field width of the ideal place cells (m).
@@ -94,6 +96,7 @@ impl TransitionParams {
             front_end,
             period: 0.9,
             vigilance,
+            cosine: front_end == FrontEndKind::Landmarks,
             max_places: 2000,
             ideal_sigma: 0.4,
             product: ProductSpace::default(),

@@ -69,14 +69,19 @@ fn wrap(a: f32) -> f32 {
 
 /// Place cells over a sparse code, recruited when every activity is under `vigilance`.
 /// A cell learns the code of its place in one shot; its activity is the code's
-/// projection on the learned one, Σ w·x / Σ w², clipped to [0, 1]: 1 at the learned
-/// place and decreasing as the code drifts away (the localisation gradient).
+/// projection on the learned one, Σ w·x / Σ w², or (with `cosine`) their cosine
+/// Σ w·x / (|w|·|x|), clipped to [0, 1]: 1 at the learned place and decreasing as the
+/// code drifts away (the localisation gradient). The cosine also counts landmarks seen
+/// now but not at learning against the place.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlaceCells {
     /// Recruitment threshold.
     pub vigilance: f32,
     /// Largest number of cells.
     pub max_cells: usize,
+    /// Cosine similarity instead of the projection.
+    #[serde(default)]
+    pub cosine: bool,
     /// Learned codes.
     pub prototypes: Vec<Code>,
     norms: Vec<f32>,
@@ -88,9 +93,16 @@ impl PlaceCells {
         Self {
             vigilance,
             max_cells,
+            cosine: false,
             prototypes: Vec::new(),
             norms: Vec::new(),
         }
+    }
+
+    /// The same cells comparing codes by cosine (`true`) or projection.
+    pub fn with_cosine(mut self, cosine: bool) -> Self {
+        self.cosine = cosine;
+        self
     }
 
     /// Number of cells.
@@ -106,6 +118,11 @@ impl PlaceCells {
     /// Activities of every cell for the code `x`.
     pub fn activities(&self, x: &Code, out: &mut Vec<f32>) {
         out.clear();
+        let xn: f32 = if self.cosine {
+            x.iter().map(|e| e.1 * e.1).sum::<f32>().sqrt()
+        } else {
+            0.0
+        };
         for (w, &norm) in self.prototypes.iter().zip(&self.norms) {
             let (mut i, mut j, mut dot) = (0, 0, 0.0_f32);
             while i < w.len() && j < x.len() {
@@ -119,11 +136,13 @@ impl PlaceCells {
                     }
                 }
             }
-            out.push(if norm > 0.0 {
-                (dot / norm).clamp(0.0, 1.0)
-            } else {
-                0.0
-            });
+            let a = match (self.cosine, norm > 0.0) {
+                (_, false) => 0.0,
+                (false, true) => dot / norm,
+                (true, true) if xn > 0.0 => dot / (norm.sqrt() * xn),
+                (true, true) => 0.0,
+            };
+            out.push(a.clamp(0.0, 1.0));
         }
     }
 
