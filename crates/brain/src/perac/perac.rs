@@ -6,18 +6,27 @@
 
 use serde::{Deserialize, Serialize};
 
-/// How the movement is read out.
+/// How the movement is read out, and the homing protocol's learning.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PerAcParams {
     /// The k most active cells that vote: 1 is the winner-take-all of "the movement
     /// decision is linked to the most recognized place"; k > 1 is "a combination of the
     /// most activated place cells". Ours: 1 (the text's first description).
     pub k: usize,
+    /// Places learned around a goal: "it is sufficient to learn 3 places" (text).
+    pub places: usize,
+    /// Their distance from the goal (m): "at 30 or 40 cm from the goal" (text; Fig. 4
+    /// says 30 cm): 0.35.
+    pub radius: f32,
 }
 
 impl Default for PerAcParams {
     fn default() -> Self {
-        Self { k: 1 }
+        Self {
+            k: 1,
+            places: 3,
+            radius: 0.35,
+        }
     }
 }
 
@@ -142,7 +151,10 @@ mod tests {
     /// associated with the direction of the goal (−90°, 30°, 150°).
     fn homing(k: usize) -> (AzimuthPlaceCells, PerAc) {
         let mut cells = AzimuthPlaceCells::new(PlaceCellParams::default());
-        let mut perac = PerAc::new(PerAcParams { k });
+        let mut perac = PerAc::new(PerAcParams {
+            k,
+            ..PerAcParams::default()
+        });
         let mut act = Vec::new();
         for deg in [90.0_f32, 210.0, 330.0] {
             let a = deg.to_radians();
@@ -200,7 +212,7 @@ mod tests {
         // (0, 2) → −1.638420; (2, 1) → −2.710368 (the goal is at −2.677945);
         // (−2, 1.5) → −0.592250 (the goal is at −0.643501; the winner alone says −π/2).
         for (p, dir) in [
-            ([0.0, 2.0], -1.638_420),
+            ([0.0, 2.0], -1.638_42),
             ([2.0, 1.0], -2.710_368),
             ([-2.0, 1.5], -0.592_250),
         ] {
@@ -216,7 +228,10 @@ mod tests {
 
     #[test]
     fn places_without_movement_do_not_vote() {
-        let mut perac = PerAc::new(PerAcParams { k: 2 });
+        let mut perac = PerAc::new(PerAcParams {
+            k: 2,
+            ..PerAcParams::default()
+        });
         perac.associate(1, 0.0);
         perac.associate(3, FRAC_PI_2);
         // Place 0 (no movement) is the most active; places 1 and 3 vote 0.5 and 0.5.

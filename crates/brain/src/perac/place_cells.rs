@@ -226,7 +226,10 @@ mod tests {
         wrap.activities(&[(5, -3.0)], &mut act);
         assert!((act[0] - (1.0 - (TAU - 6.0) / PI)).abs() < 1e-5);
         // Two interpretations of landmark 1: the closer one (error 0.1) counts.
-        cells.activities(&[(1, 2.0), (1, 0.1), (2, FRAC_PI_2 - 0.2), (3, PI)], &mut act);
+        cells.activities(
+            &[(1, 2.0), (1, 0.1), (2, FRAC_PI_2 - 0.2), (3, PI)],
+            &mut act,
+        );
         assert!((act[0] - 0.968_169).abs() < 1e-5);
     }
 
