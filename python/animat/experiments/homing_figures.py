@@ -9,7 +9,21 @@ import numpy as np
 from animat.plots import _figure, _save, draw_arena
 from animat.runfolder import RunFolder
 
-__all__ = ["place_positions", "save_all"]
+__all__ = ["gradient_levels", "place_positions", "save_all"]
+
+
+def gradient_levels(g: np.ndarray) -> np.ndarray:
+    """Goal activities mapped to [0, 1] on a log scale (the gradient decays geometrically
+    with the distance to the goal, so a linear scale shows only the last few places)."""
+    g = np.asarray(g, dtype=np.float64)
+    out = np.zeros_like(g)
+    pos = g > 0
+    if not pos.any():
+        return out
+    lg = np.log(g[pos])
+    lo, hi = lg.min(), lg.max()
+    out[pos] = (lg - lo) / (hi - lo) if hi > lo else 1.0
+    return out
 
 
 def place_positions(explore: Any) -> np.ndarray:
@@ -126,7 +140,7 @@ def save_all(
     fig, ax = _figure(size)
     draw_arena(ax, arena)
     if len(best):
-        v = g[best] / max(g[best].max(), 1e-9)
+        v = gradient_levels(g[best])
         _segments(ax, places, pairs[best], colormaps["plasma"](v), 0.5 + 2.5 * v)
     ax.plot(*goal, "*", color="tab:blue", ms=14, zorder=9)
     ax.set_title("best transition from each place, drive active (cf. Fig. 8b)")

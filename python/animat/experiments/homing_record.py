@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from animat.experiments.homing_figures import place_positions
+from animat.experiments.homing_figures import gradient_levels, place_positions
 from animat.recording import record
 
 __all__ = ["record_homing"]
@@ -29,8 +29,7 @@ def record_homing(
 
     places = place_positions(explore)
     pairs = brain.transition_pairs()
-    g = brain.gradient()
-    top = max(float(g.max()) if len(g) else 0.0, 1e-9)
+    g = gradient_levels(brain.gradient())
 
     def extra(rec: rr.RecordingStream, flip: Any) -> None:
         if len(places) == 0:
@@ -50,7 +49,7 @@ def record_homing(
             if d == a or d >= len(places) or a >= len(places):
                 continue
             strips.append(flip(np.array([places[d], places[a]])))
-            v = float(g[k]) / top if k < len(g) else 0.0
+            v = float(g[k]) if k < len(g) else 0.0
             colors.append([int(255 * v), int(80 + 100 * (1 - v)), int(255 * (1 - v))])
         if strips:
             rec.log(
