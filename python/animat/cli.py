@@ -61,6 +61,8 @@ def _run(args: argparse.Namespace) -> int:
     )
     if args.experiment == "explore":
         summary = run(steps=6000 if args.steps is None else args.steps, **common)
+    elif args.experiment == "perac":
+        summary = run(trials=args.trials, **common)
     else:
         summary = run(
             front_end=args.front_end,
@@ -122,7 +124,9 @@ def parser() -> argparse.ArgumentParser:
         default=3000,
         help="homing: brain iterations of the random walk (default: 3000, the paper's 45 min)",
     )
-    r.add_argument("--trials", type=int, default=16, help="homing: start positions (default: 16)")
+    r.add_argument(
+        "--trials", type=int, default=16, help="homing, perac: start positions (default: 16)"
+    )
     r.add_argument(
         "--goal",
         type=_goal,

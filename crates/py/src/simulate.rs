@@ -8,6 +8,7 @@ use std::sync::MutexGuard;
 
 use crate::brains::{lock, Commands, PyBrain, RandomWalk};
 use crate::errors::{Error, Result};
+use crate::perac::PerAcBrain;
 use crate::trace::Trace;
 use crate::transition::TransitionBrain;
 use crate::world::World;
@@ -22,6 +23,7 @@ fn is_native(obj: &Bound<'_, PyAny>) -> bool {
     obj.cast::<RandomWalk>().is_ok()
         || obj.cast::<Commands>().is_ok()
         || obj.cast::<TransitionBrain>().is_ok()
+        || obj.cast::<PerAcBrain>().is_ok()
 }
 
 fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
@@ -36,6 +38,7 @@ fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
 enum Guard<'a> {
     Boxed(MutexGuard<'a, Box<dyn Brain>>),
     Transition(MutexGuard<'a, animat_brain::transition::TransitionBrain>),
+    PerAc(MutexGuard<'a, animat_brain::perac::PerAcBrain>),
 }
 
 impl Guard<'_> {
@@ -43,6 +46,7 @@ impl Guard<'_> {
         match self {
             Guard::Boxed(g) => g.as_mut(),
             Guard::Transition(g) => crate::transition::as_brain(g),
+            Guard::PerAc(g) => crate::perac::as_brain(g),
         }
     }
 }
@@ -55,6 +59,8 @@ fn lock_native<'a>(obj: &'a Bound<'_, PyAny>) -> Result<Guard<'a>> {
         Ok(Guard::Boxed(lock(&c.get().inner)?))
     } else if let Ok(t) = obj.cast::<TransitionBrain>() {
         Ok(Guard::Transition(t.get().lock()?))
+    } else if let Ok(t) = obj.cast::<PerAcBrain>() {
+        Ok(Guard::PerAc(t.get().lock()?))
     } else {
         Err(Error::parameter("brain", "not a native brain"))
     }

@@ -2,8 +2,9 @@
 
 from animat.experiments.explore import explore
 from animat.experiments.homing import homing
+from animat.experiments.perac import perac
 
-__all__ = ["EXPERIMENTS", "explore", "homing"]
+__all__ = ["EXPERIMENTS", "explore", "homing", "perac"]
 
 #: Experiments by CLI name.
-EXPERIMENTS = {"explore": explore, "homing": homing}
+EXPERIMENTS = {"explore": explore, "homing": homing, "perac": perac}

@@ -11,6 +11,7 @@
 pub mod perac;
 
 pub mod attraction;
+pub mod brain;
 pub mod essential;
 pub mod place_cells;
 pub mod place_map;
@@ -18,6 +19,7 @@ pub mod place_map;
 use serde::{Deserialize, Serialize};
 
 pub use attraction::Attraction;
+pub use brain::{Evaluation, PerAcBrain, PerAcBrainParams};
 pub use essential::{Contacts, Drive, EssentialParams, Essentials, Need, VariableParams};
 pub use perac::{direction_to, Movement, PerAc, PerAcParams};
 pub use place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};

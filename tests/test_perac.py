@@ -1,0 +1,114 @@
+"""Paper 001's PerAc brain and its experiment, at small sizes."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import animat
+from animat.experiments import perac
+from animat.experiments.perac import teach, with_obstacle
+
+A, B = (1.5, 1.5), (5.5, 5.5)
+
+
+def _taught() -> tuple[animat.World, animat.PerAcBrain]:
+    world = animat.World(animat.Arena.preset("open-field"), seed=1)
+    brain = animat.PerAcBrain()
+    teach(world, brain, [A, B], 0.35, 3)
+    return world, brain
+
+
+def test_teaching_recruits_three_places_per_goal():
+    world, brain = _taught()
+    assert brain.place_count == 6
+    # At the first place learned around A (straight above it), the way is straight down.
+    world.teleport(A[0], A[1] + 0.35, 0.0)
+    brain.motivate(0, 1.0)
+    pot, winner, direction = brain.evaluate(world)
+    assert winner == 0
+    assert pot == pytest.approx(1.0, abs=1e-5)
+    assert direction == pytest.approx(-np.pi / 2, abs=1e-4)
+
+
+def test_motivation_chooses_the_goal_from_between():
+    world, brain = _taught()
+    world.teleport(3.5, 3.4, 0.0)
+    brain.motivate(0, 1.0)
+    brain.motivate(1, 0.2)
+    _, wa, da = brain.evaluate(world)
+    assert wa < 3 and np.cos(da - np.arctan2(A[1] - 3.4, A[0] - 3.5)) > 0.5
+    brain.motivate(0, 0.2)
+    brain.motivate(1, 1.0)
+    _, wb, db = brain.evaluate(world)
+    assert wb >= 3 and np.cos(db - np.arctan2(B[1] - 3.4, B[0] - 3.5)) > 0.5
+    brain.motivate(1, 0.0)
+    brain.motivate(0, 0.0)
+    assert brain.evaluate(world) == (0.0, None, None)
+
+
+def test_homes_in_the_simulator_and_exports():
+    world, brain = _taught()
+    brain.motivate(1, 1.0)
+    world.teleport(1.0, 4.0, 0.0)
+    tr = animat.simulate(world, brain, 3000, stop_at=(B[0], B[1], 0.3))
+    assert len(tr) < 3000
+    x, y, _ = world.pose
+    assert np.hypot(x - B[0], y - B[1]) <= 0.3
+    for name in ("perac.winner", "perac.places", "perac.potential", "perac.direction"):
+        assert name in tr.channels
+    assert brain.winner is not None and brain.winner >= 3
+    assert 0.0 < brain.potential <= 1.0
+    assert tr.brain == "perac"
+
+
+def test_parameters_are_validated_by_name():
+    with pytest.raises(animat.ParameterError, match="radius"):
+        animat.PerAcBrain(radius=-1.0)
+    with pytest.raises(animat.ParameterError, match="nonsense"):
+        animat.PerAcBrain(nonsense=1)
+    with pytest.raises(animat.ParameterError, match="motivation"):
+        animat.PerAcBrain().motivate(5, 1.0)
+    b = animat.PerAcBrain(k=3, period=0.25, motivations=3)
+    assert b.params["perac"]["k"] == 3 and b.params["period"] == 0.25
+    assert b.motivation == [0.0, 0.0, 0.0]
+
+
+def test_save_load_round_trip(tmp_path):
+    _, brain = _taught()
+    brain.motivate(1, 0.5)
+    path = tmp_path / "b.json"
+    brain.save(path)
+    back = animat.PerAcBrain.load(path)
+    assert back == brain
+    assert json.loads(back.to_json()) == json.loads(brain.to_json())
+    back.motivate(1, 0.7)
+    assert back != brain
+    with pytest.raises(animat.ParameterError, match="PerAcBrain"):
+        animat.PerAcBrain.from_json("{}")
+
+
+def test_obstacle_arena_has_a_wall_between_the_goals():
+    arena = with_obstacle(animat.Arena.preset("open-field"), A, B)
+    world = animat.World(arena)
+    assert not world.is_free(3.5, 3.5)
+    assert world.is_free(*A) and world.is_free(*B)
+
+
+def test_small_perac_run(tmp_path):
+    s = perac(trials=4, seed=0, out=tmp_path / "run")
+    assert s["perac.trials"] == 4
+    assert s["perac.success_rate"] >= 0.75
+    assert s["perac.path_ratio_median"] is not None and s["perac.path_ratio_median"] >= 1.0
+    assert "perac.obstacle_success_rate" in s
+    for name in ("summary.json", "config.toml", "recording.rrd", "brain.json"):
+        assert (tmp_path / "run" / name).is_file()
+    for name in ("potential_open_A", "potential_open_B", "trajectories_open"):
+        assert (tmp_path / "run" / "figures" / f"{name}.png").is_file()
+
+
+def test_goals_too_close_are_refused():
+    with pytest.raises(animat.ParameterError, match="goals"):
+        perac(goals=[(2.0, 2.0), (3.0, 3.0)], trials=2)
