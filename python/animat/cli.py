@@ -48,6 +48,8 @@ def _run(args: argparse.Namespace) -> int:
     from animat.experiments import EXPERIMENTS
 
     run = EXPERIMENTS[args.experiment]
+    if args.arena is None:
+        args.arena = "two-rooms" if args.experiment == "detour" else "open-field"
     stem = Path(str(args.arena)).stem
     out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
     common = dict(
@@ -61,7 +63,7 @@ def _run(args: argparse.Namespace) -> int:
     )
     if args.experiment == "explore":
         summary = run(steps=6000 if args.steps is None else args.steps, **common)
-    elif args.experiment == "perac":
+    elif args.experiment in ("perac", "detour"):
         summary = run(trials=args.trials, **common)
     else:
         summary = run(
@@ -74,7 +76,8 @@ def _run(args: argparse.Namespace) -> int:
     if not args.quiet:
         print(json.dumps(summary, indent=2, sort_keys=True))
     print(f"run folder: {out}")
-    print(f"open the recording with: rerun {out / 'recording.rrd'}")
+    if (out / "recording.rrd").exists():
+        print(f"open the recording with: rerun {out / 'recording.rrd'}")
     return 0
 
 
@@ -107,7 +110,9 @@ def parser() -> argparse.ArgumentParser:
     )
     r.add_argument("experiment", choices=sorted(EXPERIMENTS), help="which experiment")
     r.add_argument(
-        "--arena", default="open-field", help="preset name or arena TOML file (default: open-field)"
+        "--arena",
+        default=None,
+        help="preset name or arena TOML file (default: open-field; detour: two-rooms)",
     )
     r.add_argument(
         "--steps", type=int, default=None, help="explore: simulation steps (default: 6000)"

@@ -7,6 +7,7 @@ mod arena;
 mod brains;
 mod convert;
 mod errors;
+mod map_brain;
 mod perac;
 mod senses;
 mod simulate;
@@ -25,6 +26,7 @@ fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<brains::Commands>()?;
     m.add_class::<transition::TransitionBrain>()?;
     m.add_class::<perac::PerAcBrain>()?;
+    m.add_class::<map_brain::MapBrain>()?;
     m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::run_batch, m)?)?;

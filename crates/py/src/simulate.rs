@@ -8,6 +8,7 @@ use std::sync::MutexGuard;
 
 use crate::brains::{lock, Commands, PyBrain, RandomWalk};
 use crate::errors::{Error, Result};
+use crate::map_brain::MapBrain;
 use crate::perac::PerAcBrain;
 use crate::trace::Trace;
 use crate::transition::TransitionBrain;
@@ -24,6 +25,7 @@ fn is_native(obj: &Bound<'_, PyAny>) -> bool {
         || obj.cast::<Commands>().is_ok()
         || obj.cast::<TransitionBrain>().is_ok()
         || obj.cast::<PerAcBrain>().is_ok()
+        || obj.cast::<MapBrain>().is_ok()
 }
 
 fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
@@ -39,6 +41,7 @@ enum Guard<'a> {
     Boxed(MutexGuard<'a, Box<dyn Brain>>),
     Transition(MutexGuard<'a, animat_brain::transition::TransitionBrain>),
     PerAc(MutexGuard<'a, animat_brain::perac::PerAcBrain>),
+    Map(MutexGuard<'a, animat_brain::perac::MapBrain>),
 }
 
 impl Guard<'_> {
@@ -47,6 +50,7 @@ impl Guard<'_> {
             Guard::Boxed(g) => g.as_mut(),
             Guard::Transition(g) => crate::transition::as_brain(g),
             Guard::PerAc(g) => crate::perac::as_brain(g),
+            Guard::Map(g) => crate::map_brain::as_brain(g),
         }
     }
 }
@@ -61,6 +65,8 @@ fn lock_native<'a>(obj: &'a Bound<'_, PyAny>) -> Result<Guard<'a>> {
         Ok(Guard::Transition(t.get().lock()?))
     } else if let Ok(t) = obj.cast::<PerAcBrain>() {
         Ok(Guard::PerAc(t.get().lock()?))
+    } else if let Ok(t) = obj.cast::<MapBrain>() {
+        Ok(Guard::Map(t.get().lock()?))
     } else {
         Err(Error::parameter("brain", "not a native brain"))
     }

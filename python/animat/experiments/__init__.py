@@ -1,10 +1,11 @@
 """Experiment protocols: each writes a run folder (see `animat run --help`)."""
 
+from animat.experiments.detour import detour
 from animat.experiments.explore import explore
 from animat.experiments.homing import homing
 from animat.experiments.perac import perac
 
-__all__ = ["EXPERIMENTS", "explore", "homing", "perac"]
+__all__ = ["EXPERIMENTS", "detour", "explore", "homing", "perac"]
 
 #: Experiments by CLI name.
-EXPERIMENTS = {"explore": explore, "homing": homing, "perac": perac}
+EXPERIMENTS = {"detour": detour, "explore": explore, "homing": homing, "perac": perac}
