@@ -31,6 +31,13 @@ def test_explores_links_saves_and_plans(tmp_path):
         brain.set_goal(10**6, 0)
     with pytest.raises(animat.ParameterError):
         animat.MapBrain(nonsense=1)
+    # PerAc's goal places ("turn back and look"), outside the map.
+    n = brain.place_count
+    assert brain.goal_place_count == 0
+    assert brain.learn_goal_place(world, 0, (6.8, 1.2)) == 0
+    assert brain.goal_place_count == 1 and brain.place_count == n
+    with pytest.raises(animat.ParameterError):
+        brain.learn_goal_place(world, 5, (6.8, 1.2))
     brain.save(tmp_path / "b.json")
     assert animat.MapBrain.load(tmp_path / "b.json") == brain
     animat.simulate(world, brain, 200)

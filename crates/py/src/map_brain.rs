@@ -191,6 +191,12 @@ impl MapBrain {
         Ok(self.lock()?.places())
     }
 
+    /// Number of PerAc goal places (`learn_goal_place`).
+    #[getter]
+    fn goal_place_count(&self) -> Result<usize> {
+        Ok(self.lock()?.goal_places())
+    }
+
     /// Number of links of the map.
     #[getter]
     fn link_count(&self) -> Result<usize> {
@@ -249,6 +255,33 @@ impl MapBrain {
             ));
         }
         Ok(())
+    }
+
+    /// "Turn back and look" (PerAc): learns a goal place where the robot of `world`
+    /// stands, associated with the direction from here to `goal` (x, y) and with
+    /// `motivation`; in the goal's place the robot follows these places' direction instead
+    /// of the plan. Returns the goal place's index.
+    #[pyo3(signature = (world, motivation, goal))]
+    fn learn_goal_place(
+        &self,
+        world: &World,
+        motivation: usize,
+        goal: (f64, f64),
+    ) -> Result<usize> {
+        let mut b = self.lock()?;
+        motivation_arg(&b, motivation)?;
+        if !(goal.0.is_finite() && goal.1.is_finite()) {
+            return Err(Error::parameter("goal", "must be two finite coordinates"));
+        }
+        let s = sense_for(world)?;
+        let [x, y, _] = s.position.unwrap_or([0.0; 3]);
+        let dir = (goal.1 - y).atan2(goal.0 - x) as f32;
+        b.learn_goal_place(motivation, dir, &s).ok_or_else(|| {
+            Error::parameter(
+                "world",
+                "no landmark in sight (or the place cells are full)",
+            )
+        })
     }
 
     /// Standing in zone `zone` marks the current place as a goal of `motivation`

@@ -5,9 +5,10 @@ reached in a straight line from the first room. (a) PerAc alone: three places ta
 around the goal ("turn back and look", as `animat run perac`), then homing from starts
 in the first room (x < 3.5). (b) The cognitive map: a `MapBrain` explores both rooms
 (no motivation: random headings, a new one on entering another place), the place
-recognised at the goal is made the goal, then homing from the same starts by max-rule
-goal diffusion and sub-goals. A trial ends within `GOAL_RADIUS` of the goal or on a
-timeout.
+recognised at the goal is made the goal, PerAc's three places are taught around the
+goal as in (a), then homing from the same starts by max-rule goal diffusion and
+sub-goals, the PerAc places taking over in the goal's place. A trial ends within
+`GOAL_RADIUS` of the goal or on a timeout.
 """
 
 from __future__ import annotations
@@ -171,6 +172,11 @@ def detour(
     if goal_place is None:
         raise ParameterError("the map recognises no place at the goal")
     brain.set_goal(goal_place, 0)
+    # PerAc's goal places, taught as in (a): the local homing near the goal.
+    for k in range(places):
+        a = np.pi / 2 + 2 * np.pi * k / places
+        mworld.teleport(g[0] + radius * np.cos(a), g[1] + radius * np.sin(a), float(a + np.pi))
+        brain.learn_goal_place(mworld, 0, g)
     brain.motivate(0, 1.0)
     m_results, m_traces = _trials(mworld, brain, g, starts, timeout_steps)
 

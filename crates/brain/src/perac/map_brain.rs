@@ -21,6 +21,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::brain::sightings;
+use super::perac::{PerAc, PerAcParams};
 use super::place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
 use super::place_map::{MapParams, PlaceMap, Subgoals};
 use crate::brain::{Brain, BrainError, Exports};
@@ -103,6 +104,10 @@ pub struct MapBrain {
     pub learning: bool,
     /// The sub-goal chain.
     pub plan: Subgoals,
+    /// PerAc's goal places (paper 001, Sections 4–5), outside the map: the local homing
+    /// that takes over from the plan near the goal.
+    #[serde(default)]
+    pub homing: GoalPlaces,
     /// The goal activity G of the last iteration.
     pub activity: Vec<f32>,
     rng: ChaCha8Rng,
@@ -119,6 +124,29 @@ pub struct MapBrain {
     avoided: bool,
     #[serde(skip)]
     scratch: Buffers,
+}
+
+/// PerAc's places learned around the goals ("turn back and look"), kept apart from the
+/// map's places: their own eq-1 cells, each associated with the direction of its goal
+/// and with a motivation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GoalPlaces {
+    /// Eq 1's cells of the goal places.
+    pub cells: AzimuthPlaceCells,
+    /// The direction of the goal associated with each cell.
+    pub perac: PerAc,
+    /// `motivation[i]`: the motivation cell i is tied to.
+    pub motivation: Vec<u32>,
+}
+
+impl Default for GoalPlaces {
+    fn default() -> Self {
+        Self {
+            cells: AzimuthPlaceCells::new(PlaceCellParams::default()),
+            perac: PerAc::new(PerAcParams::default()),
+            motivation: Vec::new(),
+        }
+    }
 }
 
 #[derive(Clone, Debug, Default)]
@@ -156,6 +184,10 @@ impl MapBrain {
             goal_zones: Vec::new(),
             learning: true,
             plan: Subgoals::default(),
+            homing: GoalPlaces {
+                cells: AzimuthPlaceCells::new(params.place_cells),
+                ..GoalPlaces::default()
+            },
             activity: Vec::new(),
             rng: ChaCha8Rng::seed_from_u64(seed),
             place: None,
@@ -220,6 +252,54 @@ impl MapBrain {
             g.push(place as u32);
         }
         true
+    }
+
+    /// "Turn back and look" (PerAc, paper 001 Section 4): learns a goal place from the
+    /// landmarks seen now, associated with `direction` (absolute, rad: the way to the
+    /// goal from here) and with `motivation`. In a goal place of the map of a motivation
+    /// on, the robot follows the direction of the most recognised
+    /// goal place instead of the plan. Returns the goal place's index, or None when no
+    /// landmark is seen, the cells are full or the motivation is unknown.
+    pub fn learn_goal_place(
+        &mut self,
+        motivation: usize,
+        direction: f32,
+        senses: &Senses,
+    ) -> Option<usize> {
+        if motivation >= self.motivation.len() {
+            return None;
+        }
+        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let mut act = std::mem::take(&mut self.scratch.act);
+        sightings(senses, &mut seen);
+        self.homing.cells.activities(&seen, &mut act);
+        let cell = self.homing.cells.force_learn(&seen, &mut act);
+        self.scratch.seen = seen;
+        self.scratch.act = act;
+        let cell = cell?;
+        self.homing.perac.associate(cell, direction);
+        self.homing.motivation.resize(cell + 1, 0);
+        self.homing.motivation[cell] = motivation as u32;
+        Some(cell)
+    }
+
+    /// Number of PerAc goal places.
+    pub fn goal_places(&self) -> usize {
+        self.homing.cells.len()
+    }
+
+    /// The PerAc direction of the goal places for `seen`: the one of the most
+    /// recognised goal place of a motivation on (scores Act·Motiv).
+    fn homing_movement(&self, seen: &[Sighting], act: &mut Vec<f32>) -> Option<f32> {
+        if self.homing.cells.is_empty() {
+            return None;
+        }
+        self.homing.cells.activities(seen, act);
+        for (i, a) in act.iter_mut().enumerate() {
+            let m = self.homing.motivation.get(i).copied().unwrap_or(0) as usize;
+            *a *= self.motivation.get(m).copied().unwrap_or(0.0);
+        }
+        Some(self.homing.perac.movement(act)?.direction)
     }
 
     /// The circular mean of the movement directions recorded from `i` to `j` (rad).
@@ -300,6 +380,7 @@ impl MapBrain {
         self.avoided = false;
         let winner = AzimuthPlaceCells::winner(&act);
         let recognition = winner.map_or(0.0, |w| act[w]);
+        let homing = self.homing_movement(&seen, &mut act);
         self.scratch.seen = seen;
         self.scratch.act = act;
         self.map.resize(self.places());
@@ -361,8 +442,16 @@ impl MapBrain {
                 .iter()
                 .enumerate()
                 .any(|(m, g)| self.motivation[m] > 0.0 && g.contains(&(place as u32)));
+            if let (true, Some(direction)) = (is_goal, homing) {
+                // In a goal place with PerAc goal places learned (paper 001, Sections
+                // 4–5): the map has brought the robot to the goal's neighbourhood, the
+                // direction of the most recognised PerAc place brings it home.
+                self.plan.release();
+                self.target = Some(direction);
+                return;
+            }
             if is_goal {
-                // In a goal place: climb its recognition (keep the heading while it
+                // In a goal place without PerAc places: climb its recognition (keep the heading while it
                 // grows, a new one when it falls) toward where it was learned.
                 self.plan.release();
                 if recognition + 1e-4 < last_recognition && !changed || self.target.is_none() {
@@ -637,6 +726,48 @@ mod tests {
                 "{p:?}"
             );
             if (p[0] - goal[0]).hypot(p[1] - goal[1]) < 0.3 {
+                return;
+            }
+        }
+        panic!("never reached the goal: ended at {p:?}");
+    }
+
+    #[test]
+    fn perac_goal_places_bring_it_home_from_the_goal_place() {
+        // The map's goal place is at ROUTE[4]; the goal itself 0.36 m away, with PerAc's
+        // three places learned 0.35 m around it, each with the direction of the goal.
+        let mut b = hand_built(&ROUTE);
+        b.learning = false;
+        b.set_goal(4, 0);
+        let goal = [4.2_f32, 4.3];
+        for k in 0..3 {
+            let a = PI / 2.0 + 2.0 * PI * k as f32 / 3.0;
+            let at = [goal[0] + 0.35 * a.cos(), goal[1] + 0.35 * a.sin()];
+            let s = senses_at(at, a + PI, 0.0);
+            assert_eq!(b.learn_goal_place(0, direction_to(at, goal), &s), Some(k));
+        }
+        assert_eq!(b.learn_goal_place(3, 0.0, &senses_at(goal, 0.0, 0.0)), None);
+        assert_eq!(b.goal_places(), 3);
+        assert_eq!(b.places(), 5, "the map is unchanged");
+        b.motivate(0, 1.0);
+        // Far from the goal the plan steers; in the goal place PerAc does.
+        b.step(&senses_at(ROUTE[0], 0.0, 0.0)).unwrap();
+        assert_eq!(b.subgoal(), Some(1));
+        let mut c = b.clone();
+        c.reset();
+        c.step(&senses_at(ROUTE[4], 0.0, 0.0)).unwrap();
+        assert_eq!(c.place(), Some(4));
+        let d = c.homing.perac.directions.iter().flatten();
+        assert!(d.into_iter().any(|&d| (c.target.unwrap() - d).abs() < 1e-6));
+        // Closed loop from the start of the route: within 0.15 m of the goal.
+        b.reset();
+        let (mut p, mut h) = ([1.0_f32, 1.2_f32], 2.5_f32);
+        for k in 0..6000 {
+            let m = b.step(&senses_at(p, h, k as f64 * 0.05)).unwrap();
+            h += (m.turn * 0.05) as f32;
+            p[0] += (m.forward * 0.05) as f32 * h.cos();
+            p[1] += (m.forward * 0.05) as f32 * h.sin();
+            if (p[0] - goal[0]).hypot(p[1] - goal[1]) < 0.15 {
                 return;
             }
         }

@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 pub use attraction::Attraction;
 pub use brain::{Evaluation, PerAcBrain, PerAcBrainParams};
 pub use essential::{Contacts, Drive, EssentialParams, Essentials, Need, VariableParams};
-pub use map_brain::{MapBrain, MapBrainParams};
+pub use map_brain::{GoalPlaces, MapBrain, MapBrainParams};
 pub use perac::{direction_to, Movement, PerAc, PerAcParams};
 pub use place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
 pub use place_map::{Diffusion, MapParams, PlaceMap, Subgoals};
