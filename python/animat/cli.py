@@ -49,7 +49,7 @@ def _run(args: argparse.Namespace) -> int:
 
     run = EXPERIMENTS[args.experiment]
     if args.arena is None:
-        args.arena = "two-rooms" if args.experiment == "detour" else "open-field"
+        args.arena = {"detour": "two-rooms", "t-maze": "t-maze"}.get(args.experiment, "open-field")
     stem = Path(str(args.arena)).stem
     out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
     common = dict(
@@ -63,6 +63,8 @@ def _run(args: argparse.Namespace) -> int:
     )
     if args.experiment == "explore":
         summary = run(steps=6000 if args.steps is None else args.steps, **common)
+    elif args.experiment == "t-maze":
+        summary = run(episodes=args.episodes, **common)
     elif args.experiment in ("perac", "detour"):
         summary = run(trials=args.trials, **common)
     else:
@@ -112,7 +114,10 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument(
         "--arena",
         default=None,
-        help="preset name or arena TOML file (default: open-field; detour: two-rooms)",
+        help=(
+            "preset name or arena TOML file "
+            "(default: open-field; detour: two-rooms; t-maze: t-maze)"
+        ),
     )
     r.add_argument(
         "--steps", type=int, default=None, help="explore: simulation steps (default: 6000)"
@@ -138,6 +143,9 @@ def parser() -> argparse.ArgumentParser:
         default=None,
         metavar="X,Y",
         help="homing: the goal, discovered when first passed (default: where the walk ends)",
+    )
+    r.add_argument(
+        "--episodes", type=int, default=40, help="t-maze: episodes from the nest (default: 40)"
     )
     r.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     r.add_argument("--dt", type=float, default=0.05, help="time step in seconds (default: 0.05)")
