@@ -21,65 +21,12 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::brain::sightings;
-use super::perac::{PerAc, PerAcParams};
-use super::place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
-use super::place_map::{MapParams, PlaceMap, Subgoals};
+pub use super::goal_places::GoalPlaces;
+pub use super::map_brain_params::MapBrainParams;
+use super::place_cells::{AzimuthPlaceCells, Sighting};
+use super::place_map::{PlaceMap, Subgoals};
 use crate::brain::{Brain, BrainError, Exports};
 use crate::senses::{Motor, Needs, Senses};
-
-/// Parameters of the cognitive-map brain.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct MapBrainParams {
-    /// RT and the size bound of the place cells (eq 1).
-    pub place_cells: PlaceCellParams,
-    /// C, λ and the trace of eq 3; one time unit of eq 3 is one iteration (ours).
-    pub map: MapParams,
-    /// Number of motivations (goals). Ours: 2.
-    pub motivations: usize,
-    /// dR/dt of eq 3 (the reward rate input). Ours: 0 (no reward modulation).
-    pub reward_rate: f32,
-    /// Time between two iterations of the network (s). Ours: 0.5 s.
-    pub period: f64,
-    /// Cruising speed (m/s). Ours, as the other brains.
-    pub speed: f64,
-    /// Proportional gain from heading error to turn rate (1/s).
-    pub heading_gain: f64,
-    /// Range readings below this trigger the reflex (m).
-    pub reflex_distance: f32,
-    /// Turn rate of the reflex (rad/s).
-    pub reflex_turn: f64,
-    /// How long the heading the reflex left is held before the map steers again (s).
-    pub reflex_hold: f64,
-    /// The end of an obstacle avoidance forces a recruitment when max_i Act_Pi is under
-    /// this (above 1: always, the paper's rule; ours 0.95, so that the reflex flickering along
-    /// a wall does not pile up places).
-    pub avoidance_rt: f32,
-    /// Iterations in the same place while following the gradient before a few random
-    /// headings (ours: a stall recovery, as paper 000's brain).
-    pub patience: u32,
-    /// Iterations of exploration after a stall.
-    pub wander: u32,
-}
-
-impl Default for MapBrainParams {
-    fn default() -> Self {
-        Self {
-            place_cells: PlaceCellParams::default(),
-            map: MapParams::default(),
-            motivations: 2,
-            reward_rate: 0.0,
-            avoidance_rt: 0.95,
-            period: 0.5,
-            speed: 0.15,
-            heading_gain: 2.0,
-            reflex_distance: 0.2,
-            reflex_turn: 2.0,
-            reflex_hold: 2.0,
-            patience: 40,
-            wander: 6,
-        }
-    }
-}
 
 /// The learned state and the episode's state of the cognitive-map brain.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -124,29 +71,6 @@ pub struct MapBrain {
     avoided: bool,
     #[serde(skip)]
     scratch: Buffers,
-}
-
-/// PerAc's places learned around the goals ("turn back and look"), kept apart from the
-/// map's places: their own eq-1 cells, each associated with the direction of its goal
-/// and with a motivation.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GoalPlaces {
-    /// Eq 1's cells of the goal places.
-    pub cells: AzimuthPlaceCells,
-    /// The direction of the goal associated with each cell.
-    pub perac: PerAc,
-    /// `motivation[i]`: the motivation cell i is tied to.
-    pub motivation: Vec<u32>,
-}
-
-impl Default for GoalPlaces {
-    fn default() -> Self {
-        Self {
-            cells: AzimuthPlaceCells::new(PlaceCellParams::default()),
-            perac: PerAc::new(PerAcParams::default()),
-            motivation: Vec::new(),
-        }
-    }
 }
 
 #[derive(Clone, Debug, Default)]
@@ -288,44 +212,6 @@ impl MapBrain {
         self.homing.cells.len()
     }
 
-    /// The PerAc direction of the goal places for `seen`: the one of the most
-    /// recognised goal place of a motivation on (scores Act·Motiv).
-    fn homing_movement(&self, seen: &[Sighting], act: &mut Vec<f32>) -> Option<f32> {
-        if self.homing.cells.is_empty() {
-            return None;
-        }
-        self.homing.cells.activities(seen, act);
-        for (i, a) in act.iter_mut().enumerate() {
-            let m = self.homing.motivation.get(i).copied().unwrap_or(0) as usize;
-            *a *= self.motivation.get(m).copied().unwrap_or(0.0);
-        }
-        Some(self.homing.perac.movement(act)?.direction)
-    }
-
-    /// The circular mean of the movement directions recorded from `i` to `j` (rad).
-    pub fn direction(&self, i: usize, j: usize) -> Option<f32> {
-        let row = self.directions.get(i)?;
-        let k = row.binary_search_by_key(&(j as u32), |e| e.0).ok()?;
-        let (_, c, s) = row[k];
-        (c.hypot(s) > 1e-6).then(|| s.atan2(c))
-    }
-
-    /// Adds a movement direction to the link i → j's running circular mean.
-    pub fn record_direction(&mut self, i: usize, j: usize, heading: f32) {
-        if self.directions.len() <= i {
-            self.directions.resize(i + 1, Vec::new());
-        }
-        let row = &mut self.directions[i];
-        let (c, s) = (heading.cos(), heading.sin());
-        match row.binary_search_by_key(&(j as u32), |e| e.0) {
-            Ok(k) => {
-                row[k].1 += c;
-                row[k].2 += s;
-            }
-            Err(k) => row.insert(k, (j as u32, c, s)),
-        }
-    }
-
     /// The most recognised place for `senses` and its activity, without learning.
     pub fn recognise(&mut self, senses: &Senses) -> (Option<usize>, f32) {
         let mut seen = std::mem::take(&mut self.scratch.seen);
@@ -380,7 +266,7 @@ impl MapBrain {
         self.avoided = false;
         let winner = AzimuthPlaceCells::winner(&act);
         let recognition = winner.map_or(0.0, |w| act[w]);
-        let homing = self.homing_movement(&seen, &mut act);
+        let homing = self.homing.movement(&self.motivation, &seen, &mut act);
         self.scratch.seen = seen;
         self.scratch.act = act;
         self.map.resize(self.places());
@@ -597,250 +483,5 @@ impl Brain for MapBrain {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::perac::perac::direction_to;
-    use crate::senses::{Landmark, Range};
-
-    const LANDMARKS: [(u32, [f32; 2]); 4] = [
-        (1, [5.0, 0.0]),
-        (2, [5.0, 5.0]),
-        (3, [0.0, 5.0]),
-        (4, [0.0, 0.0]),
-    ];
-
-    fn senses_at(p: [f32; 2], heading: f32, t: f64) -> Senses {
-        Senses {
-            time: t,
-            dt: 0.05,
-            compass: heading as f64,
-            landmarks: LANDMARKS
-                .iter()
-                .map(|&(id, l)| Landmark {
-                    id,
-                    azimuth: direction_to(p, l) - heading,
-                    distance: (l[0] - p[0]).hypot(l[1] - p[1]),
-                })
-                .collect(),
-            range: vec![Range {
-                name: "ir".into(),
-                angles: vec![0.0],
-                values: vec![0.5],
-                max_range: 0.5,
-            }],
-            ..Senses::default()
-        }
-    }
-
-    /// Places learned at `points` (in order), each linked both ways to the next with
-    /// weight 0.9 and the true directions between them.
-    fn hand_built(points: &[[f32; 2]]) -> MapBrain {
-        let mut b = MapBrain::new(MapBrainParams::default(), 1);
-        let mut act = Vec::new();
-        for &p in points {
-            let s = senses_at(p, 0.0, 0.0);
-            let mut seen = Vec::new();
-            sightings(&s, &mut seen);
-            b.cells.activities(&seen, &mut act);
-            b.cells.force_learn(&seen, &mut act).unwrap();
-        }
-        for k in 0..points.len() - 1 {
-            let (a, c) = (points[k], points[k + 1]);
-            b.map.set_link(k, k + 1, 0.9);
-            b.map.set_link(k + 1, k, 0.9);
-            b.record_direction(k, k + 1, direction_to(a, c));
-            b.record_direction(k + 1, k, direction_to(c, a));
-        }
-        b
-    }
-
-    /// An L-shaped route around (2.5, 2.5): 0 at the bottom left, 4 at the top right.
-    const ROUTE: [[f32; 2]; 5] = [[1.0, 1.0], [2.5, 1.0], [4.0, 1.0], [4.0, 2.5], [4.0, 4.0]];
-
-    #[test]
-    fn directions_are_circular_means() {
-        let mut b = MapBrain::new(MapBrainParams::default(), 0);
-        b.record_direction(0, 1, 3.0);
-        b.record_direction(0, 1, -3.0);
-        // Mean of ±3 rad is π (not 0).
-        assert!((b.direction(0, 1).unwrap().abs() - PI).abs() < 1e-5);
-        b.record_direction(0, 2, 0.2);
-        b.record_direction(0, 2, 0.4);
-        assert!((b.direction(0, 2).unwrap() - 0.3).abs() < 1e-5);
-        assert_eq!(b.direction(1, 0), None);
-        assert_eq!(b.direction(0, 5), None);
-    }
-
-    #[test]
-    fn plans_along_the_hand_built_map() {
-        let mut b = hand_built(&ROUTE);
-        b.learning = false;
-        assert_eq!(b.places(), 5);
-        assert_eq!(b.links(), 8);
-        assert!(b.set_goal(4, 1));
-        assert!(!b.set_goal(9, 1) && !b.set_goal(0, 5));
-        b.motivate(1, 1.0);
-        // At place 0: the gradient goes 0 → 1, the heading is the stored one (east).
-        b.step(&senses_at(ROUTE[0], 2.0, 0.0)).unwrap();
-        assert_eq!(b.place(), Some(0));
-        assert_eq!(b.subgoal(), Some(1));
-        assert!(b.target.unwrap().abs() < 1e-5, "{:?}", b.target);
-        // Max-rule activity 0.9^4 here.
-        assert!((b.goal_activity() - 0.9_f32.powi(4)).abs() < 1e-5);
-        // At place 2 (place 1 reached and inhibited): head north toward 3.
-        b.step(&senses_at(ROUTE[1], 0.0, 0.5)).unwrap();
-        assert_eq!(b.subgoal(), Some(2));
-        b.step(&senses_at(ROUTE[2], 0.0, 1.0)).unwrap();
-        assert_eq!(b.subgoal(), Some(3));
-        assert!((b.target.unwrap() - PI / 2.0).abs() < 1e-5);
-        assert!(b.plan.inhibited[0] && b.plan.inhibited[1] && b.plan.inhibited[2]);
-        let mut out = Exports::default();
-        b.export(&mut out);
-        assert_eq!(out.values["map.place"], vec![2.0]);
-        assert_eq!(out.values["map.subgoal"], vec![3.0]);
-        assert_eq!(out.values["map.places"], vec![5.0]);
-        assert!((out.values["map.goal_activity"][0] - 0.81).abs() < 1e-5);
-        // No motivation: no plan, exploration.
-        b.motivate(1, 0.0);
-        b.step(&senses_at(ROUTE[3], 0.0, 1.5)).unwrap();
-        assert_eq!(b.subgoal(), None);
-        assert_eq!(b.goal_activity(), 0.0);
-    }
-
-    #[test]
-    fn homes_around_the_corner_in_closed_loop() {
-        let mut b = hand_built(&ROUTE);
-        b.learning = false;
-        b.set_goal(4, 0);
-        b.motivate(0, 1.0);
-        let goal = ROUTE[4];
-        let (mut p, mut h) = ([1.0_f32, 1.2_f32], 2.5_f32);
-        for k in 0..4000 {
-            let m = b.step(&senses_at(p, h, k as f64 * 0.05)).unwrap();
-            h += (m.turn * 0.05) as f32;
-            p[0] += (m.forward * 0.05) as f32 * h.cos();
-            p[1] += (m.forward * 0.05) as f32 * h.sin();
-            // The straight way (through the middle) is forbidden: a wall.
-            assert!(
-                !(p[0] > 1.8 && p[0] < 3.2 && p[1] > 1.8 && p[1] < 3.2),
-                "{p:?}"
-            );
-            if (p[0] - goal[0]).hypot(p[1] - goal[1]) < 0.3 {
-                return;
-            }
-        }
-        panic!("never reached the goal: ended at {p:?}");
-    }
-
-    #[test]
-    fn perac_goal_places_bring_it_home_from_the_goal_place() {
-        // The map's goal place is at ROUTE[4]; the goal itself 0.36 m away, with PerAc's
-        // three places learned 0.35 m around it, each with the direction of the goal.
-        let mut b = hand_built(&ROUTE);
-        b.learning = false;
-        b.set_goal(4, 0);
-        let goal = [4.2_f32, 4.3];
-        for k in 0..3 {
-            let a = PI / 2.0 + 2.0 * PI * k as f32 / 3.0;
-            let at = [goal[0] + 0.35 * a.cos(), goal[1] + 0.35 * a.sin()];
-            let s = senses_at(at, a + PI, 0.0);
-            assert_eq!(b.learn_goal_place(0, direction_to(at, goal), &s), Some(k));
-        }
-        assert_eq!(b.learn_goal_place(3, 0.0, &senses_at(goal, 0.0, 0.0)), None);
-        assert_eq!(b.goal_places(), 3);
-        assert_eq!(b.places(), 5, "the map is unchanged");
-        b.motivate(0, 1.0);
-        // Far from the goal the plan steers; in the goal place PerAc does.
-        b.step(&senses_at(ROUTE[0], 0.0, 0.0)).unwrap();
-        assert_eq!(b.subgoal(), Some(1));
-        let mut c = b.clone();
-        c.reset();
-        c.step(&senses_at(ROUTE[4], 0.0, 0.0)).unwrap();
-        assert_eq!(c.place(), Some(4));
-        let d = c.homing.perac.directions.iter().flatten();
-        assert!(d.into_iter().any(|&d| (c.target.unwrap() - d).abs() < 1e-6));
-        // Closed loop from the start of the route: within 0.15 m of the goal.
-        b.reset();
-        let (mut p, mut h) = ([1.0_f32, 1.2_f32], 2.5_f32);
-        for k in 0..6000 {
-            let m = b.step(&senses_at(p, h, k as f64 * 0.05)).unwrap();
-            h += (m.turn * 0.05) as f32;
-            p[0] += (m.forward * 0.05) as f32 * h.cos();
-            p[1] += (m.forward * 0.05) as f32 * h.sin();
-            if (p[0] - goal[0]).hypot(p[1] - goal[1]) < 0.15 {
-                return;
-            }
-        }
-        panic!("never reached the goal: ended at {p:?}");
-    }
-
-    #[test]
-    fn explores_learns_links_and_directions() {
-        let mut b = MapBrain::new(MapBrainParams::default(), 3);
-        // Walk east along y = 1 at the commanded speed, whatever the brain wants.
-        let mut p = [0.5_f32, 1.0];
-        for k in 0..800 {
-            b.step(&senses_at(p, 0.0, k as f64 * 0.05)).unwrap();
-            p[0] += 0.15 * 0.05;
-            if p[0] > 4.5 {
-                break;
-            }
-        }
-        assert!(b.places() >= 3, "{}", b.places());
-        assert!(b.links() >= b.places() - 1);
-        // Every recorded direction of a forward link points east.
-        for (i, row) in b.directions.iter().enumerate() {
-            for &(j, _, _) in row {
-                if j as usize > i {
-                    assert!(b.direction(i, j as usize).unwrap().abs() < 0.1);
-                }
-            }
-        }
-        assert!(b.map.weight(0, 1) > 0.0);
-    }
-
-    #[test]
-    fn zone_discovers_the_goal_and_reflex_has_priority() {
-        let mut b = hand_built(&ROUTE);
-        b.params.avoidance_rt = 1.01;
-        b.goal_zones.push((7, 1));
-        let mut s = senses_at(ROUTE[2], 0.0, 0.0);
-        s.zones = vec![7];
-        b.step(&s).unwrap();
-        assert_eq!(b.goals[1], vec![2]);
-        assert!(!b.needs().landmarks, "0.05 s later is no iteration");
-        let mut s = senses_at(ROUTE[2], 0.0, 0.05);
-        s.range[0].values[0] = 0.05;
-        let m = b.step(&s).unwrap();
-        assert!(m.turn.abs() >= b.params.reflex_turn - 1e-9);
-        // Leaving the reflex forces a recruitment at the next iteration.
-        let n = b.places();
-        b.step(&senses_at(ROUTE[2], 0.0, 0.1)).unwrap();
-        b.step(&senses_at(ROUTE[2], 0.0, 0.5)).unwrap();
-        assert_eq!(b.places(), n + 1);
-    }
-
-    #[test]
-    fn saved_state_loads_back_identical() {
-        let mut b = hand_built(&ROUTE);
-        b.set_goal(4, 0);
-        b.motivate(0, 0.8);
-        for k in 0..30 {
-            b.step(&senses_at(
-                [1.0 + 0.05 * k as f32, 1.0],
-                0.0,
-                k as f64 * 0.05,
-            ))
-            .unwrap();
-        }
-        let text = serde_json::to_string(&b).unwrap();
-        let c: MapBrain = serde_json::from_str(&text).unwrap();
-        assert_eq!(b, c);
-        let (mut b2, mut c2) = (b.clone(), c);
-        for k in 30..60 {
-            let s = senses_at([2.5, 1.2], 0.3, k as f64 * 0.05);
-            assert_eq!(b2.step(&s).unwrap(), c2.step(&s).unwrap());
-        }
-        assert_eq!(b2, c2);
-    }
-}
+#[path = "map_brain_tests.rs"]
+mod tests;

@@ -13,7 +13,10 @@ pub mod perac;
 pub mod attraction;
 pub mod brain;
 pub mod essential;
+pub mod goal_places;
+mod link_directions;
 pub mod map_brain;
+pub mod map_brain_params;
 pub mod place_cells;
 pub mod place_map;
 

@@ -1,0 +1,52 @@
+//! PerAc's goal places of `MapBrain` (paper 001, Sections 4–5): the local homing that
+//! takes over from the map's plan near the goal.
+
+use serde::{Deserialize, Serialize};
+
+use super::perac::{PerAc, PerAcParams};
+use super::place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
+
+/// PerAc's places learned around the goals ("turn back and look"), kept apart from the
+/// map's places: their own eq-1 cells, each associated with the direction of its goal
+/// and with a motivation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GoalPlaces {
+    /// Eq 1's cells of the goal places.
+    pub cells: AzimuthPlaceCells,
+    /// The direction of the goal associated with each cell.
+    pub perac: PerAc,
+    /// `motivation[i]`: the motivation cell i is tied to.
+    pub motivation: Vec<u32>,
+}
+
+impl Default for GoalPlaces {
+    fn default() -> Self {
+        Self {
+            cells: AzimuthPlaceCells::new(PlaceCellParams::default()),
+            perac: PerAc::new(PerAcParams::default()),
+            motivation: Vec::new(),
+        }
+    }
+}
+
+impl GoalPlaces {
+    /// The PerAc direction of the goal places for `seen`: the one of the most
+    /// recognised goal place of a motivation on (scores Act·Motiv, `motivation[m]` =
+    /// Motiv_m).
+    pub(crate) fn movement(
+        &self,
+        motivation: &[f32],
+        seen: &[Sighting],
+        act: &mut Vec<f32>,
+    ) -> Option<f32> {
+        if self.cells.is_empty() {
+            return None;
+        }
+        self.cells.activities(seen, act);
+        for (i, a) in act.iter_mut().enumerate() {
+            let m = self.motivation.get(i).copied().unwrap_or(0) as usize;
+            *a *= motivation.get(m).copied().unwrap_or(0.0);
+        }
+        Some(self.perac.movement(act)?.direction)
+    }
+}

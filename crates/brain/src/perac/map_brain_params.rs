@@ -1,0 +1,60 @@
+//! The parameters of `MapBrain`, the cognitive-map brain (paper 001, Section 5).
+
+use serde::{Deserialize, Serialize};
+
+use super::place_cells::PlaceCellParams;
+use super::place_map::MapParams;
+
+/// Parameters of the cognitive-map brain.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MapBrainParams {
+    /// RT and the size bound of the place cells (eq 1).
+    pub place_cells: PlaceCellParams,
+    /// C, λ and the trace of eq 3; one time unit of eq 3 is one iteration (ours).
+    pub map: MapParams,
+    /// Number of motivations (goals). Ours: 2.
+    pub motivations: usize,
+    /// dR/dt of eq 3 (the reward rate input). Ours: 0 (no reward modulation).
+    pub reward_rate: f32,
+    /// Time between two iterations of the network (s). Ours: 0.5 s.
+    pub period: f64,
+    /// Cruising speed (m/s). Ours, as the other brains.
+    pub speed: f64,
+    /// Proportional gain from heading error to turn rate (1/s).
+    pub heading_gain: f64,
+    /// Range readings below this trigger the reflex (m).
+    pub reflex_distance: f32,
+    /// Turn rate of the reflex (rad/s).
+    pub reflex_turn: f64,
+    /// How long the heading the reflex left is held before the map steers again (s).
+    pub reflex_hold: f64,
+    /// The end of an obstacle avoidance forces a recruitment when max_i Act_Pi is under
+    /// this (above 1: always, the paper's rule; ours 0.95, so that the reflex flickering along
+    /// a wall does not pile up places).
+    pub avoidance_rt: f32,
+    /// Iterations in the same place while following the gradient before a few random
+    /// headings (ours: a stall recovery, as paper 000's brain).
+    pub patience: u32,
+    /// Iterations of exploration after a stall.
+    pub wander: u32,
+}
+
+impl Default for MapBrainParams {
+    fn default() -> Self {
+        Self {
+            place_cells: PlaceCellParams::default(),
+            map: MapParams::default(),
+            motivations: 2,
+            reward_rate: 0.0,
+            avoidance_rt: 0.95,
+            period: 0.5,
+            speed: 0.15,
+            heading_gain: 2.0,
+            reflex_distance: 0.2,
+            reflex_turn: 2.0,
+            reflex_hold: 2.0,
+            patience: 40,
+            wander: 6,
+        }
+    }
+}
