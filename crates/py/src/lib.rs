@@ -9,6 +9,7 @@ mod convert;
 mod errors;
 mod map_brain;
 mod perac;
+mod persist;
 mod senses;
 mod simulate;
 mod trace;

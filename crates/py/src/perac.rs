@@ -8,7 +8,7 @@ use animat_world::SenseRequest;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::{Error, Kind, Result};
+use crate::errors::{Error, Result};
 use crate::world::World;
 
 /// Gaussier et al.'s PerAc homing: landmark-azimuth place cells learned around goals,
@@ -239,17 +239,13 @@ impl PerAcBrain {
 
     /// The whole state as JSON text.
     fn to_json(&self) -> Result<String> {
-        serde_json::to_string(&*self.lock()?).map_err(|e| Error::parameter("brain", e.to_string()))
+        crate::persist::to_json(&*self.lock()?)
     }
 
     /// A brain from `to_json()` text.
     #[staticmethod]
     fn from_json(text: &str) -> Result<Self> {
-        let b: Rust = serde_json::from_str(text).map_err(|e| Error {
-            kind: Kind::Parameter,
-            field: "text".into(),
-            message: format!("not a saved PerAcBrain: {e}"),
-        })?;
+        let b: Rust = crate::persist::from_json(text, "PerAcBrain")?;
         Ok(Self {
             inner: Mutex::new(b),
         })
@@ -257,36 +253,17 @@ impl PerAcBrain {
 
     /// Saves the learned state to a file (JSON), atomically.
     fn save(&self, path: std::path::PathBuf) -> Result<()> {
-        let text = self.to_json()?;
-        let tmp = path.with_extension("json.tmp");
-        let io = |e: std::io::Error| Error {
-            kind: Kind::Io,
-            field: path.display().to_string(),
-            message: e.to_string(),
-        };
-        std::fs::write(&tmp, text).map_err(io)?;
-        std::fs::rename(&tmp, &path).map_err(io)
+        crate::persist::save(&path, &self.to_json()?)
     }
 
     /// Loads a brain saved by `save`.
     #[staticmethod]
     fn load(path: std::path::PathBuf) -> Result<Self> {
-        let text = std::fs::read_to_string(&path).map_err(|e| Error {
-            kind: Kind::Io,
-            field: path.display().to_string(),
-            message: e.to_string(),
-        })?;
-        Self::from_json(&text)
+        Self::from_json(&crate::persist::read(&path)?)
     }
 
     fn __eq__(&self, other: &Self) -> bool {
-        if std::ptr::eq(self, other) {
-            return true;
-        }
-        match (self.inner.try_lock(), other.inner.try_lock()) {
-            (Ok(a), Ok(b)) => *a == *b,
-            _ => false,
-        }
+        crate::persist::equal(&self.inner, &other.inner)
     }
 
     fn __repr__(&self) -> String {
