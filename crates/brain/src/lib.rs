@@ -9,6 +9,7 @@ pub mod commands;
 pub mod perac;
 pub mod random_walk;
 pub mod senses;
+pub mod steering;
 pub mod transition;
 pub mod vision;
 

@@ -86,16 +86,6 @@ impl PartialEq for Buffers {
     }
 }
 
-fn wrap(a: f64) -> f64 {
-    let t = std::f64::consts::TAU;
-    let r = a.rem_euclid(t);
-    if r > std::f64::consts::PI {
-        r - t
-    } else {
-        r
-    }
-}
-
 impl MapBrain {
     /// A brain that has learned nothing, every motivation off.
     pub fn new(params: MapBrainParams, seed: u64) -> Self {
@@ -406,30 +396,12 @@ impl Brain for MapBrain {
         }
         self.pending = senses.time + senses.dt + 1e-9 >= self.next_time;
 
-        // The reflex: the nearest range reading in front turns the robot away.
-        let mut push = 0.0_f64;
-        let mut front = 0.0_f64;
-        for g in &senses.range {
-            for (&a, &d) in g.angles.iter().zip(&g.values) {
-                let c = (a as f64).cos();
-                if d < p.reflex_distance && c > 0.2 {
-                    let w = 1.0 - (d / p.reflex_distance) as f64;
-                    push -= w * (a as f64).sin().signum() * c;
-                    front = front.max(w * c);
-                }
-            }
-        }
-        let motor = if front > 0.0 {
+        // The reflex has priority over everything the network proposes.
+        let reflex =
+            crate::steering::reflex(&senses.range, p.reflex_distance, p.speed, p.reflex_turn);
+        let motor = if let Some(m) = reflex {
             self.reflex = true;
-            let dir = if push.abs() < 1e-9 {
-                1.0
-            } else {
-                push.signum()
-            };
-            Motor {
-                forward: p.speed * (1.0 - front).max(0.0) * 0.5,
-                turn: p.reflex_turn * dir,
-            }
+            m
         } else {
             if self.reflex {
                 // The end of an obstacle avoidance: recruit a place here (next
@@ -440,11 +412,7 @@ impl Brain for MapBrain {
                 self.hold_until = senses.time + p.reflex_hold;
             }
             let target = self.target.unwrap_or(senses.compass as f32) as f64;
-            let err = wrap(target - senses.compass);
-            Motor {
-                forward: p.speed * err.cos().max(0.0),
-                turn: p.heading_gain * err,
-            }
+            crate::steering::heading(target, senses.compass, p.heading_gain, p.speed)
         };
         // The movement since the last place: heading × commanded forward distance.
         let d = motor.forward * senses.dt;

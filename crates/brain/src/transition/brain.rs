@@ -283,16 +283,6 @@ fn argmax(v: &[f32]) -> Option<usize> {
     best
 }
 
-fn wrap(a: f64) -> f64 {
-    let t = std::f64::consts::TAU;
-    let r = a.rem_euclid(t);
-    if r > std::f64::consts::PI {
-        r - t
-    } else {
-        r
-    }
-}
-
 impl Brain for TransitionBrain {
     fn name(&self) -> &str {
         "transition"
@@ -320,30 +310,12 @@ impl Brain for TransitionBrain {
         }
         self.pending = senses.time + senses.dt + 1e-9 >= self.next_time;
 
-        // The reflex: the nearest range reading in front turns the robot away.
-        let mut push = 0.0_f64;
-        let mut front = 0.0_f64;
-        for g in &senses.range {
-            for (&a, &d) in g.angles.iter().zip(&g.values) {
-                let c = (a as f64).cos();
-                if d < p.reflex_distance && c > 0.2 {
-                    let w = 1.0 - (d / p.reflex_distance) as f64;
-                    push -= w * (a as f64).sin().signum() * c;
-                    front = front.max(w * c);
-                }
-            }
-        }
-        if front > 0.0 {
+        // The reflex has priority over everything the network proposes.
+        let reflex =
+            crate::steering::reflex(&senses.range, p.reflex_distance, p.speed, p.reflex_turn);
+        if let Some(m) = reflex {
             self.reflex = true;
-            let dir = if push.abs() < 1e-9 {
-                1.0
-            } else {
-                push.signum()
-            };
-            return Ok(Motor {
-                forward: p.speed * (1.0 - front).max(0.0) * 0.5,
-                turn: p.reflex_turn * dir,
-            });
+            return Ok(m);
         }
         if self.reflex {
             // Leaving the reflex: go on the way it turned the robot.
@@ -351,10 +323,12 @@ impl Brain for TransitionBrain {
             self.target = Some(senses.compass as f32);
         }
         let target = self.target.unwrap_or(senses.compass as f32) as f64;
-        let err = wrap(target - senses.compass);
-        let turn = p.heading_gain * err;
-        let forward = p.speed * err.cos().max(0.0);
-        Ok(Motor { forward, turn })
+        Ok(crate::steering::heading(
+            target,
+            senses.compass,
+            p.heading_gain,
+            p.speed,
+        ))
     }
 
     fn reset(&mut self) {

@@ -1,0 +1,93 @@
+//! Shared motor primitives of the brains: the obstacle-avoidance reflex and a heading
+//! controller.
+
+use crate::senses::{Motor, Range};
+
+/// Wraps an angle to (−π, π].
+pub fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let r = a.rem_euclid(t);
+    if r > std::f64::consts::PI {
+        r - t
+    } else {
+        r
+    }
+}
+
+/// The obstacle-avoidance reflex: when a range ray in front (within ±78°) reads under
+/// `distance`, turn away from the nearer side at `turn` rad/s and slow down from `speed`.
+/// `None` when nothing is that close.
+pub fn reflex(range: &[Range], distance: f32, speed: f64, turn: f64) -> Option<Motor> {
+    let mut push = 0.0_f64;
+    let mut front = 0.0_f64;
+    for g in range {
+        for (&a, &d) in g.angles.iter().zip(&g.values) {
+            let c = (a as f64).cos();
+            if d < distance && c > 0.2 {
+                let w = 1.0 - (d / distance) as f64;
+                push -= w * (a as f64).sin().signum() * c;
+                front = front.max(w * c);
+            }
+        }
+    }
+    (front > 0.0).then(|| {
+        // Head-on (no side nearer): turn left.
+        let dir = if push.abs() < 1e-9 {
+            1.0
+        } else {
+            push.signum()
+        };
+        Motor {
+            forward: speed * (1.0 - front).max(0.0) * 0.5,
+            turn: turn * dir,
+        }
+    })
+}
+
+/// Turns towards `target` (rad) at `gain`·error and moves at `speed`·cos(error) (never
+/// backwards).
+pub fn heading(target: f64, compass: f64, gain: f64, speed: f64) -> Motor {
+    let err = wrap(target - compass);
+    Motor {
+        forward: speed * err.cos().max(0.0),
+        turn: gain * err,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ring(values: Vec<f32>) -> Vec<Range> {
+        let angles = vec![0.0, 0.7, -0.7, std::f32::consts::PI];
+        vec![Range {
+            name: "ir".into(),
+            angles,
+            values,
+            max_range: 0.5,
+        }]
+    }
+
+    #[test]
+    fn reflex_turns_away_from_the_nearer_side() {
+        assert!(
+            reflex(&ring(vec![0.5, 0.5, 0.5, 0.0]), 0.2, 0.2, 2.0).is_none(),
+            "behind does not count"
+        );
+        let left = reflex(&ring(vec![0.5, 0.05, 0.5, 0.5]), 0.2, 0.2, 2.0).unwrap();
+        assert_eq!(left.turn, -2.0);
+        let right = reflex(&ring(vec![0.5, 0.5, 0.05, 0.5]), 0.2, 0.2, 2.0).unwrap();
+        assert_eq!(right.turn, 2.0);
+        let ahead = reflex(&ring(vec![0.1, 0.5, 0.5, 0.5]), 0.2, 0.2, 2.0).unwrap();
+        assert_eq!(ahead.turn, 2.0);
+        assert!((ahead.forward - 0.2 * 0.5 * 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn heading_controller() {
+        let m = heading(1.0, 0.5, 2.0, 0.2);
+        assert!((m.turn - 1.0).abs() < 1e-12 && (m.forward - 0.2 * 0.5f64.cos()).abs() < 1e-12);
+        assert_eq!(heading(3.0, -3.0, 1.0, 0.2).turn, wrap(6.0));
+        assert_eq!(heading(std::f64::consts::PI, 0.0, 1.0, 0.2).forward, 0.0);
+    }
+}
