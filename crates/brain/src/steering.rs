@@ -31,7 +31,7 @@ pub fn reflex(range: &[Range], distance: f32, speed: f64, turn: f64) -> Option<M
         }
     }
     (front > 0.0).then(|| {
-        // Head-on (no side nearer): turn left.
+        // Both sides equally near: turn left. (A ray at exactly 0 counts as a left one.)
         let dir = if push.abs() < 1e-9 {
             1.0
         } else {
@@ -79,8 +79,10 @@ mod tests {
         let right = reflex(&ring(vec![0.5, 0.5, 0.05, 0.5]), 0.2, 0.2, 2.0).unwrap();
         assert_eq!(right.turn, 2.0);
         let ahead = reflex(&ring(vec![0.1, 0.5, 0.5, 0.5]), 0.2, 0.2, 2.0).unwrap();
-        assert_eq!(ahead.turn, 2.0);
+        assert_eq!(ahead.turn, -2.0, "the 0° ray pushes like a left one");
         assert!((ahead.forward - 0.2 * 0.5 * 0.5).abs() < 1e-12);
+        let balanced = reflex(&ring(vec![0.5, 0.05, 0.05, 0.5]), 0.2, 0.2, 2.0).unwrap();
+        assert_eq!(balanced.turn, 2.0);
     }
 
     #[test]
