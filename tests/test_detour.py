@@ -9,5 +9,10 @@ def test_map_beats_perac_behind_the_wall(tmp_path):
     s = detour(trials=3, explore_iterations=4000, timeout=300.0, seed=0, out=tmp_path / "run")
     assert s["detour.map_success_rate"] > s["detour.perac_success_rate"]
     assert s["detour.map_places"] > 10 and s["detour.map_links"] > 10
-    for name in ("summary.json", "trials.json", "trajectories.png", "place_graph.png"):
+    for name in (
+        "summary.json",
+        "trials.json",
+        "figures/trajectories.png",
+        "figures/place_graph.png",
+    ):
         assert (tmp_path / "run" / name).exists()

@@ -11,7 +11,7 @@ import os
 from pathlib import Path
 from typing import Any
 
-__all__ = ["RunFolder", "toml_table"]
+__all__ = ["RunFolder", "flat_table", "toml_table"]
 
 
 def _toml_value(v: Any) -> str:
@@ -26,6 +26,17 @@ def _toml_value(v: Any) -> str:
     if v is None:
         return '""'
     return json.dumps(str(v))
+
+
+def flat_table(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested dict (e.g. a brain's `params`) flattened to `outer_inner` keys."""
+    flat: dict[str, Any] = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            flat.update(flat_table(v, f"{prefix}{k}_"))
+        else:
+            flat[f"{prefix}{k}"] = v
+    return flat
 
 
 def toml_table(name: str, values: dict[str, Any]) -> str:

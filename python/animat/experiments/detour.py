@@ -22,7 +22,7 @@ import numpy as np
 from animat._animat import Arena, MapBrain, ParameterError, PerAcBrain, World
 from animat.experiments.common import resolve_arena, split_seed
 from animat.experiments.perac import teach
-from animat.runfolder import RunFolder, toml_table
+from animat.runfolder import RunFolder, flat_table, toml_table
 from animat.sim import simulate
 
 __all__ = ["detour", "place_positions"]
@@ -227,7 +227,7 @@ def detour(
             "places": places,
         },
     )
-    config += "\n" + toml_table("brain", {"kind": "map", **_flat(brain.params)})
+    config += "\n" + toml_table("brain", {"kind": "map", **flat_table(brain.params)})
     config += "\n# The arena, every default filled in:\n" + arena.to_toml()
     folder.write_text("config.toml", config)
     folder.write_json("trials.json", {"perac": p_results, "map": m_results})
@@ -282,7 +282,7 @@ def _figures(
     for x, y in learned_at:
         axes[0].plot(x, y, "^", color="tab:orange", ms=5)
     fig.tight_layout()
-    fig.savefig(folder.file("trajectories.png"), dpi=120)
+    fig.savefig(folder.file("figures/trajectories.png"), dpi=120)
     plt.close(fig)
 
 
@@ -321,15 +321,5 @@ def _graph(
     ax.add_patch(plt.Circle(goal, GOAL_RADIUS, color="tab:blue", alpha=0.3))
     ax.set_title(f"learned place graph: {brain.place_count} places, {brain.link_count} links")
     fig.tight_layout()
-    fig.savefig(folder.file("place_graph.png"), dpi=120)
+    fig.savefig(folder.file("figures/place_graph.png"), dpi=120)
     plt.close(fig)
-
-
-def _flat(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            flat.update(_flat(v, f"{prefix}{k}."))
-        else:
-            flat[f"{prefix}{k}"] = v
-    return {k.replace(".", "_"): v for k, v in flat.items()}

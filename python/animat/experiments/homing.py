@@ -18,7 +18,7 @@ import numpy as np
 from animat._animat import Arena, ParameterError, TransitionBrain, World
 from animat.experiments.common import resolve_arena, split_seed
 from animat.experiments.traces import concat_traces
-from animat.runfolder import RunFolder, toml_table
+from animat.runfolder import RunFolder, flat_table, toml_table
 from animat.sim import simulate
 
 __all__ = ["homing", "spread_starts"]
@@ -204,7 +204,7 @@ def homing(
                 "goal_given": goal is not None,
             },
         )
-        config += "\n" + toml_table("brain", {"kind": "transition", **_flat(brain.params)})
+        config += "\n" + toml_table("brain", {"kind": "transition", **flat_table(brain.params)})
         config += "\n# The arena, every default filled in:\n" + arena.to_toml()
         folder.write_text("config.toml", config)
         folder.write_json("trials.json", results)
@@ -227,13 +227,3 @@ def homing(
     if out is not None:
         folder.write_json("summary.json", summary)
     return summary
-
-
-def _flat(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            flat.update(_flat(v, f"{prefix}{k}."))
-        else:
-            flat[f"{prefix}{k}"] = v
-    return {k.replace(".", "_"): v for k, v in flat.items()}

@@ -20,7 +20,7 @@ import numpy as np
 from animat._animat import Arena, ParameterError, PerAcBrain, World
 from animat.experiments.common import resolve_arena, split_seed
 from animat.experiments.traces import concat_traces
-from animat.runfolder import RunFolder, toml_table
+from animat.runfolder import RunFolder, flat_table, toml_table
 from animat.sim import simulate
 
 __all__ = ["perac", "teach", "with_obstacle"]
@@ -248,7 +248,7 @@ def perac(
                 "obstacle": obstacle,
             },
         )
-        config += "\n" + toml_table("brain", {"kind": "perac", **_flat(brain.params)})
+        config += "\n" + toml_table("brain", {"kind": "perac", **flat_table(brain.params)})
         config += "\n# The arena, every default filled in:\n" + arena.to_toml()
         folder.write_text("config.toml", config)
         folder.write_json("trials.json", {"open": results, "obstacle": obs_results})
@@ -280,13 +280,3 @@ def perac(
     if folder is not None:
         folder.write_json("summary.json", summary)
     return summary
-
-
-def _flat(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            flat.update(_flat(v, f"{prefix}{k}."))
-        else:
-            flat[f"{prefix}{k}"] = v
-    return {k.replace(".", "_"): v for k, v in flat.items()}

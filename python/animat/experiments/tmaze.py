@@ -38,7 +38,7 @@ import numpy as np
 
 from animat._animat import Arena, MapBrain, ParameterError, World
 from animat.experiments.common import resolve_arena, split_seed
-from animat.runfolder import RunFolder, toml_table
+from animat.runfolder import RunFolder, flat_table, toml_table
 from animat.sim import simulate
 
 __all__ = ["Essentials", "arm_of", "tmaze"]
@@ -298,7 +298,7 @@ def tmaze(
             "ht": ess.ht,
         },
     )
-    config += "\n" + toml_table("brain", {"kind": "map", **_flat(brain.params)})
+    config += "\n" + toml_table("brain", {"kind": "map", **flat_table(brain.params)})
     config += "\n# The arena, every default filled in:\n" + arena.to_toml()
     folder.write_text("config.toml", config)
     folder.write_json("episodes.json", results)
@@ -338,13 +338,3 @@ def _crossings_figure(
     fig.tight_layout()
     fig.savefig(folder.file("figures/crossings.png"), dpi=120)
     plt.close(fig)
-
-
-def _flat(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            flat.update(_flat(v, f"{prefix}{k}."))
-        else:
-            flat[f"{prefix}{k}"] = v
-    return {k.replace(".", "_"): v for k, v in flat.items()}
