@@ -12,6 +12,7 @@ mod perac;
 mod persist;
 mod senses;
 mod simulate;
+mod survival;
 mod trace;
 mod transition;
 mod world;
@@ -28,6 +29,7 @@ fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<transition::TransitionBrain>()?;
     m.add_class::<perac::PerAcBrain>()?;
     m.add_class::<map_brain::MapBrain>()?;
+    m.add_class::<survival::SurvivalBrain>()?;
     m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::run_batch, m)?)?;

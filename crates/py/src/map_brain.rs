@@ -29,7 +29,7 @@ impl MapBrain {
     }
 }
 
-fn check(field: &str, v: f64, ok: bool, what: &str) -> Result<()> {
+pub(crate) fn check(field: &str, v: f64, ok: bool, what: &str) -> Result<()> {
     if v.is_finite() && ok {
         Ok(())
     } else {
@@ -38,8 +38,15 @@ fn check(field: &str, v: f64, ok: bool, what: &str) -> Result<()> {
 }
 
 /// Applies keyword overrides to the defaults, naming any bad one.
-fn params(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<MapBrainParams> {
-    let mut p = MapBrainParams::default();
+pub(crate) fn params(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<MapBrainParams> {
+    params_from(MapBrainParams::default(), overrides)
+}
+
+/// Applies keyword overrides to `p`, naming any bad one.
+pub(crate) fn params_from(
+    mut p: MapBrainParams,
+    overrides: Option<&Bound<'_, PyDict>>,
+) -> PyResult<MapBrainParams> {
     let Some(kw) = overrides else { return Ok(p) };
     for (key, value) in kw.iter() {
         let key: String = key.extract()?;

@@ -10,6 +10,7 @@ use crate::brains::{lock, Commands, PyBrain, RandomWalk};
 use crate::errors::{Error, Result};
 use crate::map_brain::MapBrain;
 use crate::perac::PerAcBrain;
+use crate::survival::SurvivalBrain;
 use crate::trace::Trace;
 use crate::transition::TransitionBrain;
 use crate::world::World;
@@ -26,6 +27,7 @@ fn is_native(obj: &Bound<'_, PyAny>) -> bool {
         || obj.cast::<TransitionBrain>().is_ok()
         || obj.cast::<PerAcBrain>().is_ok()
         || obj.cast::<MapBrain>().is_ok()
+        || obj.cast::<SurvivalBrain>().is_ok()
 }
 
 fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
@@ -42,6 +44,7 @@ enum Guard<'a> {
     Transition(MutexGuard<'a, animat_brain::transition::TransitionBrain>),
     PerAc(MutexGuard<'a, animat_brain::perac::PerAcBrain>),
     Map(MutexGuard<'a, animat_brain::perac::MapBrain>),
+    Survival(MutexGuard<'a, animat_brain::perac::SurvivalBrain>),
 }
 
 impl Guard<'_> {
@@ -51,6 +54,7 @@ impl Guard<'_> {
             Guard::Transition(g) => crate::transition::as_brain(g),
             Guard::PerAc(g) => crate::perac::as_brain(g),
             Guard::Map(g) => crate::map_brain::as_brain(g),
+            Guard::Survival(g) => crate::survival::as_brain(g),
         }
     }
 }
@@ -67,6 +71,8 @@ fn lock_native<'a>(obj: &'a Bound<'_, PyAny>) -> Result<Guard<'a>> {
         Ok(Guard::PerAc(t.get().lock()?))
     } else if let Ok(t) = obj.cast::<MapBrain>() {
         Ok(Guard::Map(t.get().lock()?))
+    } else if let Ok(t) = obj.cast::<SurvivalBrain>() {
+        Ok(Guard::Survival(t.get().lock()?))
     } else {
         Err(Error::parameter("brain", "not a native brain"))
     }

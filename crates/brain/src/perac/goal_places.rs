@@ -45,7 +45,8 @@ impl GoalPlaces {
         self.cells.activities(seen, act);
         for (i, a) in act.iter_mut().enumerate() {
             let m = self.motivation.get(i).copied().unwrap_or(0) as usize;
-            *a *= motivation.get(m).copied().unwrap_or(0.0);
+            // A repelling (negative) motivation has no goal place to home on.
+            *a *= motivation.get(m).copied().unwrap_or(0.0).max(0.0);
         }
         Some(self.perac.movement(act)?.direction)
     }

@@ -10,7 +10,9 @@
 //! the sub-goal chain (`Subgoals`): the most active neighbour of the current place is
 //! the sub-goal, the stored direction of the link toward it is the heading, and the
 //! sub-goal is inhibited once reached. With no motivation the robot explores: a random
-//! heading kept while crossing a place, a new one on entering another place. Between
+//! heading kept while crossing a place, a new one on entering another place; with
+//! a sated motivation (negative level, the appendix) its goals repel: the signed
+//! diffusion's most active neighbour leads away from them. Between
 //! iterations the heading is held; the obstacle-avoidance reflex has priority at every
 //! world step.
 
@@ -57,6 +59,10 @@ pub struct MapBrain {
     pub homing: GoalPlaces,
     /// The goal activity G of the last iteration.
     pub activity: Vec<f32>,
+    /// dR/dt of the coming iterations, added to `params.reward_rate` (e.g. a negative
+    /// reward while crossing a dangerous area, Section 6.1).
+    #[serde(default)]
+    pub reward: f32,
     rng: ChaCha8Rng,
     place: Option<usize>,
     recognition: f32,
@@ -103,6 +109,7 @@ impl MapBrain {
                 ..GoalPlaces::default()
             },
             activity: Vec::new(),
+            reward: 0.0,
             rng: ChaCha8Rng::seed_from_u64(seed),
             place: None,
             recognition: 0.0,
@@ -147,12 +154,17 @@ impl MapBrain {
             .unwrap_or(0.0)
     }
 
-    /// Sets Motiv_m (unknown motivations are ignored; negative levels count as 0). The
-    /// plan is released (a new plan for the new motivations).
+    /// Sets Motiv_m (unknown motivations are ignored). A negative level makes the goals
+    /// of m repellers (the appendix's sated goals). A change of sign releases the plan.
     pub fn motivate(&mut self, motivation: usize, level: f32) {
         if let Some(m) = self.motivation.get_mut(motivation) {
-            *m = level.max(0.0);
-            self.plan.release();
+            // The plan depends on which motivations attract or repel, not on how much
+            // (the gradient's order is unchanged by a common scale): a level that moves
+            // without changing its sign keeps the sub-goal chain.
+            if m.total_cmp(&0.0) != level.total_cmp(&0.0) {
+                self.plan.release();
+            }
+            *m = level;
         }
     }
 
@@ -235,6 +247,47 @@ impl MapBrain {
         self.scratch.sources = s;
     }
 
+    /// Exploration away from the repelling goals: the signed diffusion (appendix) of
+    /// the negative motivations, and the direction of the link to the neighbour whose
+    /// activity is highest, when it is higher than here. None without repellers or at
+    /// a local maximum (far from every repeller).
+    fn repelled(&mut self, place: usize) -> Option<f32> {
+        let mut s = std::mem::take(&mut self.scratch.sources);
+        s.clear();
+        s.resize(self.places(), 0.0);
+        let mut any = false;
+        for (m, goals) in self.goals.iter().enumerate() {
+            let level = self.motivation.get(m).copied().unwrap_or(0.0);
+            if level < 0.0 {
+                for &g in goals {
+                    if let Some(v) = s.get_mut(g as usize) {
+                        *v = v.min(level);
+                        any = true;
+                    }
+                }
+            }
+        }
+        let mut g = std::mem::take(&mut self.activity);
+        if any {
+            self.map.resize(self.places());
+            let n = self.places();
+            self.map.diffuse_signed(&s, n + 1, &mut g);
+        }
+        self.scratch.sources = s;
+        let here = g.get(place).copied().unwrap_or(0.0);
+        let mut best: Option<(usize, f32)> = None;
+        if any {
+            for &(j, _) in self.map.links.get(place).map_or(&[][..], |r| &r[..]) {
+                let v = g.get(j as usize).copied().unwrap_or(0.0);
+                if v > here && best.is_none_or(|b| v > b.1) {
+                    best = Some((j as usize, v));
+                }
+            }
+        }
+        self.activity = g;
+        best.and_then(|(j, _)| self.direction(place, j))
+    }
+
     fn random_heading(&mut self) -> f32 {
         self.rng.random_range(-PI..PI)
     }
@@ -266,7 +319,8 @@ impl MapBrain {
         let previous = self.place;
         let changed = winner.is_some() && previous.is_some() && winner != previous;
         if self.learning {
-            self.map.step(winner, self.params.reward_rate, 1.0);
+            self.map
+                .step(winner, self.params.reward_rate + self.reward, 1.0);
             if let (true, Some(i), Some(j)) = (changed, previous, winner) {
                 let [dx, dy] = self.moved;
                 if dx.hypot(dy) > 1e-9 {
@@ -361,8 +415,13 @@ impl MapBrain {
                 }
             }
         }
-        // Exploration: a new random direction on entering another place.
+        // Exploration: away from the repellers, else a new random direction on entering
+        // another place.
         if changed || self.target.is_none() {
+            if let Some(d) = self.repelled(place) {
+                self.target = Some(d);
+                return;
+            }
             self.target = Some(self.random_heading());
         }
     }

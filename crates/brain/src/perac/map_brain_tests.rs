@@ -245,3 +245,38 @@ fn saved_state_loads_back_identical() {
     }
     assert_eq!(b2, c2);
 }
+
+#[test]
+fn sated_goals_repel_along_the_signed_diffusion() {
+    let mut b = hand_built(&ROUTE);
+    b.learning = false;
+    assert!(b.set_goal(0, 0));
+    b.motivate(0, -1.0);
+    // From place 2 the neighbours are 1 (nearer the repeller) and 3: go to 3 (north).
+    let d = b.repelled(2).expect("a way away from the repeller");
+    assert!((d - PI / 2.0).abs() < 1e-4, "heading {d}");
+    assert!(b.activity[1] < b.activity[2] && b.activity[2] < b.activity[3]);
+    assert!(b.activity.iter().all(|&g| g <= 0.0));
+    // At the far end every neighbour is nearer the repeller: no gradient to follow.
+    assert_eq!(b.repelled(4), None);
+    // Without a negative motivation nothing repels.
+    b.motivate(0, 0.0);
+    assert_eq!(b.repelled(2), None);
+}
+
+#[test]
+fn motivation_levels_keep_the_plan_unless_the_sign_changes() {
+    let mut b = hand_built(&ROUTE);
+    b.plan.target = Some(3);
+    b.motivate(0, 0.5);
+    assert_eq!(b.plan.target, None, "off → on releases");
+    b.plan.target = Some(3);
+    b.motivate(0, 0.7);
+    assert_eq!(
+        b.plan.target,
+        Some(3),
+        "a new level of the same sign keeps the plan"
+    );
+    b.motivate(0, -0.2);
+    assert_eq!(b.plan.target, None, "attracting → repelling releases");
+}

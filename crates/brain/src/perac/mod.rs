@@ -19,6 +19,7 @@ pub mod map_brain;
 pub mod map_brain_params;
 pub mod place_cells;
 pub mod place_map;
+pub mod survival_brain;
 
 use serde::{Deserialize, Serialize};
 
@@ -29,6 +30,7 @@ pub use map_brain::{GoalPlaces, MapBrain, MapBrainParams};
 pub use perac::{direction_to, Movement, PerAc, PerAcParams};
 pub use place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
 pub use place_map::{Diffusion, MapParams, PlaceMap, Subgoals};
+pub use survival_brain::{SurvivalBrain, SurvivalParams, SurvivalZones};
 
 /// Every kernel parameter of paper 001, with the paper's values where it gives them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]

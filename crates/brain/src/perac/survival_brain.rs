@@ -1,0 +1,230 @@
+//! `SurvivalBrain`: the animat of paper 001, Section 6 — the essential variables
+//! (eq 4) drive the motivations of the cognitive map of places (`MapBrain`).
+//!
+//! Every world step the contacts with the food, water and nest zones integrate eq 4
+//! (its time unit is one network iteration, `MapBrainParams::period`); under LT a need's
+//! motivation attracts to its goal places, over HT they repel (appendix: exploration
+//! away from the known goals); a dangerous zone turns dR/dt negative, so the links made
+//! there are reinforced less (Section 6.1). The animat dies, and stops, when a level
+//! leaves the viability range.
+
+use serde::{Deserialize, Serialize};
+
+use super::essential::{Contacts, EssentialParams, Essentials, Need};
+use super::map_brain::{MapBrain, MapBrainParams};
+use crate::brain::{Brain, BrainError, Exports};
+use crate::senses::{Motor, Needs, Senses};
+
+/// Parameters of the survival brain.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SurvivalParams {
+    /// The cognitive map; its motivations are the three needs (0 food, 1 water, 2 rest).
+    pub map: MapBrainParams,
+    /// Eq 4, LT, HT and the viability range.
+    pub essentials: EssentialParams,
+    /// dR/dt while in a dangerous zone (negative). Ours: −0.5, so C + dR/dt = 0.5 and a
+    /// link learned there reaches half the weight (paths through it look longer).
+    pub danger_reward: f32,
+}
+
+impl Default for SurvivalParams {
+    fn default() -> Self {
+        Self {
+            map: MapBrainParams {
+                motivations: 3,
+                ..MapBrainParams::default()
+            },
+            essentials: EssentialParams::default(),
+            danger_reward: -0.5,
+        }
+    }
+}
+
+/// Which arena zones are which: indices into the arena's `zones`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SurvivalZones {
+    /// Food sources (δn = 1 inside).
+    pub food: Vec<u32>,
+    /// Water sources (δh = 1 inside).
+    pub water: Vec<u32>,
+    /// Nests (rest).
+    pub nest: Vec<u32>,
+    /// Dangerous areas (negative reward inside).
+    pub danger: Vec<u32>,
+}
+
+impl SurvivalZones {
+    fn contacts(&self, inside: &[u32]) -> (Contacts, bool) {
+        let any = |zs: &[u32]| zs.iter().any(|z| inside.contains(z));
+        (
+            Contacts {
+                food: any(&self.food),
+                water: any(&self.water),
+                nest: any(&self.nest),
+            },
+            any(&self.danger),
+        )
+    }
+}
+
+/// The animat with essential variables and a cognitive map.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SurvivalBrain {
+    /// Parameters.
+    pub params: SurvivalParams,
+    /// The cognitive map of places, motivated by the needs.
+    pub map: MapBrain,
+    /// The essential variables.
+    pub essentials: Essentials,
+    /// The zones of the arena.
+    pub zones: SurvivalZones,
+    /// Whether the robot is in a dangerous zone now.
+    pub in_danger: bool,
+    /// The contacts of the last step.
+    pub contacts: Contacts,
+}
+
+impl SurvivalBrain {
+    /// A newborn animat: nothing learned, every level at its maximum. Fails (naming the
+    /// field) when the parameters are unusable.
+    pub fn new(params: SurvivalParams, zones: SurvivalZones, seed: u64) -> Result<Self, String> {
+        validate(&params)?;
+        let mut map = MapBrain::new(params.map, seed);
+        for (list, need) in [
+            (&zones.food, Need::Food),
+            (&zones.water, Need::Water),
+            (&zones.nest, Need::Rest),
+        ] {
+            for &z in list {
+                map.goal_zones.push((z, need as usize));
+            }
+        }
+        let mut b = Self {
+            params,
+            map,
+            essentials: Essentials::new(params.essentials),
+            zones,
+            in_danger: false,
+            contacts: Contacts::default(),
+        };
+        b.motivate();
+        Ok(b)
+    }
+
+    /// Sets the levels (n, h, rest); the drives follow from the thresholds.
+    pub fn set_levels(&mut self, level: [f64; 3]) {
+        self.essentials = Essentials::with_levels(self.params.essentials, level);
+        self.motivate();
+    }
+
+    /// The map's motivations from the needs: eq 4's signed motivations.
+    fn motivate(&mut self) {
+        let m = self.essentials.motivations();
+        for (k, &v) in m.iter().enumerate() {
+            self.map.motivate(k, v as f32);
+        }
+    }
+}
+
+fn validate(p: &SurvivalParams) -> Result<(), String> {
+    if p.map.motivations != 3 {
+        return Err(format!(
+            "map.motivations: the survival brain has 3 (food, water, rest), got {}",
+            p.map.motivations
+        ));
+    }
+    let e = &p.essentials;
+    for (name, v) in [("food", e.food), ("water", e.water), ("rest", e.rest)] {
+        for (field, x) in [("alpha", v.alpha), ("beta", v.beta), ("gamma", v.gamma)] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!(
+                    "essentials.{name}.{field}: must be a finite number ≥ 0, got {x}"
+                ));
+            }
+        }
+        if !(v.min.is_finite() && v.max.is_finite() && v.min < v.max) {
+            return Err(format!(
+                "essentials.{name}: needs min < max, got {} and {}",
+                v.min, v.max
+            ));
+        }
+    }
+    if !(e.lt.is_finite() && e.ht.is_finite() && e.lt < e.ht) {
+        return Err(format!(
+            "essentials.lt: must be under ht, got {} and {}",
+            e.lt, e.ht
+        ));
+    }
+    let [low, high] = e.viability;
+    if !(low < e.lt && e.ht < high) {
+        return Err(format!(
+            "essentials.viability: must contain [lt, ht], got [{low}, {high}]"
+        ));
+    }
+    if !(e.mu.is_finite() && e.mu_prime.is_finite()) {
+        return Err("essentials.mu: must be finite".into());
+    }
+    if !p.danger_reward.is_finite() {
+        return Err("danger_reward: must be finite".into());
+    }
+    Ok(())
+}
+
+impl Brain for SurvivalBrain {
+    fn name(&self) -> &str {
+        "survival"
+    }
+
+    fn needs(&self) -> Needs {
+        if self.essentials.alive {
+            self.map.needs()
+        } else {
+            Needs::default()
+        }
+    }
+
+    fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
+        if !self.essentials.alive {
+            return Ok(Motor::default());
+        }
+        let (contacts, danger) = self.zones.contacts(&senses.zones);
+        self.contacts = contacts;
+        self.in_danger = danger;
+        self.essentials
+            .step(contacts, senses.dt / self.params.map.period);
+        self.motivate();
+        self.map.reward = if danger {
+            self.params.danger_reward
+        } else {
+            0.0
+        };
+        if !self.essentials.alive {
+            return Ok(Motor::default());
+        }
+        self.map.step(senses)
+    }
+
+    fn reset(&mut self) {
+        self.map.reset();
+    }
+
+    fn export(&self, out: &mut Exports) {
+        self.map.export(out);
+        let l = self.essentials.level;
+        out.set("essentials.level", &[l[0] as f32, l[1] as f32, l[2] as f32]);
+        let m = self.essentials.motivations();
+        out.set(
+            "essentials.motivation",
+            &[m[0] as f32, m[1] as f32, m[2] as f32],
+        );
+        out.set(
+            "essentials.alive",
+            &[f32::from(u8::from(self.essentials.alive))],
+        );
+        out.set("essentials.danger", &[f32::from(u8::from(self.in_danger))]);
+    }
+}
+
+#[cfg(test)]
+#[path = "survival_brain_tests.rs"]
+mod tests;

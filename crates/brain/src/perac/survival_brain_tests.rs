@@ -1,0 +1,125 @@
+//! Unit tests of `SurvivalBrain` (`survival_brain.rs`).
+
+use super::*;
+use crate::perac::essential::Drive;
+
+fn zones() -> SurvivalZones {
+    SurvivalZones {
+        food: vec![0],
+        water: vec![1],
+        nest: vec![2],
+        danger: vec![3],
+    }
+}
+
+fn senses(t: f64, zones: &[u32]) -> Senses {
+    Senses {
+        time: t,
+        dt: 0.05,
+        zones: zones.to_vec(),
+        ..Senses::default()
+    }
+}
+
+#[test]
+fn the_needs_drive_the_map_motivations() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    // Newborn: every level at 100 > HT, every goal repels.
+    assert!(b.map.motivation.iter().all(|&m| m < 0.0));
+    b.set_levels([20.0, 50.0, 80.0]);
+    let m = &b.map.motivation;
+    // Food seeking at (HT − 20)/(HT − 10) = 50/60; water off; rest sated (−10/30).
+    assert!((m[0] - 50.0 / 60.0).abs() < 1e-6, "{m:?}");
+    assert_eq!(m[1], 0.0);
+    assert!((m[2] + 10.0 / 30.0).abs() < 1e-6, "{m:?}");
+    // Each zone is a goal zone of its need.
+    assert_eq!(b.map.goal_zones, vec![(0, 0), (1, 1), (2, 2)]);
+}
+
+#[test]
+fn eating_refills_food_and_eq4_runs_in_iteration_units() {
+    let p = SurvivalParams::default();
+    let mut b = SurvivalBrain::new(p, zones(), 0).unwrap();
+    b.set_levels([20.0, 50.0, 50.0]);
+    let mut reference = Essentials::with_levels(p.essentials, [20.0, 50.0, 50.0]);
+    let dt_units = 0.05 / p.map.period;
+    for k in 0..40 {
+        b.step(&senses(k as f64 * 0.05, &[0])).unwrap();
+        reference.step(
+            Contacts {
+                food: true,
+                ..Contacts::default()
+            },
+            dt_units,
+        );
+    }
+    assert_eq!(b.essentials.level, reference.level);
+    assert!(
+        b.essentials.level[0] > 20.0 + 30.0,
+        "food refilled: {:?}",
+        b.essentials.level
+    );
+    assert!(b.essentials.level[1] < 50.0, "eating induces thirst");
+    assert!(b.contacts.food && !b.contacts.water);
+}
+
+#[test]
+fn a_dangerous_zone_turns_the_reward_negative() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    b.step(&senses(0.0, &[3])).unwrap();
+    assert!(b.in_danger);
+    assert_eq!(b.map.reward, -0.5);
+    b.step(&senses(0.05, &[])).unwrap();
+    assert!(!b.in_danger);
+    assert_eq!(b.map.reward, 0.0);
+}
+
+#[test]
+fn the_animat_dies_outside_the_viability_range_and_stops() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    b.set_levels([12.0, 50.0, 50.0]);
+    assert_eq!(b.essentials.drive[0], Drive::Seeking);
+    // Food decays at α + γ = 0.0033 per iteration: 12 → 10 in ln(1.2)/0.0033 ≈ 55
+    // iterations = 27.6 s; alive at 25 s, dead by 30 s.
+    let mut t = 0.0;
+    while t < 25.0 {
+        b.step(&senses(t, &[])).unwrap();
+        t += 0.05;
+    }
+    assert!(b.essentials.alive);
+    while t < 30.0 {
+        b.step(&senses(t, &[])).unwrap();
+        t += 0.05;
+    }
+    assert!(!b.essentials.alive);
+    let m = b.step(&senses(t, &[])).unwrap();
+    assert_eq!((m.forward, m.turn), (0.0, 0.0));
+    assert_eq!(b.needs(), Needs::default());
+}
+
+#[test]
+fn bad_parameters_name_their_field() {
+    let mut p = SurvivalParams::default();
+    p.map.motivations = 2;
+    let e = SurvivalBrain::new(p, zones(), 0).unwrap_err();
+    assert!(e.starts_with("map.motivations"), "{e}");
+    let mut p = SurvivalParams::default();
+    p.essentials.lt = 80.0;
+    let e = SurvivalBrain::new(p, zones(), 0).unwrap_err();
+    assert!(e.starts_with("essentials.lt"), "{e}");
+    let mut p = SurvivalParams::default();
+    p.essentials.water.alpha = f64::NAN;
+    let e = SurvivalBrain::new(p, zones(), 0).unwrap_err();
+    assert!(e.starts_with("essentials.water.alpha"), "{e}");
+}
+
+#[test]
+fn saved_state_loads_back_identical() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 3).unwrap();
+    for k in 0..30 {
+        b.step(&senses(k as f64 * 0.05, &[1])).unwrap();
+    }
+    let json = serde_json::to_string(&b).unwrap();
+    let back: SurvivalBrain = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, b);
+}
