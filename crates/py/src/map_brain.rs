@@ -134,6 +134,16 @@ pub(crate) fn params_from(
                 p.patience = v as u32;
             }
             "wander" => p.wander = count(&value)? as u32,
+            "explore_turn" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..=1.0).contains(&v), "a probability in [0, 1]")?;
+                p.explore_turn = v as f32;
+            }
+            "both_ways" => {
+                p.both_ways = value
+                    .extract::<bool>()
+                    .map_err(|_| Error::parameter(key.as_str(), "must be True or False"))?;
+            }
             other => return Err(Error::parameter(other, "is not a parameter of MapBrain").into()),
         }
     }
@@ -352,17 +362,7 @@ impl MapBrain {
     /// The goal activity of every place under the current motivations (max rule).
     fn goal_activities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f32>>> {
         let mut b = self.lock()?.clone();
-        let n = b.places();
-        let mut s = vec![0.0_f32; n];
-        for (m, goals) in b.goals.iter().enumerate() {
-            for &g in goals {
-                s[g as usize] = s[g as usize].max(b.motivation[m]);
-            }
-        }
-        b.map.resize(n);
-        let mut g = Vec::new();
-        b.map.diffuse(&s, &mut g);
-        Ok(g.into_pyarray(py))
+        Ok(b.goal_activities().into_pyarray(py))
     }
 
     /// Forgets the episode (heading, plan, current place), keeps what was learned.

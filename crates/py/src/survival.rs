@@ -226,6 +226,19 @@ impl SurvivalBrain {
         })
     }
 
+    /// Lets the needs run (True) or holds them with every motivation off (False: the
+    /// map only explores and learns).
+    fn set_living(&self, living: bool) -> Result<()> {
+        self.lock()?.set_living(living);
+        Ok(())
+    }
+
+    /// Whether the needs run.
+    #[getter]
+    fn living(&self) -> Result<bool> {
+        Ok(self.lock()?.living)
+    }
+
     /// Learning (recruitment, links, movement directions) on or off.
     fn set_learning(&self, on: bool) -> Result<()> {
         self.lock()?.map.learning = on;

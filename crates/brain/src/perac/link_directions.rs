@@ -13,6 +13,22 @@ impl MapBrain {
         (c.hypot(s) > 1e-6).then(|| s.atan2(c))
     }
 
+    /// The way from `i` to `j`: the direction recorded from i to j, else (links used
+    /// both ways) the reverse of the one recorded from j to i.
+    pub fn way(&self, i: usize, j: usize) -> Option<f32> {
+        self.direction(i, j).or_else(|| {
+            if !self.params.both_ways {
+                return None;
+            }
+            let d = self.direction(j, i)? + std::f32::consts::PI;
+            Some(if d > std::f32::consts::PI {
+                d - 2.0 * std::f32::consts::PI
+            } else {
+                d
+            })
+        })
+    }
+
     /// Adds a movement direction to the link i → j's running circular mean.
     pub fn record_direction(&mut self, i: usize, j: usize, heading: f32) {
         if self.directions.len() <= i {

@@ -69,6 +69,10 @@ pub struct MapBrain {
     moved: [f64; 2],
     target: Option<f32>,
     dwell: u32,
+    /// The sub-goal chased and for how many iterations (a sub-goal the robot cannot
+    /// reach, e.g. behind a pillar, is given up after `patience`).
+    #[serde(default)]
+    chase: (Option<usize>, u32),
     wandering: u32,
     next_time: f64,
     hold_until: f64,
@@ -84,6 +88,8 @@ struct Buffers {
     seen: Vec<Sighting>,
     act: Vec<f32>,
     sources: Vec<f32>,
+    /// The links both ways, rebuilt each planning iteration (`MapBrainParams::both_ways`).
+    graph: Option<PlaceMap>,
 }
 
 impl PartialEq for Buffers {
@@ -116,6 +122,7 @@ impl MapBrain {
             moved: [0.0; 2],
             target: None,
             dwell: 0,
+            chase: (None, 0),
             wandering: 0,
             next_time: 0.0,
             hold_until: 0.0,
@@ -227,6 +234,24 @@ impl MapBrain {
         (w, a)
     }
 
+    /// Rebuilds the graph the plan uses: the links both ways, or the map itself.
+    fn refresh_graph(&mut self) {
+        self.map.resize(self.places());
+        self.scratch.graph = self.params.both_ways.then(|| self.map.both_ways());
+    }
+
+    /// The graph the plan uses (after `refresh_graph`).
+    fn graph(&self) -> &PlaceMap {
+        self.scratch.graph.as_ref().unwrap_or(&self.map)
+    }
+
+    /// The goal activity of every place under the current motivations (max rule).
+    pub fn goal_activities(&mut self) -> Vec<f32> {
+        self.refresh_graph();
+        self.diffuse();
+        self.activity.clone()
+    }
+
     /// The goal sources s_i = max_m Motiv_m over the goals of m, and the diffusion.
     fn diffuse(&mut self) {
         let mut s = std::mem::take(&mut self.scratch.sources);
@@ -240,9 +265,8 @@ impl MapBrain {
                 }
             }
         }
-        self.map.resize(self.places());
         let mut g = std::mem::take(&mut self.activity);
-        self.map.diffuse(&s, &mut g);
+        self.graph().diffuse(&s, &mut g);
         self.activity = g;
         self.scratch.sources = s;
     }
@@ -269,15 +293,14 @@ impl MapBrain {
         }
         let mut g = std::mem::take(&mut self.activity);
         if any {
-            self.map.resize(self.places());
             let n = self.places();
-            self.map.diffuse_signed(&s, n + 1, &mut g);
+            self.graph().diffuse_signed(&s, n + 1, &mut g);
         }
         self.scratch.sources = s;
         let here = g.get(place).copied().unwrap_or(0.0);
         let mut best: Option<(usize, f32)> = None;
         if any {
-            for &(j, _) in self.map.links.get(place).map_or(&[][..], |r| &r[..]) {
+            for &(j, _) in self.graph().links.get(place).map_or(&[][..], |r| &r[..]) {
                 let v = g.get(j as usize).copied().unwrap_or(0.0);
                 if v > here && best.is_none_or(|b| v > b.1) {
                     best = Some((j as usize, v));
@@ -285,7 +308,7 @@ impl MapBrain {
             }
         }
         self.activity = g;
-        best.and_then(|(j, _)| self.direction(place, j))
+        best.and_then(|(j, _)| self.way(place, j))
     }
 
     fn random_heading(&mut self) -> f32 {
@@ -353,6 +376,7 @@ impl MapBrain {
         }
 
         // Planning.
+        self.refresh_graph();
         let motivated = self.motivation.iter().any(|&m| m > 0.0);
         self.activity.clear();
         if motivated {
@@ -399,30 +423,51 @@ impl MapBrain {
                 }
                 // A sub-goal not reachable by a learned move from here: plan again here.
                 if let Some(t) = self.plan.target {
-                    if t != place && self.direction(place, t).is_none() {
+                    if t != place && self.way(place, t).is_none() {
                         self.plan.target = None;
                     }
                 }
-                let mut sub = self.plan.update(&self.map, &self.activity, place);
+                let graph = self.scratch.graph.as_ref().unwrap_or(&self.map);
+                let mut sub = self.plan.update(graph, &self.activity, place);
                 if sub.is_none() {
                     // Every neighbour inhibited: lift the inhibitions and plan again.
                     self.plan.release();
-                    sub = self.plan.update(&self.map, &self.activity, place);
+                    let graph = self.scratch.graph.as_ref().unwrap_or(&self.map);
+                    sub = self.plan.update(graph, &self.activity, place);
                 }
-                if let Some(d) = sub.and_then(|j| self.direction(place, j)) {
+                if sub == self.chase.0 {
+                    self.chase.1 += 1;
+                } else {
+                    self.chase = (sub, 0);
+                }
+                if let (Some(t), true) = (sub, self.chase.1 >= self.params.patience) {
+                    // Chased too long: give this sub-goal up (inhibited) and wander a little.
+                    self.chase = (None, 0);
+                    self.plan.release();
+                    self.plan.inhibited.resize(self.places(), false);
+                    self.plan.inhibited[t] = true;
+                    self.wandering = self.params.wander;
+                    self.target = Some(self.random_heading());
+                    return;
+                }
+                if let Some(d) = sub.and_then(|j| self.way(place, j)) {
                     self.target = Some(d);
                     return;
                 }
             }
         }
-        // Exploration: away from the repellers, else a new random direction on entering
-        // another place.
+        // Exploration: away from the repellers, else on entering another place a new
+        // random direction with probability `explore_turn` (runs of 1/explore_turn
+        // places: a random walk with longer steps than the places' size).
         if changed || self.target.is_none() {
             if let Some(d) = self.repelled(place) {
                 self.target = Some(d);
                 return;
             }
-            self.target = Some(self.random_heading());
+            let turn = self.target.is_none() || self.rng.random::<f32>() < self.params.explore_turn;
+            if turn {
+                self.target = Some(self.random_heading());
+            }
         }
     }
 }
@@ -488,6 +533,7 @@ impl Brain for MapBrain {
         self.moved = [0.0; 2];
         self.target = None;
         self.dwell = 0;
+        self.chase = (None, 0);
         self.wandering = 0;
         self.next_time = 0.0;
         self.hold_until = 0.0;

@@ -37,6 +37,22 @@ pub struct MapBrainParams {
     pub patience: u32,
     /// Iterations of exploration after a stall.
     pub wander: u32,
+    /// The goal diffusion and the gradient following use every link both ways (the
+    /// paper's maps draw links as lines; the way back is the reverse of the movement
+    /// recorded). Ours: false (eq 3's links are one-way; on the detour the reversed
+    /// directions of aliased places mislead); the survival brain turns it on, as a place
+    /// reached once has no way back until the robot happens to retrace its steps.
+    #[serde(default)]
+    pub both_ways: bool,
+    /// While exploring, the probability of a new random heading on entering a place
+    /// (else the heading is kept). Ours: 1 (a new heading in every place); the
+    /// survival brain uses 0.25, longer runs that reach the far rooms.
+    #[serde(default = "one")]
+    pub explore_turn: f32,
+}
+
+fn one() -> f32 {
+    1.0
 }
 
 impl Default for MapBrainParams {
@@ -55,6 +71,8 @@ impl Default for MapBrainParams {
             reflex_hold: 2.0,
             patience: 40,
             wander: 6,
+            both_ways: false,
+            explore_turn: 1.0,
         }
     }
 }

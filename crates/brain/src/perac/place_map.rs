@@ -300,6 +300,26 @@ impl PlaceMap {
         }
     }
 
+    /// The same links usable both ways: W'_ij = max(W_ij, W_ji), no traces.
+    pub fn both_ways(&self) -> PlaceMap {
+        let mut links = self.links.clone();
+        for (i, row) in self.links.iter().enumerate() {
+            for &(j, w) in row {
+                let back = &mut links[j as usize];
+                match back.binary_search_by_key(&(i as u32), |e| e.0) {
+                    Ok(k) => back[k].1 = back[k].1.max(w),
+                    Err(k) => back.insert(k, (i as u32, w)),
+                }
+            }
+        }
+        PlaceMap {
+            params: self.params,
+            links,
+            trace: Vec::new(),
+            winner: None,
+        }
+    }
+
     /// Gradient following: the most active neighbour of `current` (a place P_j with
     /// W_current,j > 0) in the goal activity `g`, skipping the inhibited sub-goals (the
     /// first on ties). A neighbour's activity is seen through its link, W_current,j·G_j

@@ -2,7 +2,7 @@
 //! (eq 4) drive the motivations of the cognitive map of places (`MapBrain`).
 //!
 //! Every world step the contacts with the food, water and nest zones integrate eq 4
-//! (its time unit is one network iteration, `MapBrainParams::period`); under LT a need's
+//! (its time unit is `SurvivalParams::time_unit`); under LT a need's
 //! motivation attracts to its goal places, over HT they repel (appendix: exploration
 //! away from the known goals); a dangerous zone turns dR/dt negative, so the links made
 //! there are reinforced less (Section 6.1). The animat dies, and stops, when a level
@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use super::essential::{Contacts, EssentialParams, Essentials, Need};
 use super::map_brain::{MapBrain, MapBrainParams};
+use super::place_map::MapParams;
 use crate::brain::{Brain, BrainError, Exports};
 use crate::senses::{Motor, Needs, Senses};
 
@@ -19,12 +20,23 @@ use crate::senses::{Motor, Needs, Senses};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SurvivalParams {
     /// The cognitive map; its motivations are the three needs (0 food, 1 water, 2 rest).
+    /// Ours for a life of hours in several rooms: λ = 3·10⁻⁵ per iteration (a link
+    /// unused for an hour keeps 80 % of its weight; the detour's 3·10⁻⁴ would keep 11 %),
+    /// links used both ways, exploration runs of four places.
     pub map: MapBrainParams,
     /// Eq 4, LT, HT and the viability range.
     pub essentials: EssentialParams,
     /// dR/dt while in a dangerous zone (negative). Ours: −0.5, so C + dR/dt = 0.5 and a
     /// link learned there reaches half the weight (paths through it look longer).
     pub danger_reward: f32,
+    /// Seconds per time unit of eq 4. Ours: 2 s, the time the robot takes to move its own
+    /// size (0.3 m at 0.15 m/s) — the paper's animat moves one robot size per time step,
+    /// so the needs run down at the paper's rate per distance travelled.
+    pub time_unit: f64,
+    /// "Turn back and look" (Section 4): after leaving a source, at this distance from
+    /// where it left (by odometry), the animat learns a PerAc goal place associated with
+    /// the direction back to the source. Ours: 0.35 m, the paper's "30 or 40 cm".
+    pub look_back: f64,
 }
 
 impl Default for SurvivalParams {
@@ -32,10 +44,18 @@ impl Default for SurvivalParams {
         Self {
             map: MapBrainParams {
                 motivations: 3,
+                map: MapParams {
+                    lambda: 3e-5,
+                    ..MapParams::default()
+                },
+                both_ways: true,
+                explore_turn: 0.25,
                 ..MapBrainParams::default()
             },
             essentials: EssentialParams::default(),
             danger_reward: -0.5,
+            time_unit: 2.0,
+            look_back: 0.35,
         }
     }
 }
@@ -82,6 +102,17 @@ pub struct SurvivalBrain {
     pub in_danger: bool,
     /// The contacts of the last step.
     pub contacts: Contacts,
+    /// False: the needs are held and every motivation is off, the map only explores and
+    /// learns (a protected first exploration, ours).
+    #[serde(default = "yes")]
+    pub living: bool,
+    /// The source just left: (need, odometry x, y where the animat left it).
+    #[serde(default)]
+    pub left: Option<(usize, f64, f64)>,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl SurvivalBrain {
@@ -106,6 +137,8 @@ impl SurvivalBrain {
             zones,
             in_danger: false,
             contacts: Contacts::default(),
+            living: true,
+            left: None,
         };
         b.motivate();
         Ok(b)
@@ -117,11 +150,54 @@ impl SurvivalBrain {
         self.motivate();
     }
 
-    /// The map's motivations from the needs: eq 4's signed motivations.
+    /// Lets the needs run (true) or holds them, every motivation off (false).
+    pub fn set_living(&mut self, living: bool) {
+        self.living = living;
+        self.motivate();
+    }
+
+    /// The map's motivations from the needs: eq 4's signed motivations (0 while not
+    /// living).
     fn motivate(&mut self) {
-        let m = self.essentials.motivations();
+        let m = if self.living {
+            self.essentials.motivations()
+        } else {
+            [0.0; 3]
+        };
         for (k, &v) in m.iter().enumerate() {
             self.map.motivate(k, v as f32);
+        }
+    }
+}
+
+impl SurvivalBrain {
+    /// "Turn back and look": remembers where a source was left, and once `look_back`
+    /// away (with landmarks in sight) learns a goal place pointing back at it.
+    fn look_back(&mut self, now: Contacts, senses: &Senses) {
+        let [x, y, _] = senses.odometry_pose;
+        let was = self.contacts;
+        for (k, (before, after)) in [
+            (was.food, now.food),
+            (was.water, now.water),
+            (was.nest, now.nest),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if before && !after {
+                self.left = Some((k, x, y));
+            }
+            if after {
+                self.left = None;
+            }
+        }
+        if let Some((k, x0, y0)) = self.left {
+            let (dx, dy) = (x0 - x, y0 - y);
+            if dx.hypot(dy) >= self.params.look_back && !senses.landmarks.is_empty() {
+                self.left = None;
+                let back = dy.atan2(dx) as f32;
+                self.map.learn_goal_place(k, back, senses);
+            }
         }
     }
 }
@@ -164,6 +240,18 @@ fn validate(p: &SurvivalParams) -> Result<(), String> {
     if !(e.mu.is_finite() && e.mu_prime.is_finite()) {
         return Err("essentials.mu: must be finite".into());
     }
+    if !(p.look_back.is_finite() && p.look_back > 0.0) {
+        return Err(format!(
+            "look_back: must be a positive distance (m), got {}",
+            p.look_back
+        ));
+    }
+    if !(p.time_unit.is_finite() && p.time_unit > 0.0) {
+        return Err(format!(
+            "time_unit: must be a positive time (s), got {}",
+            p.time_unit
+        ));
+    }
     if !p.danger_reward.is_finite() {
         return Err("danger_reward: must be finite".into());
     }
@@ -188,10 +276,13 @@ impl Brain for SurvivalBrain {
             return Ok(Motor::default());
         }
         let (contacts, danger) = self.zones.contacts(&senses.zones);
+        self.look_back(contacts, senses);
         self.contacts = contacts;
         self.in_danger = danger;
-        self.essentials
-            .step(contacts, senses.dt / self.params.map.period);
+        if self.living {
+            self.essentials
+                .step(contacts, senses.dt / self.params.time_unit);
+        }
         self.motivate();
         self.map.reward = if danger {
             self.params.danger_reward

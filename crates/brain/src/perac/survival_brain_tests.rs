@@ -37,12 +37,12 @@ fn the_needs_drive_the_map_motivations() {
 }
 
 #[test]
-fn eating_refills_food_and_eq4_runs_in_iteration_units() {
+fn eating_refills_food_and_eq4_runs_in_its_time_unit() {
     let p = SurvivalParams::default();
     let mut b = SurvivalBrain::new(p, zones(), 0).unwrap();
     b.set_levels([20.0, 50.0, 50.0]);
     let mut reference = Essentials::with_levels(p.essentials, [20.0, 50.0, 50.0]);
-    let dt_units = 0.05 / p.map.period;
+    let dt_units = 0.05 / p.time_unit;
     for k in 0..40 {
         b.step(&senses(k as f64 * 0.05, &[0])).unwrap();
         reference.step(
@@ -54,11 +54,16 @@ fn eating_refills_food_and_eq4_runs_in_iteration_units() {
         );
     }
     assert_eq!(b.essentials.level, reference.level);
+    // One time unit on food, closed form: n = n∞ + (20 − n∞)·e^{−(α+β)},
+    // n∞ = β·100/(α + β) = 99.0099; n(1) = 40.6533.
+    let n_inf = 0.3 * 100.0 / 0.303;
+    let n1 = n_inf + (20.0 - n_inf) * (-0.303_f64).exp();
     assert!(
-        b.essentials.level[0] > 20.0 + 30.0,
-        "food refilled: {:?}",
+        (b.essentials.level[0] - n1).abs() < 1e-9,
+        "{:?}",
         b.essentials.level
     );
+    assert!((n1 - 40.6533).abs() < 1e-4);
     assert!(b.essentials.level[1] < 50.0, "eating induces thirst");
     assert!(b.contacts.food && !b.contacts.water);
 }
@@ -79,15 +84,15 @@ fn the_animat_dies_outside_the_viability_range_and_stops() {
     let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
     b.set_levels([12.0, 50.0, 50.0]);
     assert_eq!(b.essentials.drive[0], Drive::Seeking);
-    // Food decays at α + γ = 0.0033 per iteration: 12 → 10 in ln(1.2)/0.0033 ≈ 55
-    // iterations = 27.6 s; alive at 25 s, dead by 30 s.
+    // Food decays at α + γ = 0.0033 per 2 s unit: 12 → 10 in ln(1.2)/0.0033 ≈ 55.2
+    // units = 110.5 s; alive at 105 s, dead by 115 s.
     let mut t = 0.0;
-    while t < 25.0 {
+    while t < 105.0 {
         b.step(&senses(t, &[])).unwrap();
         t += 0.05;
     }
     assert!(b.essentials.alive);
-    while t < 30.0 {
+    while t < 115.0 {
         b.step(&senses(t, &[])).unwrap();
         t += 0.05;
     }
@@ -122,4 +127,18 @@ fn saved_state_loads_back_identical() {
     let json = serde_json::to_string(&b).unwrap();
     let back: SurvivalBrain = serde_json::from_str(&json).unwrap();
     assert_eq!(back, b);
+}
+
+#[test]
+fn a_held_animat_explores_with_its_needs_frozen() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    b.set_levels([20.0, 50.0, 80.0]);
+    b.set_living(false);
+    assert!(b.map.motivation.iter().all(|&m| m == 0.0));
+    for k in 0..100 {
+        b.step(&senses(k as f64 * 0.05, &[])).unwrap();
+    }
+    assert_eq!(b.essentials.level, [20.0, 50.0, 80.0]);
+    b.set_living(true);
+    assert!(b.map.motivation[0] > 0.0 && b.map.motivation[2] < 0.0);
 }
