@@ -38,10 +38,11 @@ def test_arms() -> None:
 
 
 def test_both_arm_preferred() -> None:
-    s = tmaze(episodes=8, seed=1, explore_iterations=2000)
+    s = tmaze(episodes=12, seed=1, explore_iterations=2000)
     assert s["tmaze.both_arm"] == "left"
     assert s["tmaze.zones_discovered"] == 3
     assert s["tmaze.both_arm_fraction_last_quarter"] > 0.5
+    assert s["tmaze.both_arm_fraction_all"] > 0.5
     assert s["tmaze.satisfied_rate"] > 0.5
 
 

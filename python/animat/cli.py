@@ -49,7 +49,12 @@ def _run(args: argparse.Namespace) -> int:
 
     run = EXPERIMENTS[args.experiment]
     if args.arena is None:
-        args.arena = {"detour": "two-rooms", "t-maze": "t-maze"}.get(args.experiment, "open-field")
+        args.arena = {
+            "detour": "two-rooms",
+            "t-maze": "t-maze",
+            "survival": "survival",
+            "danger": "danger",
+        }.get(args.experiment, "open-field")
     stem = Path(str(args.arena)).stem
     out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
     common = dict(
@@ -65,6 +70,8 @@ def _run(args: argparse.Namespace) -> int:
         summary = run(steps=6000 if args.steps is None else args.steps, **common)
     elif args.experiment == "t-maze":
         summary = run(episodes=args.episodes, **common)
+    elif args.experiment in ("survival", "danger"):
+        summary = run(hours=args.hours, **common)
     elif args.experiment in ("perac", "detour"):
         summary = run(trials=args.trials, **common)
     else:
@@ -116,7 +123,8 @@ def parser() -> argparse.ArgumentParser:
         default=None,
         help=(
             "preset name or arena TOML file "
-            "(default: open-field; detour: two-rooms; t-maze: t-maze)"
+            "(default: open-field; detour: two-rooms; t-maze, survival, danger: the preset of "
+            "that name)"
         ),
     )
     r.add_argument(
@@ -146,6 +154,12 @@ def parser() -> argparse.ArgumentParser:
     )
     r.add_argument(
         "--episodes", type=int, default=40, help="t-maze: episodes from the nest (default: 40)"
+    )
+    r.add_argument(
+        "--hours",
+        type=float,
+        default=2.0,
+        help="survival, danger: simulated hours of life (default: 2)",
     )
     r.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     r.add_argument("--dt", type=float, default=0.05, help="time step in seconds (default: 0.05)")

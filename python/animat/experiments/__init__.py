@@ -1,18 +1,22 @@
 """Experiment protocols: each writes a run folder (see `animat run --help`)."""
 
+from animat.experiments.danger import danger
 from animat.experiments.detour import detour
 from animat.experiments.explore import explore
 from animat.experiments.homing import homing
 from animat.experiments.perac import perac
+from animat.experiments.survival import survival
 from animat.experiments.tmaze import tmaze
 
-__all__ = ["EXPERIMENTS", "detour", "explore", "homing", "perac", "tmaze"]
+__all__ = ["EXPERIMENTS", "danger", "detour", "explore", "homing", "perac", "survival", "tmaze"]
 
 #: Experiments by CLI name.
 EXPERIMENTS = {
+    "danger": danger,
     "detour": detour,
     "explore": explore,
     "homing": homing,
     "perac": perac,
+    "survival": survival,
     "t-maze": tmaze,
 }

@@ -60,9 +60,7 @@ class Life:
         lv = self.level[alive]
         if not len(lv):
             return dict.fromkeys(NEEDS, 0.0)
-        return {
-            n: float(np.mean((lv[:, k] >= lt) & (lv[:, k] <= ht))) for k, n in enumerate(NEEDS)
-        }
+        return {n: float(np.mean((lv[:, k] >= lt) & (lv[:, k] <= ht))) for k, n in enumerate(NEEDS)}
 
     def visits(self, names: list[str], zones: list[int]) -> dict[str, int]:
         """Entries into each zone during the life."""

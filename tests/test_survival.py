@@ -1,0 +1,104 @@
+"""Paper 001, Section 6: `SurvivalBrain`, `animat run survival` and `animat run danger`."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from animat import Arena, ParameterError, SurvivalBrain, World, simulate
+from animat.cli import main
+from animat.experiments.danger import danger
+from animat.experiments.life import zone_indices
+from animat.experiments.survival import survival
+
+
+def test_needs_fall_and_motivations_follow() -> None:
+    arena = Arena.preset("survival")
+    k = zone_indices(arena)
+    b = SurvivalBrain(food=k["food"], water=k["water"], nest=k["nest"], seed=1)
+    assert b.drives == ["sated", "sated", "sated"]
+    assert all(m < 0 for m in b.motivations)
+    w = World(arena, seed=1)
+    simulate(w, b, 4000)  # 200 s = 100 units of eq 4
+    food, water, rest = b.levels
+    # Off the sources for the whole run (the robot starts in the nest: rest refills).
+    assert food < 100 * 0.75 and water < 100 * 0.75
+    b.set_levels((20.0, 50.0, 80.0))
+    assert b.drives == ["seeking", "off", "sated"]
+    assert b.motivations[0] == pytest.approx(50 / 60)
+
+
+def test_bad_parameters_name_the_field() -> None:
+    with pytest.raises(ParameterError) as e:
+        SurvivalBrain(lt=80.0)
+    assert e.value.field == "essentials.lt"
+    with pytest.raises(ParameterError) as e:
+        SurvivalBrain(levels=(5.0, 50.0, 50.0))
+    assert e.value.field == "levels[0]"
+    with pytest.raises(ParameterError) as e:
+        SurvivalBrain(alpha=-1.0)
+    assert e.value.field == "alpha"
+    with pytest.raises(ParameterError) as e:
+        SurvivalBrain(nonsense=1.0)
+    assert e.value.field == "nonsense"
+
+
+def test_survival_small_run_learns_every_source_and_saves_identical(tmp_path) -> None:
+    s = survival(hours=0.25, seed=0, out=tmp_path / "s")
+    assert all(v > 0 for v in s["survival.goals"].values()), s["survival.goals"]
+    assert s["survival.time_alive_s"] > 0
+    assert sum(v for k, v in s.items() if k.startswith("survival.visits.")) > 0
+    for n in ("food", "water", "rest"):
+        assert 0.0 <= s[f"survival.comfort_fraction.{n}"] <= 1.0
+    assert (tmp_path / "s" / "figures" / "essentials.png").stat().st_size > 0
+    assert (tmp_path / "s" / "figures" / "place_graph.png").stat().st_size > 0
+    b = SurvivalBrain.load(tmp_path / "s" / "brain.json")
+    assert SurvivalBrain.from_json(b.to_json()) == b
+    assert b.place_count == s["survival.map_places"]
+
+
+def test_survival_is_deterministic() -> None:
+    a = survival(hours=0.1, seed=3)
+    b = survival(hours=0.1, seed=3)
+    a.pop("timing.total_s"), b.pop("timing.total_s")
+    a.pop("timing.steps_per_s"), b.pop("timing.steps_per_s")
+    assert a == b
+
+
+def test_danger_runs_both_cases() -> None:
+    s = danger(hours=0.25, seed=0)
+    assert 0.0 <= s["danger.occupancy_with"] <= 1.0
+    assert 0.0 < s["danger.occupancy_without"] <= 1.0
+    assert s["danger.occupancy_ratio"] == pytest.approx(
+        s["danger.occupancy_with"] / s["danger.occupancy_without"]
+    )
+
+
+def test_negative_reward_weakens_the_links_made_in_danger() -> None:
+    arena = Arena.preset("danger")
+    k = zone_indices(arena)
+    brains = []
+    for zones in (k["danger"], []):
+        b = SurvivalBrain(food=k["food"], water=k["water"], nest=k["nest"], danger=zones, seed=5)
+        b.set_living(False)  # exploring: the movement does not depend on the weights
+        simulate(World(arena, seed=5), b, 20000)
+        brains.append(b.map_brain())
+    with_, without = brains
+    assert (with_.link_pairs() == without.link_pairs()).all()
+    w, wo = with_.link_weights(), without.link_weights()
+    assert (w <= wo + 1e-7).all()
+    weaker = wo - w > 0.05
+    assert 0 < weaker.sum() < len(w)  # only the links made in the dangerous areas
+
+
+def test_danger_needs_dangerous_zones() -> None:
+    with pytest.raises(ParameterError, match="danger"):
+        danger(arena="open-field", hours=0.1)
+
+
+def test_cli_survival(tmp_path) -> None:
+    out = tmp_path / "sv"
+    assert main(["run", "survival", "--hours", "0.1", "--out", str(out), "--quiet"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["experiment"] == "survival" and "survival.deaths" in s
