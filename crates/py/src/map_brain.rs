@@ -139,6 +139,11 @@ pub(crate) fn params_from(
                 check(&key, v, (0.0..=1.0).contains(&v), "a probability in [0, 1]")?;
                 p.explore_turn = v as f32;
             }
+            "switch_margin" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?;
+                p.switch_margin = v as f32;
+            }
             "both_ways" => {
                 p.both_ways = value
                     .extract::<bool>()

@@ -73,6 +73,11 @@ pub struct MapBrain {
     /// reach, e.g. behind a pillar, is given up after `patience`).
     #[serde(default)]
     chase: (Option<usize>, u32),
+    /// Progress along the gradient: the best G/max(s) reached while planning and the
+    /// iterations since (a robot going round in circles among overlapping places, whose
+    /// winner changes every iteration, makes none).
+    #[serde(default)]
+    progress: (f32, u32),
     wandering: u32,
     next_time: f64,
     hold_until: f64,
@@ -123,6 +128,7 @@ impl MapBrain {
             target: None,
             dwell: 0,
             chase: (None, 0),
+            progress: (0.0, 0),
             wandering: 0,
             next_time: 0.0,
             hold_until: 0.0,
@@ -330,7 +336,19 @@ impl MapBrain {
             }
         }
         self.avoided = false;
-        let winner = AzimuthPlaceCells::winner(&act);
+        let mut winner = AzimuthPlaceCells::winner(&act);
+        // Hysteresis of the competition: the place recognised keeps winning unless
+        // another beats it by `switch_margin` (overlapping places would otherwise
+        // flicker, making spurious links and plans).
+        if let (Some(w), Some(p)) = (winner, self.place) {
+            if w != p
+                && act
+                    .get(p)
+                    .is_some_and(|&a| a + self.params.switch_margin > act[w])
+            {
+                winner = Some(p);
+            }
+        }
         let recognition = winner.map_or(0.0, |w| act[w]);
         let homing = self.homing.movement(&self.motivation, &seen, &mut act);
         self.scratch.seen = seen;
@@ -391,11 +409,17 @@ impl MapBrain {
         }
         if motivated {
             let here = self.activity.get(place).copied().unwrap_or(0.0);
-            let is_goal = self
+            // The goal of the plan is here when this place's own source is its activity
+            // (eq 2: a weak motivation's goal does not hold a robot that a stronger one's
+            // gradient draws away).
+            let source = self
                 .goals
                 .iter()
                 .enumerate()
-                .any(|(m, g)| self.motivation[m] > 0.0 && g.contains(&(place as u32)));
+                .filter(|(_, g)| g.contains(&(place as u32)))
+                .map(|(m, _)| self.motivation[m])
+                .fold(0.0_f32, f32::max);
+            let is_goal = source > 0.0 && source >= here;
             if let (true, Some(direction)) = (is_goal, homing) {
                 // In a goal place with PerAc goal places learned (paper 001, Sections
                 // 4–5): the map has brought the robot to the goal's neighbourhood, the
@@ -414,7 +438,16 @@ impl MapBrain {
                 return;
             }
             if here > 0.0 {
-                if self.dwell >= self.params.patience {
+                let top = self.scratch.sources.iter().copied().fold(0.0_f32, f32::max);
+                let level = here / top.max(f32::MIN_POSITIVE);
+                if level > self.progress.0 * (1.0 + 1e-4) {
+                    self.progress = (level, 0);
+                } else {
+                    self.progress.1 += 1;
+                }
+                if self.dwell >= self.params.patience || self.progress.1 >= self.params.patience {
+                    self.dwell = 0;
+                    self.progress = (0.0, 0);
                     self.dwell = 0;
                     self.plan.release();
                     self.wandering = self.params.wander;
@@ -428,7 +461,7 @@ impl MapBrain {
                     }
                 }
                 let graph = self.scratch.graph.as_ref().unwrap_or(&self.map);
-                let mut sub = self.plan.update(graph, &self.activity, place);
+                let mut sub = self.plan.climb(graph, &self.activity, place);
                 if sub.is_none() {
                     // Every neighbour inhibited: lift the inhibitions and plan again.
                     self.plan.release();
@@ -534,6 +567,7 @@ impl Brain for MapBrain {
         self.target = None;
         self.dwell = 0;
         self.chase = (None, 0);
+        self.progress = (0.0, 0);
         self.wandering = 0;
         self.next_time = 0.0;
         self.hold_until = 0.0;

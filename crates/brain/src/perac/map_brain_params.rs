@@ -49,6 +49,10 @@ pub struct MapBrainParams {
     /// survival brain uses 0.25, longer runs that reach the far rooms.
     #[serde(default = "one")]
     pub explore_turn: f32,
+    /// Hysteresis of the place competition: another place must beat the one recognised
+    /// by this much to win. Ours: 0 (plain winner-take-all).
+    #[serde(default)]
+    pub switch_margin: f32,
 }
 
 fn one() -> f32 {
@@ -73,6 +77,7 @@ impl Default for MapBrainParams {
             wander: 6,
             both_ways: false,
             explore_turn: 1.0,
+            switch_margin: 0.0,
         }
     }
 }

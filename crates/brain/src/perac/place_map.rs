@@ -19,6 +19,13 @@ pub struct MapParams {
     /// τ, the time constant of the trace Ā_i that holds a place's activity after its
     /// recognition began (time units). Ours: 20 steps (the extraction gives none).
     pub trace_tau: f32,
+    /// A_j held while P_j stays the recognised place (true), or A_j = 1 only for the step
+    /// in which P_j's recognition begins (false, ours: the link is the event "from P_i
+    /// P_j was reached", reinforced once per transition by the trace Ā_i, which measures
+    /// the time between them). Held, every used link saturates near 1 and the weights
+    /// carry neither distance, nor the negative reward, nor the route's use.
+    #[serde(default)]
+    pub held: bool,
 }
 
 impl Default for MapParams {
@@ -27,6 +34,7 @@ impl Default for MapParams {
             c: 1.0,
             lambda: 3e-4,
             trace_tau: 20.0,
+            held: false,
         }
     }
 }
@@ -150,6 +158,9 @@ impl PlaceMap {
     /// kept, so links join successively recognised places. With `winner` None no
     /// place is recognised (A = 0): the traces decay and links are only forgotten.
     ///
+    /// A_j is 1 in the step where P_j's recognition begins (or, with `held`, in every step
+    /// while P_j is the winner), 0 otherwise.
+    ///
     /// With Ā and A held over the step, eq 3 is linear in W: it is integrated exactly,
     /// W(t+dt) = W·e^{−k·dt} + a·(1 − e^{−k·dt})/k with a = (C + dR/dt)·Ā_i·A_j and
     /// k = λ + a, so W stays in [0, 1) for any dt (a link learned under a negative
@@ -161,6 +172,7 @@ impl PlaceMap {
         for t in &mut self.trace {
             t.1 *= decay;
         }
+        let onset = winner.is_some() && self.winner != winner;
         if let Some(j) = winner {
             self.resize(j + 1);
             if self.winner != Some(j) {
@@ -176,7 +188,7 @@ impl PlaceMap {
         // The Hebbian term onto the winner j from the traced places i ≠ j, integrated
         // exactly with the forgetting of the same link.
         let mut learned: Vec<(usize, usize, f32)> = Vec::new();
-        if let Some(j) = winner {
+        if let (Some(j), true) = (winner, p.held || onset) {
             let gain = p.c + reward_rate;
             for &(i, ai) in &self.trace {
                 let i = i as usize;
@@ -366,6 +378,24 @@ impl Subgoals {
             self.inhibited[current] = true;
             self.target = map.next_subgoal(current, g, &self.inhibited);
         }
+        self.target
+    }
+
+    /// `update` for an attracting goal, never descending: when the inhibitions leave
+    /// only neighbours less active (through their link) than the current place — the
+    /// robot slipped back behind a sub-goal it had reached — they are lifted (the
+    /// current place stays inhibited) and the most active neighbour is the target.
+    pub fn climb(&mut self, map: &PlaceMap, g: &[f32], current: usize) -> Option<usize> {
+        let here = g.get(current).copied().unwrap_or(0.0);
+        let through = |j: usize| map.weight(current, j) * g.get(j).copied().unwrap_or(0.0);
+        let t = self.update(map, g, current);
+        if t.is_some_and(|j| through(j) >= here) {
+            return t;
+        }
+        self.inhibited.clear();
+        self.inhibited.resize(current + 1, false);
+        self.inhibited[current] = true;
+        self.target = map.next_subgoal(current, g, &self.inhibited);
         self.target
     }
 

@@ -11,6 +11,7 @@ fn constant_trace(lambda: f32) -> PlaceMap {
         c: 1.0,
         lambda,
         trace_tau: f32::INFINITY,
+        held: true,
     })
 }
 
@@ -58,6 +59,7 @@ fn the_trace_measures_the_time_spent_between_places() {
         c: 1.0,
         lambda: 0.0,
         trace_tau: 10.0,
+        held: false,
     };
     let crossing = |dwell: usize| {
         let mut map = PlaceMap::new(p);
@@ -339,4 +341,88 @@ fn map_round_trips_through_serde() {
     let json = serde_json::to_string(&map).unwrap();
     let back: PlaceMap = serde_json::from_str(&json).unwrap();
     assert_eq!(back, map);
+}
+
+#[test]
+fn climbing_never_descends_into_a_side_branch() {
+    // Chain 0-1-2-3 (goal 3) with a side branch 1-4, all links 0.9 both ways.
+    let mut map = chain(4, 0.9);
+    map.resize(5);
+    map.set_link(1, 4, 0.9);
+    map.set_link(4, 1, 0.9);
+    let mut g = Vec::new();
+    map.diffuse(&[0.0, 0.0, 0.0, 1.0], &mut g);
+    let mut plan = Subgoals::default();
+    assert_eq!(plan.climb(&map, &g, 1), Some(2));
+    assert_eq!(plan.climb(&map, &g, 2), Some(3));
+    // The robot slips back to 1 (2 is inhibited) and the target 3 is no neighbour of 1:
+    // update would take the side branch 4 (or 0); climb lifts the inhibitions and goes
+    // for 2 again.
+    let mut slipped = plan.clone();
+    slipped.target = None;
+    assert!(matches!(slipped.update(&map, &g, 1), Some(0) | Some(4)));
+    assert_eq!(plan.climb(&map, &g, 1), Some(2));
+}
+
+/// Traversals 0 → 1 every `period` steps (a dwell of `dwell` steps in 0 first, then the
+/// rest in place 2), onset reinforcement: the weight after `n` traversals.
+fn traversals(lambda: f32, reward: f32, dwell: usize, period: usize, n: usize) -> f32 {
+    let mut map = PlaceMap::new(MapParams {
+        c: 1.0,
+        lambda,
+        trace_tau: 10.0,
+        held: false,
+    });
+    for _ in 0..n {
+        for _ in 0..dwell {
+            map.step(Some(0), 0.0, 1.0);
+        }
+        map.step(Some(1), reward, 1.0);
+        for _ in 0..period - dwell - 1 {
+            map.step(Some(2), 0.0, 1.0);
+        }
+    }
+    map.weight(0, 1)
+}
+
+#[test]
+fn onset_reinforcement_reaches_the_use_dependent_fixed_point() {
+    // Per traversal: `dwell` steps of forgetting, the onset W ← W·e^{−k} + b with
+    // k = λ + a, a = (C + R')·Ā_0, Ā_0 = e^{−dwell/τ}, b = (a/k)(1 − e^{−k}), then
+    // T − 1 − dwell steps of forgetting. At the end of a traversal the fixed point is
+    // W* = e^{−λ(T−1−dwell)}·b / (1 − e^{−λ(T−1)}·e^{−k}).
+    let (lambda, dwell, period) = (3e-3_f32, 4, 100);
+    let fixed = |reward: f32| {
+        let a = (1.0 + reward) * (-(dwell as f32) / 10.0).exp();
+        let k = lambda + a;
+        let b = a / k * (1.0 - (-k).exp());
+        let after = (-lambda * (period - 1 - dwell) as f32).exp();
+        let whole = (-lambda * (period - 1) as f32).exp();
+        after * b / (1.0 - whole * (-k).exp())
+    };
+    for reward in [0.0_f32, -0.5] {
+        let w = traversals(lambda, reward, dwell, period, 200);
+        assert!(
+            (w - fixed(reward)).abs() < 1e-4,
+            "R' {reward}: {w} vs {}",
+            fixed(reward)
+        );
+    }
+    // The fixed point is well below 1, lower for a route used less often, and a
+    // negative reward lowers it for good (paths through danger look longer).
+    assert!(fixed(0.0) < 0.8);
+    assert!(traversals(lambda, 0.0, dwell, 300, 200) < fixed(0.0) - 0.1);
+    assert!(fixed(-0.5) < fixed(0.0) - 0.1);
+    // Dwelling in place 1 does not reinforce the link again.
+    let once = traversals(lambda, 0.0, dwell, 5, 1);
+    let mut map = PlaceMap::new(MapParams {
+        held: false,
+        ..MapParams::default()
+    });
+    map.step(Some(0), 0.0, 1.0);
+    map.step(Some(1), 0.0, 1.0);
+    let w1 = map.weight(0, 1);
+    map.step(Some(1), 0.0, 1.0);
+    assert!(map.weight(0, 1) < w1, "only forgotten while dwelling");
+    assert!(once > 0.0);
 }
