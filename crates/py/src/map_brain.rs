@@ -144,6 +144,27 @@ pub(crate) fn params_from(
                 check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?;
                 p.switch_margin = v as f32;
             }
+            "navigation" => {
+                let v: String = value
+                    .extract()
+                    .map_err(|_| Error::parameter(key.as_str(), "must be a string"))?;
+                p.navigation = match v.as_str() {
+                    "subgoals" => animat_brain::perac::Navigation::Subgoals,
+                    "potential" => animat_brain::perac::Navigation::Potential,
+                    _ => {
+                        return Err(Error::parameter(
+                            key.as_str(),
+                            format!("must be 'subgoals' or 'potential', got {v:?}"),
+                        )
+                        .into())
+                    }
+                };
+            }
+            "probe_step" => {
+                let v = num(&value)?;
+                check(&key, v, v > 0.0, "a positive distance (m)")?;
+                p.probe.step = v as f32;
+            }
             "both_ways" => {
                 p.both_ways = value
                     .extract::<bool>()

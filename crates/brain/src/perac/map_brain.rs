@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use super::brain::sightings;
 pub use super::goal_places::GoalPlaces;
-pub use super::map_brain_params::MapBrainParams;
+pub use super::map_brain_params::{MapBrainParams, Navigation};
 use super::place_cells::{AzimuthPlaceCells, Sighting};
 use super::place_map::{PlaceMap, Subgoals};
 use crate::brain::{Brain, BrainError, Exports};
@@ -78,6 +78,10 @@ pub struct MapBrain {
     /// winner changes every iteration, makes none).
     #[serde(default)]
     progress: (f32, u32),
+    /// Iterations left on the sub-goal chain after the potential's ascent stalled (at a
+    /// local maximum of the interpolated potential, e.g. in a doorway).
+    #[serde(default)]
+    fallback: u32,
     wandering: u32,
     next_time: f64,
     hold_until: f64,
@@ -129,6 +133,7 @@ impl MapBrain {
             dwell: 0,
             chase: (None, 0),
             progress: (0.0, 0),
+            fallback: 0,
             wandering: 0,
             next_time: 0.0,
             hold_until: 0.0,
@@ -247,7 +252,7 @@ impl MapBrain {
     }
 
     /// The graph the plan uses (after `refresh_graph`).
-    fn graph(&self) -> &PlaceMap {
+    pub(crate) fn graph(&self) -> &PlaceMap {
         self.scratch.graph.as_ref().unwrap_or(&self.map)
     }
 
@@ -445,6 +450,14 @@ impl MapBrain {
                 } else {
                     self.progress.1 += 1;
                 }
+                let potential = self.params.navigation == Navigation::Potential;
+                if potential && self.fallback == 0 && self.progress.1 >= self.params.patience {
+                    // The ascent stalled: follow the sub-goal chain for a while.
+                    self.progress = (level, 0);
+                    self.fallback = self.params.patience;
+                    self.plan.release();
+                }
+                self.fallback = self.fallback.saturating_sub(1);
                 if self.dwell >= self.params.patience || self.progress.1 >= self.params.patience {
                     self.dwell = 0;
                     self.progress = (0.0, 0);
@@ -453,6 +466,12 @@ impl MapBrain {
                     self.wandering = self.params.wander;
                     self.target = Some(self.random_heading());
                     return;
+                }
+                if potential && self.fallback == 0 {
+                    if let Some(d) = self.ascend(senses, place) {
+                        self.target = Some(d);
+                        return;
+                    }
                 }
                 // A sub-goal not reachable by a learned move from here: plan again here.
                 if let Some(t) = self.plan.target {
@@ -568,6 +587,7 @@ impl Brain for MapBrain {
         self.dwell = 0;
         self.chase = (None, 0);
         self.progress = (0.0, 0);
+        self.fallback = 0;
         self.wandering = 0;
         self.next_time = 0.0;
         self.hold_until = 0.0;

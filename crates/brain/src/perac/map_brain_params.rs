@@ -4,6 +4,20 @@ use serde::{Deserialize, Serialize};
 
 use super::place_cells::PlaceCellParams;
 use super::place_map::MapParams;
+use super::potential::Probe;
+
+/// How the robot follows the goal activity.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Navigation {
+    /// The chain of sub-goals (Section 5): the most active neighbour of the recognised
+    /// place, reached by the movement learned along the link, inhibited once reached.
+    #[default]
+    Subgoals,
+    /// The ascent of the potential over neighbouring positions (appendix, eq 2): the
+    /// displacement whose predicted max_i Act_Pi·G_i over the places near the robot on
+    /// the map is highest; the sub-goal chain where no displacement improves it.
+    Potential,
+}
 
 /// Parameters of the cognitive-map brain.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,6 +67,12 @@ pub struct MapBrainParams {
     /// by this much to win. Ours: 0 (plain winner-take-all).
     #[serde(default)]
     pub switch_margin: f32,
+    /// How the gradient is followed. Ours: the sub-goal chain.
+    #[serde(default)]
+    pub navigation: Navigation,
+    /// The displacements probed by [`Navigation::Potential`].
+    #[serde(default)]
+    pub probe: Probe,
 }
 
 fn one() -> f32 {
@@ -78,6 +98,8 @@ impl Default for MapBrainParams {
             both_ways: false,
             explore_turn: 1.0,
             switch_margin: 0.0,
+            navigation: Navigation::Subgoals,
+            probe: Probe::default(),
         }
     }
 }

@@ -19,6 +19,7 @@ pub mod map_brain;
 pub mod map_brain_params;
 pub mod place_cells;
 pub mod place_map;
+pub mod potential;
 pub mod survival_brain;
 
 use serde::{Deserialize, Serialize};
@@ -26,7 +27,7 @@ use serde::{Deserialize, Serialize};
 pub use attraction::Attraction;
 pub use brain::{Evaluation, PerAcBrain, PerAcBrainParams};
 pub use essential::{Contacts, Drive, EssentialParams, Essentials, Need, VariableParams};
-pub use map_brain::{GoalPlaces, MapBrain, MapBrainParams};
+pub use map_brain::{GoalPlaces, MapBrain, MapBrainParams, Navigation};
 pub use perac::{direction_to, Movement, PerAc, PerAcParams};
 pub use place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
 pub use place_map::{Diffusion, MapParams, PlaceMap, Subgoals};
