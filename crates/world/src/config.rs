@@ -7,7 +7,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::ceiling::CeilingCameraConfig;
 use crate::color::Rgb;
+use crate::person_config::PersonConfig;
 use crate::robot_config::RobotConfig;
 
 /// A whole arena file.
@@ -28,6 +30,13 @@ pub struct ArenaConfig {
     /// The robot, its limits and its sensors.
     #[serde(default)]
     pub robot: RobotConfig,
+    /// A person walking through the free space (paper 002); none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub person: Option<PersonConfig>,
+    /// A fish-eye camera on the ceiling that detects the person and the robot in its
+    /// image (paper 002); none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ceiling_camera: Option<CeilingCameraConfig>,
 }
 
 /// The `[arena]` table.
@@ -105,6 +114,28 @@ pub struct WallConfig {
     /// Height (m), default `arena.wall_height`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub height: Option<f64>,
+    /// Whom the wall stops: everyone (default) or only the robot (a sofa, a rug: the
+    /// person walks over or around it at will, the robot cannot cross it).
+    #[serde(default, skip_serializing_if = "Blocks::is_all")]
+    pub blocks: Blocks,
+}
+
+/// Whom an obstacle stops.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Blocks {
+    /// The robot and the person.
+    #[default]
+    All,
+    /// Only the robot; the person's path planner ignores it.
+    Robot,
+}
+
+impl Blocks {
+    /// Whether this is the default, [`Blocks::All`].
+    pub fn is_all(&self) -> bool {
+        *self == Blocks::All
+    }
 }
 
 /// What kind of landmark.

@@ -21,7 +21,8 @@ pub struct FreeGrid {
     pub free: Vec<bool>,
 }
 
-const MOVES: [(i32, i32); 16] = [
+/// The 16 moves of the grid: the 8 neighbours and the knight's moves.
+pub(crate) const MOVES: [(i32, i32); 16] = [
     (1, 0),
     (-1, 0),
     (0, 1),
@@ -126,7 +127,7 @@ impl FreeGrid {
         best.map(|b| b.1)
     }
 
-    fn segment_free(&self, a: usize, b: usize) -> bool {
+    pub(crate) fn segment_free(&self, a: usize, b: usize) -> bool {
         let (p, q) = (self.centre(a), self.centre(b));
         self.line_free(p, q)
     }

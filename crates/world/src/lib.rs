@@ -1,10 +1,12 @@
 //! animat-world: arenas, rapier2d physics, a differential-drive robot and its ray-cast
 //! senses (panoramic camera, landmark sensor, range fans, compass, odometry, bump,
-//! zones), and geodesic distances for metrics. Knows nothing of brains or Python.
+//! zones), a walking person seen by a fish-eye ceiling camera, obstacles added at run
+//! time, and geodesic distances for metrics. Knows nothing of brains or Python.
 
 #![warn(missing_docs)]
 
 pub mod camera;
+pub mod ceiling;
 pub mod color;
 pub mod config;
 pub mod error;
@@ -13,24 +15,32 @@ pub mod geometry;
 pub mod glyph;
 pub mod material;
 pub mod metrics;
+pub mod obstacle;
 pub mod odometry;
 mod parse;
+pub mod path;
+pub mod person;
+pub mod person_config;
 pub mod rng;
 pub mod robot_config;
 pub mod scene;
 pub mod sensors;
 pub mod validate;
 pub mod world;
+pub mod world_person;
 
 pub use camera::{Camera, Panorama, NO_HIT};
+pub use ceiling::{CeilingCamera, CeilingCameraConfig, CeilingDetections};
 pub use color::Rgb;
 pub use config::{
-    ArenaConfig, LandmarkConfig, LandmarkKind, Pattern, RoomConfig, WallConfig, ZoneConfig,
+    ArenaConfig, Blocks, LandmarkConfig, LandmarkKind, Pattern, RoomConfig, WallConfig, ZoneConfig,
     ZoneKind,
 };
 pub use error::{Error, ErrorKind, Result};
 pub use geodesic::FreeGrid;
 pub use odometry::Odometry;
+pub use person::{PersonMode, Walker};
+pub use person_config::{PersonConfig, PersonModeKind};
 pub use robot_config::{CameraConfig, NoiseConfig, RangeConfig, RobotConfig};
 pub use scene::{EntityKind, Scene};
 pub use sensors::{LandmarkSighting, RangeReading};

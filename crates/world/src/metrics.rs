@@ -8,7 +8,8 @@ use crate::world::World;
 pub const DEFAULT_RESOLUTION: f64 = 0.05;
 
 impl World {
-    /// The free-space grid of this arena for the robot's radius, at `resolution` m.
+    /// The free-space grid of this arena for the robot's radius, at `resolution` m
+    /// (the person, who moves, is not an obstacle in it).
     pub fn free_grid(&self, resolution: f64) -> Result<FreeGrid> {
         finite("resolution", resolution)?;
         let size = self.config().arena.size;
@@ -21,7 +22,9 @@ impl World {
                 ),
             ));
         }
-        Ok(FreeGrid::new(size, resolution, |x, y| self.is_free(x, y)))
+        Ok(FreeGrid::new(size, resolution, |x, y| {
+            self.robot_fits(x, y, false)
+        }))
     }
 
     /// Shortest collision-free path length from `a` to `b` for the robot (m), or `None`

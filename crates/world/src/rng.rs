@@ -14,6 +14,10 @@ pub enum Stream {
     Brain = 2,
     /// The experiment protocol (start positions, trial order).
     Experiment = 3,
+    /// The walking person's choices (way-points, speeds, pauses).
+    Person = 4,
+    /// The ceiling camera's detection noise and misses.
+    Ceiling = 5,
 }
 
 /// A ChaCha8 generator on stream `stream` of `seed`: streams never overlap.

@@ -7,7 +7,7 @@
 use rapier2d::prelude::*;
 
 use crate::color::Rgb;
-use crate::config::{ArenaConfig, LandmarkKind, Pattern};
+use crate::config::{ArenaConfig, Blocks, LandmarkKind, Pattern};
 use crate::glyph::Glyph;
 use crate::material::Material;
 
@@ -24,6 +24,8 @@ pub enum EntityKind {
     Card,
     /// A robot.
     Robot,
+    /// The walking person.
+    Person,
 }
 
 impl EntityKind {
@@ -35,6 +37,7 @@ impl EntityKind {
             EntityKind::Pillar => "pillar",
             EntityKind::Card => "card",
             EntityKind::Robot => "robot",
+            EntityKind::Person => "person",
         }
     }
 }
@@ -96,6 +99,18 @@ pub struct Entity {
     pub shape: SurfaceShape,
     /// Indices into `Scene::cards` of the cards painted on this surface.
     pub cards: Vec<usize>,
+    /// Whether only the robot is stopped by it (a wall with `blocks = "robot"`).
+    pub robot_only: bool,
+}
+
+impl Entity {
+    /// Whether the person's path planner must keep clear of it.
+    pub fn blocks_person(&self) -> bool {
+        matches!(
+            self.kind,
+            EntityKind::Wall | EntityKind::OuterWall | EntityKind::Pillar
+        ) && !self.robot_only
+    }
 }
 
 /// Everything static about an arena once it is built.
@@ -113,7 +128,7 @@ pub struct Scene {
     pub max_height: f32,
 }
 
-fn material(
+pub(crate) fn material(
     color: Rgb,
     color2: Option<Rgb>,
     pattern: Pattern,
@@ -129,7 +144,7 @@ fn material(
     }
 }
 
-fn v(p: [f64; 2]) -> Vector {
+pub(crate) fn v(p: [f64; 2]) -> Vector {
     Vector::new(p[0] as f32, p[1] as f32)
 }
 
@@ -165,6 +180,7 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
                         radius: r,
                     },
                     cards: Vec::new(),
+                    robot_only: false,
                 });
             }
             LandmarkKind::Card => entities.push(Entity {
@@ -178,6 +194,7 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
                     radius: 0.0,
                 },
                 cards: Vec::new(),
+                robot_only: false,
             }),
         }
     }
@@ -204,6 +221,7 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
                 length: len,
             },
             cards: Vec::new(),
+            robot_only: wc.blocks == Blocks::Robot,
         });
     }
 
@@ -263,6 +281,7 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
             height: wall_h,
             shape: SurfaceShape::Segment { from, dir, length },
             cards: Vec::new(),
+            robot_only: false,
         });
     }
 

@@ -73,7 +73,12 @@ fn inside(field: &str, p: [f64; 2], size: [f64; 2], margin: f64) -> Result<()> {
     }
 }
 
-fn surface(field: &str, pattern: Pattern, glyph: &Option<String>, period: f64) -> Result<()> {
+pub(crate) fn surface(
+    field: &str,
+    pattern: Pattern,
+    glyph: &Option<String>,
+    period: f64,
+) -> Result<()> {
     positive(&format!("{field}.period"), period)?;
     match (pattern, glyph) {
         (Pattern::Glyph, None) => Err(Error::arena(
@@ -312,6 +317,10 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
         ("camera", n.camera),
     ] {
         non_negative(&format!("robot.noise.{name}"), v)?;
+    }
+    crate::person_config::validate_person(cfg)?;
+    if let Some(c) = &cfg.ceiling_camera {
+        crate::ceiling::validate_ceiling(c, size)?;
     }
     Ok(())
 }

@@ -1,10 +1,12 @@
-//! The world: an arena in rapier2d with one differential-drive robot and its senses.
+//! The world: an arena in rapier2d with one differential-drive robot and its senses,
+//! optionally a walking person and a ceiling camera (see `world_person.rs`).
 
 use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
 use crate::camera::{Camera, Panorama};
-use crate::config::ArenaConfig;
+use crate::ceiling::{CeilingCamera, CeilingDetections};
+use crate::config::{ArenaConfig, WallConfig};
 use crate::error::{finite, Error, Result};
 use crate::geometry::wrap_angle;
 use crate::material::Material;
@@ -12,6 +14,7 @@ use crate::odometry::Odometry;
 use crate::rng::{normal, stream, Stream};
 use crate::scene::{build, Entity, EntityKind, Scene, SurfaceShape};
 use crate::sensors::{self, LandmarkSighting, RangeReading};
+use crate::world_person::PersonBody;
 
 /// Which senses to compute on a `sense` call (the camera is by far the dearest).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +56,9 @@ pub struct Percept {
     pub bump: bool,
     /// Indices of the zones the robot's centre is in.
     pub zones: Vec<u32>,
+    /// The ceiling camera's detections, on every `sense` of an arena that has a
+    /// `[ceiling_camera]` (it is cheap and draws from its own stream); `None` otherwise.
+    pub ceiling: Option<CeilingDetections>,
 }
 
 /// Physics and sensing parameters of a world.
@@ -72,11 +78,11 @@ impl Default for WorldOptions {
 
 /// An arena with a robot in it.
 pub struct World {
-    config: ArenaConfig,
+    pub(crate) config: ArenaConfig,
     options: WorldOptions,
-    physics: PhysicsWorld,
-    scene: Scene,
-    robot: RigidBodyHandle,
+    pub(crate) physics: PhysicsWorld,
+    pub(crate) scene: Scene,
+    pub(crate) robot: RigidBodyHandle,
     camera: Camera,
     rng: ChaCha8Rng,
     odometry: Odometry,
@@ -84,6 +90,12 @@ pub struct World {
     steps: u64,
     last_command: [f64; 2],
     range_template: Vec<RangeReading>,
+    /// The walking person, if the arena has one.
+    pub(crate) person: Option<PersonBody>,
+    /// The ceiling camera and its noise stream, if the arena has one.
+    ceiling: Option<(CeilingCamera, ChaCha8Rng)>,
+    /// Obstacles added by `add_obstacle`, in order.
+    pub(crate) added: Vec<WallConfig>,
 }
 
 impl World {
@@ -140,7 +152,21 @@ impl World {
                 radius: r.radius as f32,
             },
             cards: Vec::new(),
+            robot_only: false,
         });
+        let person_body = config
+            .person
+            .as_ref()
+            .map(|p| {
+                crate::world_person::insert_person(
+                    p,
+                    [start[0], start[1]],
+                    r.radius,
+                    &mut physics,
+                    &mut scene,
+                )
+            })
+            .transpose()?;
         // One step with no motion fills the query BVH; later steps keep it current.
         physics.step();
         let range_template = r
@@ -166,8 +192,18 @@ impl World {
             physics,
             scene,
             robot,
+            person: None,
+            ceiling: None,
+            added: Vec::new(),
         };
         world.odometry = Odometry::at(world.pose());
+        if let Some(handles) = person_body {
+            world.person = Some(world.spawn_walker(handles)?);
+        }
+        if let Some(c) = world.config.ceiling_camera {
+            let cam = CeilingCamera::new(c, world.config.arena.size);
+            world.ceiling = Some((cam, stream(options.seed, Stream::Ceiling)));
+        }
         Ok(world)
     }
 
@@ -243,6 +279,13 @@ impl World {
             body.set_linvel(Vector::new(th.cos(), th.sin()) * v as f32, true);
             body.set_angvel(w as f32, true);
         }
+        if let Some(p) = &mut self.person {
+            p.walker
+                .step(self.options.dt, ([before[0], before[1]], r.radius));
+            let [x, y] = p.walker.position();
+            self.physics.bodies[p.body]
+                .set_next_kinematic_translation(Vector::new(x as f32, y as f32));
+        }
         self.physics.step();
         let after = self.pose();
         let noise = self.config.robot.noise;
@@ -254,15 +297,37 @@ impl World {
         Ok(())
     }
 
-    /// Whether a disc of the robot's radius at (x, y) lies in the free space.
+    /// Whether a disc of the robot's radius at (x, y) lies in the free space (clear of
+    /// the obstacles and of the person).
     pub fn is_free(&self, x: f64, y: f64) -> bool {
+        self.robot_fits(x, y, true)
+    }
+
+    /// Whether a disc of the robot's radius at (x, y) is clear of the obstacles, and of
+    /// the person too when `with_person`.
+    pub(crate) fn robot_fits(&self, x: f64, y: f64, with_person: bool) -> bool {
         let ball = Ball::new(self.config.robot.radius as f32);
         let pose = Pose::from_translation(Vector::new(x as f32, y as f32));
         let inside = x >= 0.0
             && y >= 0.0
             && x <= self.config.arena.size[0]
             && y <= self.config.arena.size[1];
-        inside && self.query().intersect_shape(pose, &ball).next().is_none()
+        if !inside {
+            return false;
+        }
+        match &self.person {
+            Some(p) if !with_person => {
+                let body = p.body;
+                let filter = QueryFilter::default().exclude_rigid_body(self.robot);
+                let pred = |_: ColliderHandle, c: &Collider| c.parent() != Some(body);
+                let qp = self
+                    .physics
+                    .query_pipeline_with_filter(filter.predicate(&pred));
+                let free = qp.intersect_shape(pose, &ball).next().is_none();
+                free
+            }
+            _ => self.query().intersect_shape(pose, &ball).next().is_none(),
+        }
     }
 
     /// Moves the robot to a pose (heading in rad) and stops it; odometry restarts there.
@@ -351,6 +416,16 @@ impl World {
         }
         out.bump = sensors::bump(&qp, origin, radius);
         sensors::zones_at(&self.config.zones, [pose[0], pose[1]], &mut out.zones);
+        out.ceiling = match &mut self.ceiling {
+            Some((cam, rng)) => {
+                let person = self.person.as_ref().map(|p| p.walker.position());
+                Some(CeilingDetections {
+                    person: cam.detect(person, rng),
+                    robot: cam.detect(Some([pose[0], pose[1]]), rng),
+                })
+            }
+            None => None,
+        };
     }
 
     /// Senses the world now.
@@ -373,6 +448,12 @@ impl World {
             &mut pano,
         );
         pano
+    }
+
+    /// The ceiling camera, if the arena has one (its `project` maps floor points to
+    /// pixels without noise, for evaluation).
+    pub fn ceiling_camera(&self) -> Option<&CeilingCamera> {
+        self.ceiling.as_ref().map(|c| &c.0)
     }
 
     /// A shared view of the query pipeline that ignores the robot (for metrics).
