@@ -95,8 +95,8 @@ impl World {
         if point_rectangle_distance([r[0], r[1]], wall.from, wall.to, half)
             < self.config.robot.radius
         {
-            return Err(bad(
-                "from",
+            return Err(Error::value(
+                "obstacle",
                 format!(
                     "the obstacle overlaps the robot at ({:.3}, {:.3})",
                     r[0], r[1]
@@ -106,8 +106,8 @@ impl World {
         if let (Some(p), Blocks::All) = (self.person_pose(), wall.blocks) {
             let radius = self.person().map_or(0.0, |w| w.config().radius);
             if point_rectangle_distance([p[0], p[1]], wall.from, wall.to, half) < radius {
-                return Err(bad(
-                    "from",
+                return Err(Error::value(
+                    "obstacle",
                     format!(
                         "the obstacle overlaps the person at ({:.3}, {:.3})",
                         p[0], p[1]
