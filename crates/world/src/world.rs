@@ -283,8 +283,7 @@ impl World {
             p.walker
                 .step(self.options.dt, ([before[0], before[1]], r.radius));
             let [x, y] = p.walker.position();
-            self.physics.bodies[p.body]
-                .set_next_kinematic_translation(Vector::new(x as f32, y as f32));
+            self.physics.colliders[p.collider].set_translation(Vector::new(x as f32, y as f32));
         }
         self.physics.step();
         let after = self.pose();
@@ -317,9 +316,9 @@ impl World {
         }
         match &self.person {
             Some(p) if !with_person => {
-                let body = p.body;
+                let person = p.collider;
                 let filter = QueryFilter::default().exclude_rigid_body(self.robot);
-                let pred = |_: ColliderHandle, c: &Collider| c.parent() != Some(body);
+                let pred = |h: ColliderHandle, _: &Collider| h != person;
                 let qp = self
                     .physics
                     .query_pipeline_with_filter(filter.predicate(&pred));

@@ -1,7 +1,10 @@
 //! The person in the world: its kinematic body, its planning grid and its controls.
 //!
-//! The person is a kinematic disc: the robot cannot push it (it stops against it and
-//! feels a bump), its range sensors and camera see it. Its walker plans on a grid that
+//! The person is a disc collider without a rigid body, moved by its walker before each
+//! physics step: to rapier it is static geometry that changes place, so the robot cannot
+//! push it (it stops against it and feels a bump), and its range sensors and camera see
+//! it. (A kinematic body was tried first: rapier 0.36's island manager trips over a
+//! kinematic body that stood still for seconds and is then moved.) Its walker plans on a grid that
 //! ignores robot-only obstacles and keeps [`CLEARANCE`] from everything else.
 
 use rapier2d::prelude::*;
@@ -16,22 +19,22 @@ use crate::rng::{stream, Stream};
 use crate::scene::{Entity, EntityKind, Scene, SurfaceShape};
 use crate::world::World;
 
-/// The person's body in the physics and its walker.
+/// The person's collider in the physics and its walker.
 #[derive(Clone, Debug)]
 pub(crate) struct PersonBody {
     pub(crate) walker: Walker,
-    pub(crate) body: RigidBodyHandle,
+    pub(crate) collider: ColliderHandle,
     pub(crate) entity: usize,
 }
 
-/// Inserts the person's body and entity; its walker is made once the BVH is filled.
+/// Inserts the person's collider and entity; its walker is made once the BVH is filled.
 pub(crate) fn insert_person(
     p: &PersonConfig,
     robot_start: [f64; 2],
     robot_radius: f64,
     physics: &mut PhysicsWorld,
     scene: &mut Scene,
-) -> Result<(RigidBodyHandle, usize)> {
+) -> Result<(ColliderHandle, usize)> {
     let gap = (p.start[0] - robot_start[0]).hypot(p.start[1] - robot_start[1]);
     if gap < p.radius + robot_radius {
         return Err(Error::arena(
@@ -43,17 +46,12 @@ pub(crate) fn insert_person(
         ));
     }
     let entity = scene.entities.len();
-    let body = physics.insert_body(
-        RigidBodyBuilder::kinematic_position_based()
-            .translation(Vector::new(p.start[0] as f32, p.start[1] as f32))
-            .can_sleep(false)
-            .build(),
-    );
     let collider = ColliderBuilder::ball(p.radius as f32)
+        .translation(Vector::new(p.start[0] as f32, p.start[1] as f32))
         .friction(0.0)
         .restitution(0.0)
         .user_data(entity as u128);
-    physics.insert_collider(collider, Some(body));
+    let collider = physics.insert_collider(collider, None);
     scene.entities.push(Entity {
         kind: EntityKind::Person,
         label: "person".into(),
@@ -67,7 +65,7 @@ pub(crate) fn insert_person(
         robot_only: false,
     });
     scene.max_height = scene.max_height.max(p.height as f32);
-    Ok((body, entity))
+    Ok((collider, entity))
 }
 
 impl World {
@@ -97,7 +95,7 @@ impl World {
     /// Makes the walker of the inserted person and checks its way-points are reachable.
     pub(crate) fn spawn_walker(
         &self,
-        (body, entity): (RigidBodyHandle, usize),
+        (collider, entity): (ColliderHandle, usize),
     ) -> Result<PersonBody> {
         let Some(cfg) = self.config.person.clone() else {
             return Err(Error::arena("person", "missing"));
@@ -127,7 +125,7 @@ impl World {
         }
         Ok(PersonBody {
             walker,
-            body,
+            collider,
             entity,
         })
     }
@@ -217,11 +215,9 @@ impl World {
         }
         let p = self.person_mut()?;
         p.walker.place([x, y]);
-        let body = p.body;
-        self.physics.bodies[body].set_position(
-            Pose::from_translation(Vector::new(x as f32, y as f32)),
-            true,
-        );
+        let h = p.collider;
+        self.physics.colliders[h].set_translation(Vector::new(x as f32, y as f32));
+        // Refresh the query structure now, so that ray casts see the person there.
         self.physics.detect_collisions(&(), &());
         Ok(())
     }

@@ -82,5 +82,9 @@ fn noisy_worlds_without_a_person_are_unchanged() {
     assert_eq!(got, EXPECTED_NOISY);
 }
 
-const EXPECTED: [u64; 3] = [0x9034_fb0d_39c8_11ab, 0xc9f0_91a9_5d15_1163, 0xc756_e594_5012_88cc];
+const EXPECTED: [u64; 3] = [
+    0x9034_fb0d_39c8_11ab,
+    0xc9f0_91a9_5d15_1163,
+    0xc756_e594_5012_88cc,
+];
 const EXPECTED_NOISY: u64 = 0xc4a0_9aea_de53_c885;
