@@ -19,6 +19,9 @@ pub const CLEARANCE: f64 = 0.05;
 /// Cell side (m) of the person's planning grid.
 pub const GRID_RESOLUTION: f64 = 0.05;
 
+/// After this long (s) blocked by the robot, the person plans a detour around it.
+const DETOUR_SECONDS: f64 = 0.5;
+
 /// After this long (s) blocked by the robot, a wandering person picks another goal.
 const GIVE_UP_SECONDS: f64 = 3.0;
 
@@ -56,6 +59,7 @@ pub struct Walker {
     leg_speed: f64,
     pause_left: f64,
     blocked_for: f64,
+    detoured: bool,
     moving: bool,
     rng: ChaCha8Rng,
 }
@@ -83,6 +87,7 @@ impl Walker {
             path: Vec::new(),
             pause_left: 0.0,
             blocked_for: 0.0,
+            detoured: false,
             moving: false,
             rng,
         };
@@ -223,6 +228,25 @@ impl Walker {
         }
     }
 
+    /// Replans to the current goal on a copy of the grid where the cells within `keep` m
+    /// of the robot's centre `rc` are blocked; keeps the old path if there is no way.
+    fn detour(&mut self, rc: [f64; 2], keep: f64) {
+        let Some(&goal) = self.path.last() else {
+            return;
+        };
+        let mut grid = self.grid.clone();
+        for c in 0..grid.free.len() {
+            let q = grid.centre(c);
+            if (q[0] - rc[0]).hypot(q[1] - rc[1]) < keep {
+                grid.free[c] = false;
+            }
+        }
+        if let Some(mut p) = grid.path(self.position, goal) {
+            p.remove(0);
+            self.path = p;
+        }
+    }
+
     /// The next scripted point, advancing the index; `None` at the end of an unlooped
     /// script.
     fn next_scripted(&mut self) -> Option<[f64; 2]> {
@@ -280,13 +304,19 @@ impl Walker {
         let next = (p[0] - rc[0]).hypot(p[1] - rc[1]);
         if next < gap && next < now {
             self.blocked_for += dt;
+            if self.blocked_for >= DETOUR_SECONDS && !self.detoured {
+                self.detoured = true;
+                self.detour(rc, gap + 0.02);
+            }
             if self.blocked_for > GIVE_UP_SECONDS && self.mode == PersonMode::Waypoints {
                 self.path.clear();
                 self.blocked_for = 0.0;
+                self.detoured = false;
             }
             return;
         }
         self.blocked_for = 0.0;
+        self.detoured = false;
         let (dx, dy) = (p[0] - self.position[0], p[1] - self.position[1]);
         if dx != 0.0 || dy != 0.0 {
             self.heading = dy.atan2(dx);
