@@ -238,3 +238,43 @@ fn a_world_without_a_person_has_none() {
     let e = w.set_person_target(1.0, 1.0).unwrap_err();
     assert_eq!(e.field, "person");
 }
+
+#[test]
+fn the_robot_sees_the_person_in_its_colour_and_cannot_walk_through_it() {
+    let text = "[arena]\nsize = [6.0, 3.0]\n[robot]\nstart = [1.0, 1.5, 0.0]\n\
+                [person]\nstart = [2.5, 1.5]\nmode = \"stand\"\ncolor = \"#ff00ff\"\n";
+    let mut w = world(text, 0);
+    let p = w.sense(animat_world::SenseRequest::default());
+    let pano = p.panorama.unwrap();
+    let j = pano.columns / 2;
+    assert_eq!(pano.hit[j], w.person_entity().unwrap() as i32);
+    assert!(
+        (pano.depth[j] - 1.25).abs() < 1e-3,
+        "depth {}",
+        pano.depth[j]
+    );
+    let i = pano.rows / 2;
+    let k = (i * pano.columns + j) * 3;
+    assert_eq!(&pano.pixels[k..k + 3], &[255, 0, 255]);
+    for _ in 0..200 {
+        w.step(0.5, 0.0).unwrap();
+    }
+    let x = w.pose()[0];
+    assert!(
+        x <= 2.5 - 0.25 - 0.15 + 0.005,
+        "the robot at x = {x} went into the person"
+    );
+    assert!(w.sense(animat_world::SenseRequest::default()).bump);
+    assert_eq!(
+        &w.person_pose().unwrap()[..2],
+        &[2.5, 1.5],
+        "it is not pushed"
+    );
+    // The metric grid ignores the person, who moves: its cell is free for the robot.
+    let grid = w.free_grid(0.05).unwrap();
+    assert!(grid.free_at([2.5, 1.5]));
+    assert!(
+        !w.is_free(2.5, 1.5),
+        "but the robot cannot be put there now"
+    );
+}
