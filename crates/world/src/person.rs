@@ -19,10 +19,11 @@ pub const CLEARANCE: f64 = 0.05;
 /// Cell side (m) of the person's planning grid.
 pub const GRID_RESOLUTION: f64 = 0.05;
 
-/// After this long (s) blocked by the robot, the person plans a detour around it.
+/// Every this long (s) blocked by the robot, the person plans a detour around it.
 const DETOUR_SECONDS: f64 = 0.5;
 
-/// After this long (s) blocked by the robot, a wandering person picks another goal.
+/// After this long (s) blocked by the robot on one leg, a wandering person picks another
+/// goal (a scripted or sent person keeps trying).
 const GIVE_UP_SECONDS: f64 = 3.0;
 
 /// How far a random way-point must be from the person (m), when such a point exists.
@@ -58,8 +59,10 @@ pub struct Walker {
     path: Vec<[f64; 2]>,
     leg_speed: f64,
     pause_left: f64,
+    /// Time blocked by the robot since the current leg was planned (s).
     blocked_for: f64,
-    detoured: bool,
+    /// Blocked time at which the next detour is planned (s).
+    next_detour: f64,
     moving: bool,
     rng: ChaCha8Rng,
 }
@@ -87,7 +90,7 @@ impl Walker {
             path: Vec::new(),
             pause_left: 0.0,
             blocked_for: 0.0,
-            detoured: false,
+            next_detour: DETOUR_SECONDS,
             moving: false,
             rng,
         };
@@ -185,6 +188,8 @@ impl Walker {
             Some(mut p) => {
                 p.remove(0);
                 self.path = p;
+                self.blocked_for = 0.0;
+                self.next_detour = DETOUR_SECONDS;
                 let s = self.config.speed;
                 let v = s * (1.0 + self.config.speed_noise * normal(&mut self.rng));
                 self.leg_speed = v.clamp(0.5 * s, 1.5 * s);
@@ -304,19 +309,14 @@ impl Walker {
         let next = (p[0] - rc[0]).hypot(p[1] - rc[1]);
         if next < gap && next < now {
             self.blocked_for += dt;
-            if self.blocked_for >= DETOUR_SECONDS && !self.detoured {
-                self.detoured = true;
-                self.detour(rc, gap + 0.02);
-            }
             if self.blocked_for > GIVE_UP_SECONDS && self.mode == PersonMode::Waypoints {
                 self.path.clear();
-                self.blocked_for = 0.0;
-                self.detoured = false;
+            } else if self.blocked_for >= self.next_detour {
+                self.next_detour += DETOUR_SECONDS;
+                self.detour(rc, gap + 0.02);
             }
             return;
         }
-        self.blocked_for = 0.0;
-        self.detoured = false;
         let (dx, dy) = (p[0] - self.position[0], p[1] - self.position[1]);
         if dx != 0.0 || dy != 0.0 {
             self.heading = dy.atan2(dx);

@@ -53,8 +53,15 @@ fn the_person_walks_both_rooms_for_twenty_thousand_steps_without_entering_a_wall
     let (mut crossings, mut pauses, mut moving) = (0, 0, 0);
     let (mut east, mut was_pausing) = (true, false);
     let mut last = w.person_pose().unwrap();
+    // The robot sits in the south-west corner, where some way-points fall: the person
+    // must walk around it or give such a goal up, never dither next to it.
+    let (mut goal, mut since_goal, mut longest) = (None, 0, 0);
     for k in 0..20_000 {
         w.step(0.0, 0.0).unwrap();
+        let g = w.person().unwrap().path().last().copied();
+        since_goal = if g != goal { 0 } else { since_goal + 1 };
+        longest = longest.max(since_goal);
+        goal = g;
         let c = clearance(&w);
         assert!(
             c >= -1e-9,
@@ -77,6 +84,7 @@ fn the_person_walks_both_rooms_for_twenty_thousand_steps_without_entering_a_wall
         last = p;
     }
     assert!(crossings >= 6, "only {crossings} crossings of the door");
+    assert!(longest < 1200, "{longest} steps on one goal");
     assert!(pauses >= 10, "only {pauses} pauses");
     let f = moving as f64 / 20_000.0;
     assert!(f > 0.3 && f < 0.98, "moving {f} of the time");
