@@ -76,3 +76,48 @@ impl FreeGrid {
         self.cell(p[0], p[1]).is_some_and(|c| self.free[c])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn room_with_wall() -> FreeGrid {
+        // A 4 × 2 m room split at x = 2 by a wall from y = 0 to y = 1.5.
+        FreeGrid::new([4.0, 2.0], 0.05, |x, y| !((x - 2.0).abs() < 0.1 && y < 1.5))
+    }
+
+    fn length(p: &[[f64; 2]]) -> f64 {
+        p.windows(2)
+            .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+            .sum()
+    }
+
+    #[test]
+    fn a_clear_line_is_one_segment() {
+        let g = FreeGrid::new([4.0, 4.0], 0.05, |_, _| true);
+        let p = g.path([0.5, 0.5], [3.5, 2.5]).unwrap();
+        assert_eq!(p, vec![[0.5, 0.5], [3.5, 2.5]]);
+    }
+
+    #[test]
+    fn the_path_round_a_wall_is_free_and_near_the_geodesic() {
+        let g = room_with_wall();
+        let (a, b) = ([1.0, 0.5], [3.0, 0.5]);
+        let p = g.path(a, b).unwrap();
+        assert_eq!((p[0], p[p.len() - 1]), (a, b));
+        assert!(p.len() >= 3, "it turns round the wall's end: {p:?}");
+        for w in p.windows(2) {
+            assert!(g.line_free(w[0], w[1]), "segment {w:?} is not free");
+        }
+        let d = g.distance(a, b).unwrap();
+        let l = length(&p);
+        assert!(l <= d * 1.01 && l >= d * 0.9, "path {l} m, geodesic {d} m");
+    }
+
+    #[test]
+    fn no_path_between_disconnected_parts() {
+        let g = FreeGrid::new([4.0, 2.0], 0.1, |x, _| (x - 2.0).abs() > 0.2);
+        assert!(g.path([1.0, 1.0], [3.0, 1.0]).is_none());
+        assert!(g.path([1.0, 1.0], [9.0, 1.0]).is_none(), "outside the grid");
+    }
+}
