@@ -286,3 +286,43 @@ fn the_robot_sees_the_person_in_its_colour_and_cannot_walk_through_it() {
         "but the robot cannot be put there now"
     );
 }
+
+#[test]
+fn ray_casts_follow_the_walking_person_and_so_does_the_ceiling_camera() {
+    let text = "[arena]\nsize = [6.0, 3.0]\n[robot]\nstart = [1.0, 1.5, 0.0]\n\
+                [person]\nstart = [3.0, 0.5]\nmode = \"scripted\"\n\
+                points = [[3.0, 2.5], [3.0, 0.5]]\npause_probability = 0.0\n\
+                [ceiling_camera]\nrotation = 30.0\n";
+    let mut w = world(text, 0);
+    let id = w.person_entity().unwrap();
+    for k in 0..600 {
+        w.step(0.0, 0.0).unwrap();
+        let [px, py, _] = w.person_pose().unwrap();
+        let (dx, dy) = (px - 1.0, py - 1.5);
+        let d = dx.hypot(dy);
+        let seen = w.with_query(|qp| {
+            let ray = rapier2d::prelude::Ray::new(
+                rapier2d::prelude::Vector::new(1.0, 1.5),
+                rapier2d::prelude::Vector::new((dx / d) as f32, (dy / d) as f32),
+            );
+            qp.cast_ray(&ray, 10.0, true)
+                .map(|(h, toi)| (qp.colliders[h].user_data as usize, toi))
+        });
+        let (hit, toi) = seen.expect("the ray hits something");
+        assert_eq!(hit, id, "step {k}");
+        assert!(
+            (toi as f64 - (d - 0.25)).abs() < 1e-3,
+            "step {k}: toi {toi}, d {d}"
+        );
+        let c = w
+            .sense(animat_world::SenseRequest {
+                camera: false,
+                landmarks: false,
+                range: false,
+            })
+            .ceiling
+            .unwrap();
+        let want = w.ceiling_camera().unwrap().project([px, py]);
+        assert_eq!(c.person, Some([want[0] as f32, want[1] as f32]), "step {k}");
+    }
+}
