@@ -82,15 +82,16 @@ pub struct C1Band {
     pub rows: usize,
     /// Columns of cells.
     pub columns: usize,
-    /// Orientation-major, then row-major: `data[(o · rows + r) · columns + c]`.
+    /// Row-major cells, each the 4 orientations' values:
+    /// `data[(r · columns + c) · 4 + o]` (so a row of n cells is 4n contiguous values).
     pub data: Vec<f32>,
 }
 
 impl C1Band {
-    /// The map of orientation `o` (rows × columns, row-major); `o` < 4.
-    pub fn map(&self, o: usize) -> &[f32] {
-        let n = self.rows * self.columns;
-        &self.data[o * n..][..n]
+    /// The value at orientation `o`, cell row `r` and cell column `c`, if inside.
+    pub fn get(&self, o: usize, r: usize, c: usize) -> Option<f32> {
+        (o < ORIENTATIONS && r < self.rows && c < self.columns)
+            .then(|| self.data[(r * self.columns + c) * ORIENTATIONS + o])
     }
 }
 
@@ -166,8 +167,9 @@ pub fn pool_band(
 
 impl C1Maps {
     /// Pools the last response of `s1` with `params` (assumed valid), reusing the
-    /// bands' buffers; `tmp` and `line` are scratch.
-    pub fn pool(&mut self, s1: &S1, params: &C1Params, tmp: &mut Vec<f32>, line: &mut Vec<f32>) {
+    /// bands' buffers; `scratch` is scratch.
+    pub fn pool(&mut self, s1: &S1, params: &C1Params, scratch: &mut [Vec<f32>; 3]) {
+        let [tmp, line, one] = scratch;
         let (rows, columns) = (s1.rows(), s1.columns());
         let n_bands = s1.params().scales.div_ceil(2);
         self.bands.resize_with(n_bands, C1Band::default);
@@ -183,6 +185,8 @@ impl C1Maps {
             }
             for o in 0..ORIENTATIONS {
                 let a = s1.map(2 * b, o).unwrap_or(&[]);
+                one.clear();
+                one.resize(cells, 0.0);
                 pool_band(
                     a,
                     s1.map(2 * b + 1, o),
@@ -192,8 +196,11 @@ impl C1Maps {
                     step,
                     tmp,
                     line,
-                    &mut band.data[o * cells..][..cells],
+                    one,
                 );
+                for (k, &v) in one.iter().enumerate() {
+                    band.data[k * ORIENTATIONS + o] = v;
+                }
             }
         }
     }

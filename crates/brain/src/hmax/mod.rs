@@ -73,9 +73,7 @@ impl HmaxParams {
 struct Work {
     grey: Vec<f32>,
     c1: C1Maps,
-    tmp: Vec<f32>,
-    line: Vec<f32>,
-    acc: Vec<f32>,
+    scratch: [Vec<f32>; 3],
     c2: Vec<f32>,
     counts: Vec<u32>,
     colour: Vec<f32>,
@@ -229,14 +227,13 @@ impl Hmax {
             .get_or_insert_with(|| Box::new(S1::new(self.params.s1)));
         s1.apply(grey, rows, columns);
         let w = &mut *self.work;
-        w.c1.pool(s1, &self.params.c1, &mut w.tmp, &mut w.line);
+        w.c1.pool(s1, &self.params.c1, &mut w.scratch);
         self.update_c2();
     }
 
     fn update_c2(&mut self) {
         let w = &mut *self.work;
-        self.prototypes
-            .c2(&w.c1, self.params.s2.sigma, &mut w.acc, &mut w.c2);
+        self.prototypes.c2(&w.c1, self.params.s2.sigma, &mut w.c2);
     }
 
     /// Samples `count` prototypes from the last image's C1 layer (see

@@ -70,7 +70,7 @@ impl Default for S1Params {
 impl S1Params {
     /// Checks every field, naming the first bad one.
     pub fn validate(&self) -> Result<(), String> {
-        if self.first_size < 3 || self.first_size % 2 == 0 || self.first_size > 63 {
+        if self.first_size < 3 || self.first_size.is_multiple_of(2) || self.first_size > 63 {
             return Err(format!(
                 "s1.first_size must be odd, in 3..=63, got {}",
                 self.first_size
@@ -141,12 +141,22 @@ pub fn gabor_kernel(size: usize, theta: f32, gamma: f32) -> Vec<f32> {
     k
 }
 
+/// A pair of taps symmetric about the kernel's centre, sharing one weight.
+#[derive(Clone, Copy, Debug)]
+struct Tap {
+    a: (usize, usize),
+    b: (usize, usize),
+    w: f32,
+}
+
 /// The S1 filter bank with its kernels and buffers (reused from call to call).
 #[derive(Clone, Debug)]
 pub struct S1 {
     params: S1Params,
-    /// Per scale then orientation: the non-zero taps `(row, column, weight)`.
-    taps: Vec<Vec<(usize, usize, f32)>>,
+    /// Per scale then orientation: the non-zero taps as pairs symmetric about the
+    /// centre `(row, column, mirror row, mirror column, weight)` (the kernel is
+    /// point-symmetric), the centre tap last with weight halved.
+    taps: Vec<Vec<Tap>>,
     pad: Vec<f32>,
     integral: Vec<f64>,
     norm: Vec<f32>,
@@ -165,11 +175,17 @@ impl S1 {
             for o in 0..ORIENTATIONS {
                 let theta = o as f32 * PI / ORIENTATIONS as f32;
                 let g = gabor_kernel(size, theta, params.gamma);
+                let last = size * size - 1;
+                let at = |i: usize| (i / size, i % size);
                 taps.push(
-                    g.iter()
-                        .enumerate()
-                        .filter(|(_, w)| **w != 0.0)
-                        .map(|(i, &w)| (i / size, i % size, w))
+                    (0..=last / 2)
+                        .map(|i| Tap {
+                            a: at(i),
+                            b: at(last - i),
+                            // Equal up to rounding; the centre (i = last − i) halved.
+                            w: 0.5 * (g[i] + g[last - i]) * if 2 * i == last { 0.5 } else { 1.0 },
+                        })
+                        .filter(|t| t.w != 0.0)
                         .collect(),
                 );
             }
@@ -246,12 +262,16 @@ impl S1 {
             }
             for o in 0..ORIENTATIONS {
                 let m = &mut self.maps[k * ORIENTATIONS + o];
-                for &(ky, kx, wt) in &self.taps[k * ORIENTATIONS + o] {
+                let pad = &self.pad;
+                let src = |i: usize, (ky, kx): (usize, usize)| {
+                    &pad[(i + off + ky) * pc + off + kx..][..columns]
+                };
+                for t in &self.taps[k * ORIENTATIONS + o] {
                     for i in 0..rows {
-                        let src = &self.pad[(i + off + ky) * pc + off + kx..][..columns];
+                        let (sa, sb) = (src(i, t.a), src(i, t.b));
                         let dst = &mut m[i * columns..][..columns];
-                        for (d, &s) in dst.iter_mut().zip(src) {
-                            *d += wt * s;
+                        for ((d, &x), &y) in dst.iter_mut().zip(sa).zip(sb) {
+                            *d += t.w * (x + y);
                         }
                     }
                 }

@@ -63,7 +63,8 @@ impl S2Params {
 }
 
 /// The S2 prototypes: patches of `patch_size`² C1 cells × 4 orientations, each stored
-/// orientation-major then row-major (`patch[(o · n + r) · n + c]`). Learned state:
+/// like a [`super::C1Band`]: row-major cells of 4 orientations
+/// (`patch[(r · n + c) · 4 + o]`). Learned state:
 /// serialised, checked on the way in.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "StoredPrototypes")]
@@ -87,7 +88,7 @@ impl TryFrom<StoredPrototypes> for Prototypes {
             return Err(format!("prototypes: bad patch_size {}", s.patch_size));
         }
         let dim = ORIENTATIONS * s.patch_size * s.patch_size;
-        if s.patches.len() % dim != 0 {
+        if !s.patches.len().is_multiple_of(dim) {
             return Err(format!(
                 "prototypes: {} values is not a whole number of {dim}-value patches",
                 s.patches.len()
@@ -155,44 +156,48 @@ impl Prototypes {
             let band = &c1.bands[fitting[rng.random_range(0..fitting.len())]];
             let r0 = rng.random_range(0..=band.rows - n);
             let c0 = rng.random_range(0..=band.columns - n);
-            for o in 0..ORIENTATIONS {
-                let map = band.map(o);
-                for r in r0..r0 + n {
-                    self.patches
-                        .extend_from_slice(&map[r * band.columns + c0..][..n]);
-                }
+            for r in r0..r0 + n {
+                self.patches.extend_from_slice(
+                    &band.data[(r * band.columns + c0) * ORIENTATIONS..][..ORIENTATIONS * n],
+                );
             }
         }
         count
     }
 
     /// Writes into `out` (resized to [`Self::len`]) the C2 response of each prototype
-    /// to `c1` with tuning width `sigma`; `acc` is scratch.
-    pub fn c2(&self, c1: &C1Maps, sigma: f32, acc: &mut Vec<f32>, out: &mut Vec<f32>) {
+    /// to `c1` with tuning width `sigma`.
+    pub fn c2(&self, c1: &C1Maps, sigma: f32, out: &mut Vec<f32>) {
         let n = self.patch_size;
         let inv = 1.0 / (2.0 * sigma * sigma * self.dim() as f32);
         out.clear();
         for patch in self.patches.chunks_exact(self.dim()) {
             let mut best = f32::INFINITY;
             for band in c1.bands.iter().filter(|b| b.rows >= n && b.columns >= n) {
-                let (vr, vc) = (band.rows - n + 1, band.columns - n + 1);
-                acc.clear();
-                acc.resize(vr * vc, 0.0);
-                for o in 0..ORIENTATIONS {
-                    let map = band.map(o);
-                    for pr in 0..n {
-                        for pc in 0..n {
-                            let w = patch[(o * n + pr) * n + pc];
-                            for i in 0..vr {
-                                let src = &map[(i + pr) * band.columns + pc..][..vc];
-                                for (d, &s) in acc[i * vc..][..vc].iter_mut().zip(src) {
-                                    *d += (s - w) * (s - w);
+                // A patch row is 4n contiguous values, a band row 4 × columns.
+                let (row, stride) = (ORIENTATIONS * n, ORIENTATIONS * band.columns);
+                for i in 0..=band.rows - n {
+                    for j in 0..=band.columns - n {
+                        let at = i * stride + j * ORIENTATIONS;
+                        // Four lanes (one per orientation), summed at the end,
+                        // so that the loop vectorises.
+                        let mut lanes = [0.0f32; ORIENTATIONS];
+                        for (pr, p) in patch.chunks_exact(row).enumerate() {
+                            let x = &band.data[at + pr * stride..][..row];
+                            for (xc, pc) in x
+                                .chunks_exact(ORIENTATIONS)
+                                .zip(p.chunks_exact(ORIENTATIONS))
+                            {
+                                for k in 0..ORIENTATIONS {
+                                    let e = xc[k] - pc[k];
+                                    lanes[k] += e * e;
                                 }
                             }
                         }
+                        let d = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+                        best = best.min(d);
                     }
                 }
-                best = acc.iter().fold(best, |a, &b| a.min(b));
             }
             out.push(if best.is_finite() {
                 (-best * inv).exp()
@@ -227,8 +232,8 @@ mod tests {
         // Only the first band fits a 4 × 4 patch.
         assert_eq!(p.sample_prototypes(&c1, 3, &mut rng), 3);
         assert_eq!((p.len(), p.dim()), (3, 64));
-        let (mut acc, mut out) = (Vec::new(), Vec::new());
-        p.c2(&c1, 0.1, &mut acc, &mut out);
+        let mut out = Vec::new();
+        p.c2(&c1, 0.1, &mut out);
         assert_eq!(out.len(), 3);
         assert!(out.iter().all(|&v| (v - 1.0).abs() < 1e-6), "{out:?}");
         // A uniform map at 0.5 against a uniform prototype at 0.4: d = 0.1, e^−½.
@@ -240,14 +245,14 @@ mod tests {
             patches: vec![0.4; 64],
         })
         .unwrap();
-        q.c2(&flat, 0.1, &mut acc, &mut out);
+        q.c2(&flat, 0.1, &mut out);
         assert!((out[0] - (-0.5f32).exp()).abs() < 1e-5, "{}", out[0]);
         // No band large enough: nothing sampled, C2 of 0.
         let small = C1Maps {
             bands: vec![band(3, 3, |_| 0.5)],
         };
         assert_eq!(p.sample_prototypes(&small, 2, &mut rng), 0);
-        p.c2(&small, 0.1, &mut acc, &mut out);
+        p.c2(&small, 0.1, &mut out);
         assert_eq!(out, vec![0.0; 3]);
     }
 

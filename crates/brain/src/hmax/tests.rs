@@ -95,7 +95,7 @@ fn c1_bands_on_the_front_camera() {
                 }
             }
         }
-        assert_eq!(h.c1().bands[0].map(o)[0], m);
+        assert_eq!(h.c1().bands[0].get(o, 0, 0), Some(m));
     }
 }
 
