@@ -11,8 +11,9 @@
 //!
 //! i.e. `d` is the RMS difference per C1 value (C1 values lie in [0, 1]). C2 keeps, per
 //! prototype, the maximum of S2 over every position and every band in which a patch
-//! fits (the paper's C2 "global" max over position and scale): one value in (0, 1] per
-//! prototype, the V1shape input. Bands too small for a patch are skipped; when none
+//! fits (Serre et al.'s global max over position and scale; the paper's "close
+//! location" read as the whole image): one value in (0, 1] per prototype, the V1shape
+//! input. Bands too small for a patch are skipped; when none
 //! fits, C2 is 0.
 
 use serde::{Deserialize, Serialize};
