@@ -1,6 +1,6 @@
 //! S2 and C2: "outputs from C1 layer with close location are combined to form more
-//! complex features" and C2 pools "outputs from S2 with same [type] and close location
-//! by a maximum operation" (Section 2.1), after Serre et al. (2007).
+//! complex features" (Section 2.1) and C2 pools "outputs of S2 with same type and close
+//! location by the maximum operation" (Fig. 1B), after Serre et al. (2007).
 //!
 //! An S2 unit is tuned to a *prototype*: a patch of n × n C1 cells × 4 orientations
 //! sampled from the C1 layer of one of the robot's own views (Serre et al. sample
