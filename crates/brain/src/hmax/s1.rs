@@ -358,6 +358,27 @@ mod tests {
     }
 
     #[test]
+    fn normalisation_makes_s1_invariant_to_contrast_gain() {
+        const N: usize = 31;
+        let img = bar(N, PI / 4.0);
+        let dim: Vec<f32> = img.iter().map(|v| 0.5 * v).collect();
+        let (mut a, mut b) = (S1::new(S1Params::default()), S1::new(S1Params::default()));
+        a.apply(&img, N, N);
+        b.apply(&dim, N, N);
+        for k in 0..8 {
+            for o in 0..4 {
+                let (x, y) = (a.map(k, o).unwrap(), b.map(k, o).unwrap());
+                assert!(x.iter().zip(y).all(|(x, y)| (x - y).abs() < 1e-4));
+            }
+        }
+        // Below the floor (RMS grey 0.01) the response shrinks with the contrast.
+        let faint: Vec<f32> = img.iter().map(|v| 0.001 * v).collect();
+        b.apply(&faint, N, N);
+        let c = N / 2 * N + N / 2;
+        assert!(b.map(0, 1).unwrap()[c] < 0.2 * a.map(0, 1).unwrap()[c]);
+    }
+
+    #[test]
     fn uniform_image_gives_zero() {
         let mut s1 = S1::new(S1Params::default());
         s1.apply(&vec![0.6; 20 * 30], 20, 30);
