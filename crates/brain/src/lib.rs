@@ -8,6 +8,7 @@ pub mod brain;
 pub mod commands;
 pub mod perac;
 pub mod random_walk;
+pub mod rate;
 pub mod senses;
 pub mod steering;
 pub mod transition;

@@ -1,0 +1,453 @@
+//! The rate-coded network: areas updated by eqs 2–4, projections stored as CSR, the
+//! theta rhythm (eq 5), and the BCM (eqs 6–7) and TD (eqs 8–9) learning hooks applied
+//! as Algorithm 1 applies them (after every cycle, and for 13 cycles after a reward).
+
+use std::collections::{HashMap, VecDeque};
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::description::{AreaRole, DescriptionError, NetworkDescription, Plasticity};
+use super::plasticity::{td_signal, Reward};
+use super::theta::theta_rhythm;
+use super::wiring::{projection_rng, wire, Csr, Shape, WiringSpec};
+
+/// A misuse of a built network: each names the area.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum NetworkError {
+    /// No area has this name.
+    UnknownArea(String),
+    /// The area is not an input area, so `set_input` cannot drive it.
+    NotInput(String),
+    /// The input has the wrong number of values.
+    Length {
+        /// The area.
+        area: String,
+        /// Its number of units.
+        expected: usize,
+        /// The number of values given.
+        got: usize,
+    },
+}
+
+impl fmt::Display for NetworkError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::UnknownArea(a) => write!(f, "area {a:?}: no such area"),
+            Self::NotInput(a) => write!(f, "area {a:?}: not an input area"),
+            Self::Length {
+                area,
+                expected,
+                got,
+            } => {
+                write!(f, "area {area:?}: expected {expected} values, got {got}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for NetworkError {}
+
+/// The parameters of an area's units (Table A1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AreaParams {
+    /// Scaling factor g.
+    pub g: f32,
+    /// Firing threshold δfire (eq 4).
+    pub fire_threshold: f32,
+    /// Voltage-dependent threshold δvdep.
+    pub vdep_threshold: f32,
+    /// Persistence ω (ε of eq 3).
+    pub persistence: f32,
+}
+
+impl AreaParams {
+    /// Eqs 3–4 for one unit: Φ(tanh(g·(Post + ω·s))), Φ(x) = 0 below δfire, x above.
+    pub fn activation(&self, post: f32, s: f32) -> f32 {
+        let x = (self.g * (post + self.persistence * s)).tanh();
+        if x < self.fire_threshold {
+            0.0
+        } else {
+            x
+        }
+    }
+}
+
+/// A neural area and its state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Area {
+    /// Name as in the description.
+    pub name: String,
+    /// Grid shape.
+    pub shape: Shape,
+    /// Unit parameters.
+    pub params: AreaParams,
+    /// Whether the units are inhibitory.
+    pub inhibitory: bool,
+    /// What drives it.
+    pub role: AreaRole,
+    /// Activity s_i(t) of each unit.
+    pub activity: Vec<f32>,
+    /// The BCM sliding threshold Θ of each unit (empty if no BCM projection targets it).
+    pub bcm_theta: Vec<f32>,
+    /// The rate of the sliding threshold (from the first BCM projection onto the area).
+    pub theta_rate: f32,
+}
+
+/// A projection and its (learned) weights.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Projection {
+    /// Presynaptic area index.
+    pub from: usize,
+    /// Postsynaptic area index.
+    pub to: usize,
+    /// The synapses, one CSR row per postsynaptic unit.
+    pub synapses: Csr,
+    /// Synaptic persistence φ.
+    pub persistence: f32,
+    /// Whether the contribution is gated by the target's δvdep.
+    pub voltage_dependent: bool,
+    /// Whether the weights are negative.
+    pub inhibitory: bool,
+    /// The learning rule.
+    pub plasticity: Plasticity,
+    /// Its input I_i(t) to each postsynaptic unit (eq 2 filtered by φ).
+    pub input: Vec<f32>,
+}
+
+/// A rate-coded network built from a [`NetworkDescription`] and a seed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Network {
+    areas: Vec<Area>,
+    projections: Vec<Projection>,
+    /// Projections onto each area.
+    incoming: Vec<Vec<usize>>,
+    cycles_per_input: u32,
+    cycle: u64,
+    value_area: Option<usize>,
+    /// S(t − 13) ..= S(t): the mean activity of the value area after each cycle.
+    value_history: VecDeque<f32>,
+    next: Vec<Vec<f32>>,
+    scratch: Vec<f32>,
+}
+
+impl Network {
+    /// Validate `desc` and wire it from `seed` (see [`projection_rng`]).
+    pub fn new(desc: &NetworkDescription, seed: u64) -> Result<Self, DescriptionError> {
+        desc.validate()?;
+        let index: HashMap<&str, usize> = desc
+            .areas
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (a.name.as_str(), i))
+            .collect();
+        let mut areas: Vec<Area> = desc
+            .areas
+            .iter()
+            .map(|a| {
+                let shape = Shape::new(a.rows as usize, a.cols as usize);
+                Area {
+                    name: a.name.clone(),
+                    shape,
+                    params: AreaParams {
+                        g: a.g,
+                        fire_threshold: a.fire_threshold,
+                        vdep_threshold: a.vdep_threshold,
+                        persistence: a.persistence,
+                    },
+                    inhibitory: a.inhibitory,
+                    role: a.role,
+                    activity: vec![0.0; shape.len()],
+                    bcm_theta: Vec::new(),
+                    theta_rate: 0.0,
+                }
+            })
+            .collect();
+        let mut pair_count: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut projections = Vec::with_capacity(desc.projections.len());
+        let mut incoming = vec![Vec::new(); areas.len()];
+        for p in &desc.projections {
+            let (from, to) = (index[p.from.as_str()], index[p.to.as_str()]);
+            let k = pair_count.entry((from, to)).or_insert(0);
+            let key = format!("{}->{}#{}", p.from, p.to, k);
+            *k += 1;
+            let spec = WiringSpec {
+                topology: p.topology,
+                pre: areas[from].shape,
+                post: areas[to].shape,
+                probability: p.probability,
+                strength: p.strength,
+                variation: p.variation,
+                recurrent: from == to,
+            };
+            let synapses = wire(&spec, &mut projection_rng(seed, &key));
+            if let Plasticity::Bcm(b) = p.plasticity {
+                let a = &mut areas[to];
+                if a.bcm_theta.is_empty() {
+                    a.bcm_theta = vec![b.theta_init; a.shape.len()];
+                    a.theta_rate = b.theta_rate;
+                }
+            }
+            incoming[to].push(projections.len());
+            projections.push(Projection {
+                from,
+                to,
+                synapses,
+                persistence: p.persistence,
+                voltage_dependent: p.voltage_dependent,
+                inhibitory: areas[from].inhibitory,
+                plasticity: p.plasticity,
+                input: vec![0.0; areas[to].shape.len()],
+            });
+        }
+        let max = areas.iter().map(|a| a.shape.len()).max().unwrap_or(0);
+        Ok(Self {
+            next: areas.iter().map(|a| vec![0.0; a.shape.len()]).collect(),
+            areas,
+            projections,
+            incoming,
+            cycles_per_input: desc.cycles_per_input,
+            cycle: 0,
+            value_area: desc.value_area.as_deref().map(|v| index[v]),
+            value_history: VecDeque::new(),
+            scratch: vec![0.0; max],
+        })
+    }
+
+    /// The paper's network (Tables A1–A3, `paper003.toml`) wired from `seed`.
+    pub fn paper003(seed: u64) -> Self {
+        Self::new(&NetworkDescription::paper003(), seed).expect("paper003.toml is valid")
+    }
+
+    /// Index of the area called `name`.
+    pub fn area_index(&self, name: &str) -> Result<usize, NetworkError> {
+        self.areas
+            .iter()
+            .position(|a| a.name == name)
+            .ok_or_else(|| NetworkError::UnknownArea(name.to_string()))
+    }
+
+    /// Set the activity of an input area (V1color, V1shape, HD).
+    pub fn set_input(&mut self, area: &str, values: &[f32]) -> Result<(), NetworkError> {
+        let i = self.area_index(area)?;
+        let a = &mut self.areas[i];
+        if a.role != AreaRole::Input {
+            return Err(NetworkError::NotInput(area.to_string()));
+        }
+        if values.len() != a.activity.len() {
+            return Err(NetworkError::Length {
+                area: area.to_string(),
+                expected: a.activity.len(),
+                got: values.len(),
+            });
+        }
+        a.activity.copy_from_slice(values);
+        Ok(())
+    }
+
+    /// The activity s_i(t) of an area.
+    pub fn activity(&self, area: &str) -> Result<&[f32], NetworkError> {
+        Ok(&self.areas[self.area_index(area)?].activity)
+    }
+
+    /// The areas (with their state).
+    pub fn areas(&self) -> &[Area] {
+        &self.areas
+    }
+
+    /// The projections (with their weights).
+    pub fn projections(&self) -> &[Projection] {
+        &self.projections
+    }
+
+    /// The first projection from `from` to `to`, by index.
+    pub fn projection_index(&self, from: &str, to: &str) -> Result<Option<usize>, NetworkError> {
+        let (f, t) = (self.area_index(from)?, self.area_index(to)?);
+        Ok(self
+            .projections
+            .iter()
+            .position(|p| p.from == f && p.to == t))
+    }
+
+    /// Number of areas (including input and theta areas).
+    pub fn area_count(&self) -> usize {
+        self.areas.len()
+    }
+
+    /// Number of units over all areas.
+    pub fn neuron_count(&self) -> usize {
+        self.areas.iter().map(|a| a.shape.len()).sum()
+    }
+
+    /// Number of synapses over all projections.
+    pub fn synapse_count(&self) -> usize {
+        self.projections.iter().map(|p| p.synapses.len()).sum()
+    }
+
+    /// Cycles run so far (the n of eq 5).
+    pub fn cycle_count(&self) -> u64 {
+        self.cycle
+    }
+
+    /// Cycles per input (13 in the paper).
+    pub fn cycles_per_input(&self) -> u32 {
+        self.cycles_per_input
+    }
+
+    /// Silence every area and projection input (weights and thresholds are kept).
+    pub fn reset_activity(&mut self) {
+        for a in &mut self.areas {
+            a.activity.fill(0.0);
+        }
+        for p in &mut self.projections {
+            p.input.fill(0.0);
+        }
+        self.value_history.clear();
+    }
+
+    /// One synchronous cycle: theta areas take TR(n) (eq 5), every projection computes
+    /// its input I(t) = φ·Σ_j w_ij s_j(t) + (1 − φ)·I(t − 1) (eq 2), and every neural
+    /// area updates s_i(t + 1) = Φ(tanh(g·(Post_i(t) + ω·s_i(t)))) (eqs 3–4), where
+    /// Post_i is the sum of the voltage-independent inputs V_i plus, for the
+    /// voltage-dependent ones, their input times V_i if V_i ≥ δvdep (else 0).
+    pub fn cycle(&mut self) {
+        let tr = theta_rhythm(self.cycle, self.cycles_per_input);
+        for a in &mut self.areas {
+            if a.role == AreaRole::Theta {
+                a.activity.fill(tr);
+            }
+        }
+        for p in &mut self.projections {
+            let pre = &self.areas[p.from].activity;
+            if p.persistence >= 1.0 {
+                p.synapses.mat_vec(pre, &mut p.input);
+            } else {
+                let fresh = &mut self.scratch[..p.input.len()];
+                p.synapses.mat_vec(pre, fresh);
+                let phi = p.persistence;
+                for (i, f) in p.input.iter_mut().zip(fresh.iter()) {
+                    *i = phi * f + (1.0 - phi) * *i;
+                }
+            }
+        }
+        for (ai, a) in self.areas.iter().enumerate() {
+            if a.role != AreaRole::Neural {
+                continue;
+            }
+            let next = &mut self.next[ai];
+            next.fill(0.0);
+            let mut any_vdep = false;
+            for &pi in &self.incoming[ai] {
+                let p = &self.projections[pi];
+                if p.voltage_dependent {
+                    any_vdep = true;
+                } else {
+                    next.iter_mut().zip(&p.input).for_each(|(n, x)| *n += x);
+                }
+            }
+            if any_vdep {
+                let vi = &mut self.scratch[..next.len()];
+                vi.copy_from_slice(next);
+                for &pi in &self.incoming[ai] {
+                    let p = &self.projections[pi];
+                    if p.voltage_dependent {
+                        for ((n, &v), &x) in next.iter_mut().zip(vi.iter()).zip(&p.input) {
+                            if v >= a.params.vdep_threshold {
+                                *n += v * x;
+                            }
+                        }
+                    }
+                }
+            }
+            for (n, &s) in next.iter_mut().zip(&a.activity) {
+                *n = a.params.activation(*n, s);
+            }
+        }
+        for (a, next) in self.areas.iter_mut().zip(&mut self.next) {
+            if a.role == AreaRole::Neural {
+                std::mem::swap(&mut a.activity, next);
+            }
+        }
+        self.cycle += 1;
+        if let Some(v) = self.value_area {
+            let act = &self.areas[v].activity;
+            let s = act.iter().sum::<f32>() / act.len() as f32;
+            self.value_history.push_back(s);
+            while self.value_history.len() > self.cycles_per_input as usize + 1 {
+                self.value_history.pop_front();
+            }
+        }
+    }
+
+    /// S(t) and S(t − 13) of eq 9 (0 without a value area or before the history fills).
+    pub fn value(&self) -> (f32, f32) {
+        let now = self.value_history.back().copied().unwrap_or(0.0);
+        let then = if self.value_history.len() > self.cycles_per_input as usize {
+            self.value_history[0]
+        } else {
+            0.0
+        };
+        (now, then)
+    }
+
+    /// One learning step on the current activities: eq 6 on every BCM projection
+    /// (then the sliding threshold of each of their targets moves once), eq 8 with the
+    /// TD signal of eq 9 for `reward` on every TD projection. Weights keep their sign
+    /// and stay within ±w_max.
+    pub fn learn(&mut self, reward: Reward) {
+        let (now, then) = self.value();
+        let td = td_signal(reward, now, then);
+        for p in &mut self.projections {
+            let (pre, post) = (&self.areas[p.from], &self.areas[p.to]);
+            let sign = if p.inhibitory { -1.0 } else { 1.0 };
+            let plasticity = p.plasticity;
+            let w_max = match plasticity {
+                Plasticity::None => continue,
+                Plasticity::Bcm(b) => b.w_max,
+                Plasticity::Td(_) if td == 0.0 => continue,
+                Plasticity::Td(t) => t.w_max,
+            };
+            let (lo, hi) = if p.inhibitory {
+                (-w_max, 0.0)
+            } else {
+                (0.0, w_max)
+            };
+            for (i, &si) in post.activity.iter().enumerate() {
+                if si == 0.0 {
+                    continue;
+                }
+                let r = p.synapses.range(i);
+                for (&j, w) in p.synapses.pre[r.clone()]
+                    .iter()
+                    .zip(&mut p.synapses.weight[r])
+                {
+                    let sj = pre.activity[j as usize];
+                    if sj == 0.0 {
+                        continue;
+                    }
+                    let dw = match plasticity {
+                        Plasticity::Bcm(b) => b.delta(si, sj, post.bcm_theta[i]),
+                        Plasticity::Td(t) => t.delta(si, sj, td),
+                        Plasticity::None => 0.0,
+                    };
+                    // Δw changes the magnitude: inhibitory weights grow more negative.
+                    *w = (*w + sign * dw).clamp(lo, hi);
+                }
+            }
+        }
+        for a in &mut self.areas {
+            let rate = a.theta_rate;
+            for (t, &s) in a.bcm_theta.iter_mut().zip(&a.activity) {
+                *t += rate * (s * s - *t);
+            }
+        }
+    }
+
+    /// Algorithm 1's inner loop: `cycles` times, one cycle then one learning step.
+    pub fn run_and_learn(&mut self, cycles: usize, reward: Reward) {
+        for _ in 0..cycles {
+            self.cycle();
+            self.learn(reward);
+        }
+    }
+}
