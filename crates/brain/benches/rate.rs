@@ -44,6 +44,24 @@ fn bench(c: &mut Criterion) {
     c.bench_function("rate/paper003/39_cycles_with_learning", |b| {
         b.iter(|| n.run_and_learn(39, Reward::None))
     });
+    // The worst case: every unit of every area active, so every projection is a full
+    // CSR product (39 cycles' worth of eq 2, without the activation).
+    let n = driven();
+    let dense: Vec<Vec<f32>> = n.areas().iter().map(|a| vec![0.5; a.shape.len()]).collect();
+    let mut out: Vec<Vec<f32>> = n
+        .projections()
+        .iter()
+        .map(|p| vec![0.0; p.input.len()])
+        .collect();
+    c.bench_function("rate/paper003/39_dense_matvecs", |b| {
+        b.iter(|| {
+            for _ in 0..39 {
+                for (p, o) in n.projections().iter().zip(&mut out) {
+                    p.synapses.mat_vec(&dense[p.from], o);
+                }
+            }
+        })
+    });
 }
 
 criterion_group!(benches, bench);

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::description::{AreaRole, DescriptionError, NetworkDescription, Plasticity};
 use super::plasticity::{td_signal, Reward};
 use super::theta::theta_rhythm;
-use super::wiring::{projection_rng, wire, Csr, Shape, WiringSpec};
+use super::wiring::{projection_rng, wire, Csc, Csr, Shape, WiringSpec};
 
 /// A misuse of a built network: each names the area.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -113,6 +113,21 @@ pub struct Projection {
     pub plasticity: Plasticity,
     /// Its input I_i(t) to each postsynaptic unit (eq 2 filtered by φ).
     pub input: Vec<f32>,
+    /// The synapses indexed by presynaptic unit (for sparse activity).
+    pub by_pre: Csc,
+    /// Σ_j w_ij of each postsynaptic unit, kept for projections from a theta area
+    /// (whose units share one activity); empty otherwise.
+    pub row_sum: Vec<f32>,
+}
+
+impl Projection {
+    fn update_row_sum(&mut self) {
+        if !self.row_sum.is_empty() {
+            for (i, r) in self.row_sum.iter_mut().enumerate() {
+                *r = self.synapses.weight[self.synapses.range(i)].iter().sum();
+            }
+        }
+    }
 }
 
 /// A rate-coded network built from a [`NetworkDescription`] and a seed.
@@ -129,6 +144,8 @@ pub struct Network {
     value_history: VecDeque<f32>,
     next: Vec<Vec<f32>>,
     scratch: Vec<f32>,
+    /// The active (nonzero) units of each area.
+    active: Vec<Vec<u32>>,
 }
 
 impl Network {
@@ -189,7 +206,9 @@ impl Network {
                 }
             }
             incoming[to].push(projections.len());
-            projections.push(Projection {
+            let by_pre = Csc::of(&synapses, areas[from].shape.len());
+            let theta = areas[from].role == AreaRole::Theta;
+            let mut projection = Projection {
                 from,
                 to,
                 synapses,
@@ -198,7 +217,15 @@ impl Network {
                 inhibitory: areas[from].inhibitory,
                 plasticity: p.plasticity,
                 input: vec![0.0; areas[to].shape.len()],
-            });
+                by_pre,
+                row_sum: if theta {
+                    vec![0.0; areas[to].shape.len()]
+                } else {
+                    Vec::new()
+                },
+            };
+            projection.update_row_sum();
+            projections.push(projection);
         }
         let max = areas.iter().map(|a| a.shape.len()).max().unwrap_or(0);
         Ok(Self {
@@ -211,6 +238,7 @@ impl Network {
             value_area: desc.value_area.as_deref().map(|v| index[v]),
             value_history: VecDeque::new(),
             scratch: vec![0.0; max],
+            active: vec![Vec::new(); desc.areas.len()],
         })
     }
 
@@ -242,6 +270,7 @@ impl Network {
             });
         }
         a.activity.copy_from_slice(values);
+        Self::collect_active(&a.activity, &mut self.active[i]);
         Ok(())
     }
 
@@ -294,6 +323,17 @@ impl Network {
         self.cycles_per_input
     }
 
+    fn collect_active(activity: &[f32], out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(
+            activity
+                .iter()
+                .enumerate()
+                .filter(|(_, &x)| x != 0.0)
+                .map(|(i, _)| i as u32),
+        );
+    }
+
     /// Silence every area and projection input (weights and thresholds are kept).
     pub fn reset_activity(&mut self) {
         for a in &mut self.areas {
@@ -301,6 +341,9 @@ impl Network {
         }
         for p in &mut self.projections {
             p.input.fill(0.0);
+        }
+        for a in &mut self.active {
+            a.clear();
         }
         self.value_history.clear();
     }
@@ -312,20 +355,41 @@ impl Network {
     /// voltage-dependent ones, their input times V_i if V_i ≥ δvdep (else 0).
     pub fn cycle(&mut self) {
         let tr = theta_rhythm(self.cycle, self.cycles_per_input);
-        for a in &mut self.areas {
+        for (a, act) in self.areas.iter_mut().zip(&mut self.active) {
             if a.role == AreaRole::Theta {
                 a.activity.fill(tr);
+                Self::collect_active(&a.activity, act);
             }
         }
         for p in &mut self.projections {
             let pre = &self.areas[p.from].activity;
-            if p.persistence >= 1.0 {
-                p.synapses.mat_vec(pre, &mut p.input);
+            let active = &self.active[p.from];
+            let fresh: &mut [f32] = if p.persistence >= 1.0 {
+                &mut p.input
             } else {
-                let fresh = &mut self.scratch[..p.input.len()];
-                p.synapses.mat_vec(pre, fresh);
+                &mut self.scratch[..p.input.len()]
+            };
+            if active.is_empty() {
+                fresh.fill(0.0);
+            } else if !p.row_sum.is_empty() {
+                // A theta area: every unit has the activity TR(n).
+                let s = pre[0];
+                fresh
+                    .iter_mut()
+                    .zip(&p.row_sum)
+                    .for_each(|(f, &r)| *f = r * s);
+            } else {
+                // Push from the active units when that touches fewer synapses.
+                let pushed: usize = active.iter().map(|&j| p.by_pre.degree(j as usize)).sum();
+                if 2 * pushed < p.synapses.len() {
+                    p.by_pre.push(&p.synapses, pre, active, fresh);
+                } else {
+                    p.synapses.mat_vec(pre, fresh);
+                }
+            }
+            if p.persistence < 1.0 {
                 let phi = p.persistence;
-                for (i, f) in p.input.iter_mut().zip(fresh.iter()) {
+                for (i, f) in p.input.iter_mut().zip(self.scratch.iter()) {
                     *i = phi * f + (1.0 - phi) * *i;
                 }
             }
@@ -363,9 +427,15 @@ impl Network {
                 *n = a.params.activation(*n, s);
             }
         }
-        for (a, next) in self.areas.iter_mut().zip(&mut self.next) {
+        for ((a, next), act) in self
+            .areas
+            .iter_mut()
+            .zip(&mut self.next)
+            .zip(&mut self.active)
+        {
             if a.role == AreaRole::Neural {
                 std::mem::swap(&mut a.activity, next);
+                Self::collect_active(&a.activity, act);
             }
         }
         self.cycle += 1;
@@ -434,6 +504,7 @@ impl Network {
                     *w = (*w + sign * dw).clamp(lo, hi);
                 }
             }
+            p.update_row_sum();
         }
         for a in &mut self.areas {
             let rate = a.theta_rate;

@@ -76,11 +76,79 @@ impl Csr {
     pub fn mat_vec(&self, s: &[f32], out: &mut [f32]) {
         for (i, o) in out.iter_mut().enumerate() {
             let r = self.range(i);
-            *o = self.pre[r.clone()]
-                .iter()
-                .zip(&self.weight[r])
-                .map(|(&j, &w)| w * s[j as usize])
-                .sum();
+            let (pre, weight) = (&self.pre[r.clone()], &self.weight[r]);
+            // Four partial sums: the adds of one sum would wait on each other.
+            let mut acc = [0.0f32; 4];
+            let (pc, wc) = (pre.chunks_exact(4), weight.chunks_exact(4));
+            let (pr, wr) = (pc.remainder(), wc.remainder());
+            for (p, w) in pc.zip(wc) {
+                for k in 0..4 {
+                    acc[k] += w[k] * s[p[k] as usize];
+                }
+            }
+            let tail: f32 = pr.iter().zip(wr).map(|(&j, &w)| w * s[j as usize]).sum();
+            *o = (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail;
+        }
+    }
+}
+
+/// The synapses of a [`Csr`] indexed by presynaptic unit: for unit j,
+/// `synapse[start[j]..start[j + 1]]` are indices into the CSR arrays and `post[..]` the
+/// postsynaptic units, so a cycle can push only the active units' outputs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Csc {
+    /// Column starts, one per presynaptic unit plus the end.
+    pub start: Vec<u32>,
+    /// Postsynaptic unit of each entry.
+    pub post: Vec<u32>,
+    /// Index of each entry's synapse in the CSR arrays.
+    pub synapse: Vec<u32>,
+}
+
+impl Csc {
+    /// The transpose index of `csr` for a presynaptic area of `pre_len` units.
+    pub fn of(csr: &Csr, pre_len: usize) -> Self {
+        let mut start = vec![0u32; pre_len + 1];
+        for &j in &csr.pre {
+            start[j as usize + 1] += 1;
+        }
+        for j in 0..pre_len {
+            start[j + 1] += start[j];
+        }
+        let mut fill = start.clone();
+        let mut post = vec![0u32; csr.len()];
+        let mut synapse = vec![0u32; csr.len()];
+        for i in 0..csr.rows() {
+            for k in csr.range(i) {
+                let j = csr.pre[k] as usize;
+                let at = fill[j] as usize;
+                post[at] = i as u32;
+                synapse[at] = k as u32;
+                fill[j] += 1;
+            }
+        }
+        Self {
+            start,
+            post,
+            synapse,
+        }
+    }
+
+    /// Number of synapses leaving presynaptic unit `j`.
+    pub fn degree(&self, j: usize) -> usize {
+        (self.start[j + 1] - self.start[j]) as usize
+    }
+
+    /// Eq 2 from the active presynaptic units only: out_i = Σ_{j active} w_ij·s_j
+    /// (the same sum as [`Csr::mat_vec`], in another order).
+    pub fn push(&self, csr: &Csr, s: &[f32], active: &[u32], out: &mut [f32]) {
+        out.fill(0.0);
+        for &j in active {
+            let sj = s[j as usize];
+            let r = self.start[j as usize] as usize..self.start[j as usize + 1] as usize;
+            for (&i, &k) in self.post[r.clone()].iter().zip(&self.synapse[r]) {
+                out[i as usize] += csr.weight[k as usize] * sj;
+            }
         }
     }
 }

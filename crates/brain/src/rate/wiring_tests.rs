@@ -6,7 +6,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::description::{NetworkDescription, Topology};
 use super::network::Network;
-use super::wiring::{centre, projection_rng, receptive_field, wire, Shape, WiringSpec};
+use super::wiring::{centre, projection_rng, receptive_field, wire, Csc, Shape, WiringSpec};
 
 fn field(t: Topology, pre: Shape, post: Shape, i: usize) -> Vec<u32> {
     let mut out = Vec::new();
@@ -168,4 +168,36 @@ fn wiring_is_determined_by_the_seed() {
     fewer.projections.remove(0);
     let d = Network::new(&fewer, 7).unwrap();
     assert_eq!(&a.projections()[1..], d.projections());
+}
+
+#[test]
+fn pushing_the_active_units_equals_the_full_product() {
+    use rand::Rng;
+    let (pre, post) = (Shape::new(12, 9), Shape::new(7, 8));
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    let csr = wire(
+        &spec(Topology::Doughnut { r1: 0.0, r2: 3.0 }, pre, post, 0.6),
+        &mut rng,
+    );
+    let csc = Csc::of(&csr, pre.len());
+    assert_eq!(csc.post.len(), csr.len());
+    let s: Vec<f32> = (0..pre.len())
+        .map(|_| {
+            if rng.random::<f32>() < 0.2 {
+                rng.random()
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let active: Vec<u32> = (0..pre.len() as u32)
+        .filter(|&j| s[j as usize] != 0.0)
+        .collect();
+    let (mut full, mut pushed) = (vec![0.0; post.len()], vec![1.0; post.len()]);
+    csr.mat_vec(&s, &mut full);
+    csc.push(&csr, &s, &active, &mut pushed);
+    for (a, b) in full.iter().zip(&pushed) {
+        assert!((a - b).abs() < 1e-5, "{a} {b}");
+    }
+    assert!(full.iter().any(|&x| x > 0.0));
 }
