@@ -197,8 +197,10 @@ pub fn receptive_field(
     };
     match topology {
         Topology::Rectangular { h, w } => {
-            let n_h = (h.round() as i64).max(1);
-            let n_w = (w.round() as i64).max(1);
+            // Larger than twice the grid covers it from anywhere; the clamp keeps the
+            // arithmetic small for absurd fields.
+            let n_h = (h.round() as i64).clamp(1, 2 * pre.rows as i64 + 1);
+            let n_w = (w.round() as i64).clamp(1, 2 * pre.cols as i64 + 1);
             let (lo_h, lo_w) = ((n_h - 1) / 2, (n_w - 1) / 2);
             push_block(
                 out,
@@ -210,7 +212,7 @@ pub fn receptive_field(
             );
         }
         Topology::Doughnut { r1, r2 } => {
-            let reach = r2.floor() as i64;
+            let reach = (r2.floor() as i64).min(pre.rows.max(pre.cols) as i64);
             let (lo, hi) = ((r1 as f64).powi(2), (r2 as f64).powi(2));
             push_block(
                 out,

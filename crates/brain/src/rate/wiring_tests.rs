@@ -201,3 +201,14 @@ fn pushing_the_active_units_equals_the_full_product() {
     }
     assert!(full.iter().any(|&x| x > 0.0));
 }
+
+#[test]
+fn huge_fields_cover_the_grid_without_overflow() {
+    let all: Vec<u32> = (0..25).collect();
+    for t in [
+        Topology::Rectangular { h: 1e30, w: 1e30 },
+        Topology::Doughnut { r1: 0.0, r2: 1e30 },
+    ] {
+        assert_eq!(field(t, S5, S5, 7), all);
+    }
+}
