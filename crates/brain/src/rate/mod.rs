@@ -8,6 +8,42 @@
 //!
 //! Where the paper is garbled or silent, `DECISIONS.md` in this folder says what we
 //! chose and why.
+//!
+//! # The description file (TOML)
+//!
+//! ```toml
+//! name = "example"            # optional
+//! cycles_per_input = 13       # optional (13): eq 5's period, eq 9's delay
+//! value_area = "S"            # optional: the value system S of eq 9
+//!
+//! [[areas]]
+//! name = "CA3"                # unique
+//! rows = 15                   # > 0
+//! cols = 15                   # > 0
+//! g = 0.75                    # optional (1), > 0
+//! fire_threshold = 0.05       # δfire, optional (0)
+//! vdep_threshold = 0.1        # δvdep, optional (0)
+//! persistence = 0.5           # ω, optional (0)
+//! inhibitory = false          # optional (false): its projections must be ≤ 0
+//! role = "neural"             # optional: "neural" | "input" | "theta"
+//!
+//! [[projections]]
+//! from = "DG"                 # a known area
+//! to = "CA3"                  # a known "neural" area
+//! topology = { type = "rectangular", h = 3, w = 3 }  # or { type = "doughnut",
+//!                             # r1 = 1, r2 = 2 } (r2 ≥ r1) or { type = "nontopo" }
+//! probability = 0.06          # in [0, 1]
+//! strength = 0.45             # sign must match the source area
+//! variation = 0.15            # optional (0), ≥ 0: uniform in strength ± variation/2
+//! persistence = 0.25          # φ, optional (1), in [0, 1]
+//! voltage_dependent = false   # optional (false)
+//! plasticity = { rule = "bcm", eta = 0.05, k1 = 0.9, k2 = 0.45 }
+//! # or { rule = "td", eta = 0.05 } or omitted (fixed); BCM also takes rho,
+//! # theta_rate, theta_init, w_max; TD takes w_max.
+//! ```
+//!
+//! Unknown keys are errors. Every error names its field path, e.g.
+//! `projections[3].to: unknown area "CA9"`.
 
 pub mod description;
 pub mod head_direction;

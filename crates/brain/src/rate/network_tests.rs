@@ -571,3 +571,54 @@ fn auto_association_recalls_a_and_c_from_partial_noisy_cues() {
         assert!(hit < 0.8, "no completion without BCM: {hit}");
     }
 }
+
+#[test]
+fn voltage_dependent_inputs_count_only_above_delta_vdep() {
+    // H: V = 0.3 from X (voltage-independent); Y adds V·0.5 when V ≥ δvdep.
+    let toml = |vdep: f32| {
+        format!(
+            r#"
+[[areas]]
+name = "X"
+rows = 1
+cols = 1
+role = "input"
+[[areas]]
+name = "Y"
+rows = 1
+cols = 1
+role = "input"
+[[areas]]
+name = "H"
+rows = 1
+cols = 1
+vdep_threshold = {vdep}
+[[projections]]
+from = "X"
+to = "H"
+topology = {{ type = "nontopo" }}
+probability = 1
+strength = 0.3
+[[projections]]
+from = "Y"
+to = "H"
+topology = {{ type = "nontopo" }}
+probability = 1
+strength = 0.5
+voltage_dependent = true
+"#
+        )
+    };
+    for (vdep, post) in [(0.2f32, 0.3 + 0.3 * 0.5), (0.5, 0.3)] {
+        let mut n = net(&toml(vdep));
+        n.set_input("X", &[1.0]).unwrap();
+        n.set_input("Y", &[1.0]).unwrap();
+        n.cycle();
+        assert!(
+            close(n.activity("H").unwrap()[0], (post as f64).tanh()),
+            "δvdep {vdep}"
+        );
+        assert_eq!(n.projection_index("Y", "H"), Ok(Some(1)));
+        assert_eq!(n.projection_index("H", "Y"), Ok(None));
+    }
+}
