@@ -615,7 +615,7 @@ voltage_dependent = true
         n.set_input("Y", &[1.0]).unwrap();
         n.cycle();
         assert!(
-            close(n.activity("H").unwrap()[0], (post as f64).tanh()),
+            close(n.activity("H").unwrap()[0], post.tanh()),
             "δvdep {vdep}"
         );
         assert_eq!(n.projection_index("Y", "H"), Ok(Some(1)));
