@@ -609,7 +609,7 @@ voltage_dependent = true
 "#
         )
     };
-    for (vdep, post) in [(0.2f32, 0.3 + 0.3 * 0.5), (0.5, 0.3)] {
+    for (vdep, post) in [(0.2f32, 0.3f64 + 0.3 * 0.5), (0.5, 0.3)] {
         let mut n = net(&toml(vdep));
         n.set_input("X", &[1.0]).unwrap();
         n.set_input("Y", &[1.0]).unwrap();
