@@ -9,6 +9,7 @@ pub mod commands;
 pub mod hmax;
 pub mod perac;
 pub mod random_walk;
+pub mod rate;
 pub mod senses;
 pub mod steering;
 pub mod transition;
