@@ -6,6 +6,7 @@
 
 pub mod brain;
 pub mod commands;
+pub mod imitation;
 pub mod perac;
 pub mod random_walk;
 pub mod senses;

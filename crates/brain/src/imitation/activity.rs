@@ -1,0 +1,37 @@
+//! The neurons' activities for the person and the robot (eqs 1 and 5): each neuron has
+//! a Gaussian observation area of σ_x, σ_y pixels around its position, and sums the
+//! weights of the particles it sees.
+
+use super::growing_neural_gas::GrowingNeuralGas;
+
+/// Beyond this many σ (per axis) a particle's contribution, e^{−4.5²/2} ≈ 4·10⁻⁵ of a
+/// centred one, is skipped: the sum becomes local without a visible change.
+const CUTOFF_SIGMAS: f32 = 4.5;
+
+/// Eqs 1 and 5: s_i = a Σ_j w_j exp(−((v_i,0 − ξ_j,0)²/2σ_x² + (v_i,1 − ξ_j,1)²/2σ_y²))
+/// for every slot i of `gng` (0 on dead slots), into `out` (resized to `gng.slots()`).
+/// `xy` and `weights` are the particles ξ_j and w_j; extra entries of the longer one are
+/// ignored.
+pub fn activities(gng: &GrowingNeuralGas, xy: &[[f32; 2]], weights: &[f32], out: &mut Vec<f32>) {
+    let p = gng.params();
+    let [sx, sy] = p.sigma;
+    let (kx, ky) = (0.5 / (sx * sx), 0.5 / (sy * sy));
+    let (cx, cy) = (CUTOFF_SIGMAS * sx, CUTOFF_SIGMAS * sy);
+    out.clear();
+    out.resize(gng.slots(), 0.0);
+    for (s, n) in out.iter_mut().zip(gng.nodes()) {
+        if !n.alive {
+            continue;
+        }
+        let [x, y] = n.position;
+        let mut sum = 0.0_f32;
+        for (q, &w) in xy.iter().zip(weights) {
+            let (dx, dy) = (x - q[0], y - q[1]);
+            if dx.abs() > cx || dy.abs() > cy {
+                continue;
+            }
+            sum += w * (-(kx * dx * dx + ky * dy * dy)).exp();
+        }
+        *s = p.activity_scale * sum;
+    }
+}

@@ -1,0 +1,590 @@
+//! The growing neural gas of Section II.A: Algorithm 1 (Fritzke 1995, ref. [15]) and
+//! the paper's particle-weighted variant (eqs 1–4), which takes the person's particle
+//! cloud instead of one signal and learns only while the person moves. Each link also
+//! carries the robot's connection weight c_ij ∈ [0, 1] (initialised to 1) and the
+//! Sigma-Pi weights w_ijk, w_jik of Section II.C, so that both live and die with it.
+//!
+//! Node ids are slots: a removed neuron's slot is reused by the next insertion, so the
+//! ids of living neurons never change, and every per-neuron layer (activities, rewards,
+//! beliefs) is a vector of `slots()` values, zero on dead slots.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use super::activity::activities;
+
+/// Parameters of Algorithm 1 and eqs 1–4. The paper gives only σ; the rates are
+/// Fritzke's (NIPS 1995, Fig. 1–4 simulations), the rest ours.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GngParams {
+    /// ε_b (ε_w of eq 4), the winner's learning rate. Fritzke 1995: 0.2.
+    pub epsilon_b: f32,
+    /// ε_n, the neighbours' learning rate. Fritzke 1995: 0.006.
+    pub epsilon_n: f32,
+    /// λ, a neuron is inserted every λ signals. Fritzke 1995: 100.
+    pub lambda: u32,
+    /// a_max, edges older than this are removed. Fritzke 1995: 50.
+    pub a_max: u32,
+    /// α, the errors of q and f are multiplied by α at an insertion. Fritzke 1995: 0.5.
+    pub alpha: f32,
+    /// d, all errors are multiplied by d after each signal. Fritzke 1995: 0.995.
+    pub d: f32,
+    /// Stopping criterion (step 11): no insertion beyond this many neurons. Ours: 500.
+    pub max_nodes: usize,
+    /// σ_x, σ_y of the neurons' Gaussian observation areas (eqs 1, 5): "both are set as
+    /// 20 pixels", read as standard deviations (px).
+    pub sigma: [f32; 2],
+    /// a, the scaling factor of eqs 1 and 5. Ours: 1 (the activity of a neuron under a
+    /// concentrated cloud is then ≤ 1).
+    pub activity_scale: f32,
+    /// The person "moves" when the estimate moved at least this far since the last
+    /// step (px); only then the GNG learns. Ours: 1 px.
+    pub min_motion: f32,
+}
+
+impl Default for GngParams {
+    fn default() -> Self {
+        Self {
+            epsilon_b: 0.2,
+            epsilon_n: 0.006,
+            lambda: 100,
+            a_max: 50,
+            alpha: 0.5,
+            d: 0.995,
+            max_nodes: 500,
+            sigma: [20.0, 20.0],
+            activity_scale: 1.0,
+            min_motion: 1.0,
+        }
+    }
+}
+
+impl GngParams {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, v) in [
+            ("epsilon_b", self.epsilon_b),
+            ("epsilon_n", self.epsilon_n),
+            ("alpha", self.alpha),
+            ("d", self.d),
+        ] {
+            if !(0.0..=1.0).contains(&v) {
+                return Err(format!("gng.{name} must be in [0, 1], got {v}"));
+            }
+        }
+        if self.lambda == 0 {
+            return Err("gng.lambda must be positive, got 0".to_string());
+        }
+        if self.max_nodes < 2 || self.max_nodes > u32::MAX as usize {
+            return Err(format!(
+                "gng.max_nodes must be in [2, 2^32), got {}",
+                self.max_nodes
+            ));
+        }
+        if !self.sigma.iter().all(|s| s.is_finite() && *s > 0.0) {
+            return Err(format!(
+                "gng.sigma must be finite and positive, got {:?}",
+                self.sigma
+            ));
+        }
+        if !(self.activity_scale.is_finite() && self.activity_scale > 0.0) {
+            return Err(format!(
+                "gng.activity_scale must be finite and positive, got {}",
+                self.activity_scale
+            ));
+        }
+        if !(self.min_motion.is_finite() && self.min_motion >= 0.0) {
+            return Err(format!(
+                "gng.min_motion must be finite and non-negative, got {}",
+                self.min_motion
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A neuron: its feature vector v = {x, y} (px) and accumulated error.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Node {
+    /// v_i (px).
+    pub position: [f32; 2],
+    /// The accumulated error (px²).
+    pub error: f32,
+    /// False for a removed neuron's slot.
+    pub alive: bool,
+}
+
+/// A connection between two neurons.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Edge {
+    pub(crate) a: u32,
+    pub(crate) b: u32,
+    pub(crate) age: u32,
+    pub(crate) c: f32,
+    /// w_abk then w_bak (Section II.C), empty until first trained (all zero).
+    pub(crate) sigma_pi: Vec<f32>,
+}
+
+impl Edge {
+    fn new(a: u32, b: u32) -> Self {
+        Self {
+            a: a.min(b),
+            b: a.max(b),
+            age: 0,
+            c: 1.0,
+            sigma_pi: Vec::new(),
+        }
+    }
+
+    /// The two neurons, the smaller id first.
+    pub fn ends(&self) -> (usize, usize) {
+        (self.a as usize, self.b as usize)
+    }
+
+    /// The edge's age (signals since its ends were last winner and second).
+    pub fn age(&self) -> u32 {
+        self.age
+    }
+
+    /// c_ij ∈ [0, 1], how easily the robot can follow this link.
+    pub fn c(&self) -> f32 {
+        self.c
+    }
+
+    /// The Sigma-Pi weights w_{from,to,k} (Section II.C) for going from `from` (one of
+    /// the ends) to the other; empty until trained.
+    pub fn action(&self, from: usize) -> &[f32] {
+        let k = self.sigma_pi.len() / 2;
+        if from == self.a as usize {
+            &self.sigma_pi[..k]
+        } else {
+            &self.sigma_pi[k..]
+        }
+    }
+}
+
+/// What one adaptation did.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Adaptation {
+    /// i*, the winner.
+    pub winner: usize,
+    /// i**, the second winner.
+    pub second: usize,
+    /// Neurons that moved or appeared: i*, its neighbours and an inserted r. The
+    /// links of these neurons changed orientation, so the Sigma-Pi retrains them.
+    pub touched: Vec<usize>,
+    /// The neuron inserted at this signal, if any.
+    pub inserted: Option<usize>,
+    /// Neurons removed at this signal (isolated by edge removal).
+    pub removed: Vec<usize>,
+}
+
+/// The growing neural gas.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "Stored")]
+pub struct GrowingNeuralGas {
+    params: GngParams,
+    nodes: Vec<Node>,
+    edges: Vec<Edge>,
+    signals: u64,
+    last_person: Option<[f32; 2]>,
+}
+
+/// The serialised form, checked on the way in.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Stored {
+    params: GngParams,
+    nodes: Vec<Node>,
+    edges: Vec<Edge>,
+    signals: u64,
+    last_person: Option<[f32; 2]>,
+}
+
+impl TryFrom<Stored> for GrowingNeuralGas {
+    type Error = String;
+
+    fn try_from(s: Stored) -> Result<Self, String> {
+        s.params.validate()?;
+        let n = s.nodes.len();
+        for e in &s.edges {
+            let ok = e.a < e.b
+                && (e.b as usize) < n
+                && s.nodes[e.a as usize].alive
+                && s.nodes[e.b as usize].alive
+                && (0.0..=1.0).contains(&e.c)
+                && e.sigma_pi.len() % 2 == 0;
+            if !ok {
+                return Err(format!("gng: invalid edge {}–{}", e.a, e.b));
+            }
+        }
+        Ok(Self {
+            params: s.params,
+            nodes: s.nodes,
+            edges: s.edges,
+            signals: s.signals,
+            last_person: s.last_person,
+        })
+    }
+}
+
+impl GrowingNeuralGas {
+    /// Step 1 and Fig. 3 frame 1: two neurons at random positions in an image of
+    /// `size` = [columns, rows] px (drawn from a stream seeded by `seed`; the rest of
+    /// the algorithm is deterministic), linked by one connection.
+    pub fn new(params: GngParams, size: [f32; 2], seed: u64) -> Result<Self, String> {
+        if !size.iter().all(|s| s.is_finite() && *s > 0.0) {
+            return Err(format!("gng: image size must be positive, got {size:?}"));
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut at = || [rng.random::<f32>() * size[0], rng.random::<f32>() * size[1]];
+        let (a, b) = (at(), at());
+        Self::from_graph(params, &[a, b], &[(0, 1)])
+    }
+
+    /// A GNG from given neuron positions and links (for tests, benches, loading).
+    pub fn from_graph(
+        params: GngParams,
+        positions: &[[f32; 2]],
+        links: &[(usize, usize)],
+    ) -> Result<Self, String> {
+        params.validate()?;
+        if positions.len() < 2 || positions.len() > params.max_nodes {
+            return Err(format!(
+                "gng: needs 2 to max_nodes = {} neurons, got {}",
+                params.max_nodes,
+                positions.len()
+            ));
+        }
+        if positions.iter().flatten().any(|v| !v.is_finite()) {
+            return Err("gng: neuron positions must be finite".to_string());
+        }
+        let nodes = positions
+            .iter()
+            .map(|&position| Node {
+                position,
+                error: 0.0,
+                alive: true,
+            })
+            .collect();
+        let mut g = Self {
+            params,
+            nodes,
+            edges: Vec::new(),
+            signals: 0,
+            last_person: None,
+        };
+        for &(i, j) in links {
+            if i == j || i >= positions.len() || j >= positions.len() {
+                return Err(format!("gng: invalid link {i}–{j}"));
+            }
+            g.connect(i, j);
+        }
+        Ok(g)
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &GngParams {
+        &self.params
+    }
+
+    /// Slots (living and dead neurons): the length of every per-neuron layer.
+    pub fn slots(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Living neurons.
+    pub fn len(&self) -> usize {
+        self.nodes.iter().filter(|n| n.alive).count()
+    }
+
+    /// Whether there are no living neurons (never, after construction).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Every slot.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// Every connection.
+    pub fn edges(&self) -> &[Edge] {
+        &self.edges
+    }
+
+    /// Mutable connections, for the Sigma-Pi training and the interaction (eq 21).
+    pub(crate) fn edges_mut(&mut self) -> &mut [Edge] {
+        &mut self.edges
+    }
+
+    /// Signals learned so far.
+    pub fn signals(&self) -> u64 {
+        self.signals
+    }
+
+    /// The index of the edge i–j, if connected.
+    pub fn edge(&self, i: usize, j: usize) -> Option<usize> {
+        let (a, b) = (i.min(j) as u32, i.max(j) as u32);
+        self.edges.iter().position(|e| e.a == a && e.b == b)
+    }
+
+    /// The neighbours of each slot with the edge index: `adjacency()[i]` = [(j, e)].
+    pub fn adjacency(&self) -> Vec<Vec<(u32, u32)>> {
+        let mut adj = vec![Vec::new(); self.nodes.len()];
+        for (k, e) in self.edges.iter().enumerate() {
+            adj[e.a as usize].push((e.b, k as u32));
+            adj[e.b as usize].push((e.a, k as u32));
+        }
+        adj
+    }
+
+    fn connect(&mut self, i: usize, j: usize) {
+        match self.edge(i, j) {
+            Some(k) => self.edges[k].age = 0,
+            None => self.edges.push(Edge::new(i as u32, j as u32)),
+        }
+    }
+
+    /// Algorithm 1, steps 2–10, for one signal ξ (px): the original model.
+    pub fn learn_signal(&mut self, xi: [f32; 2]) -> Adaptation {
+        let (w, s) = self.two_nearest(xi);
+        let d2 = dist2(self.nodes[w].position, xi);
+        self.adapt(w, s, xi, 1.0, d2)
+    }
+
+    /// The paper's variant, eqs 1–4, on the person's particle cloud (weights summing
+    /// to 1): the winner and second winner are the two most active neurons (eqs 1–2),
+    /// the winner's error grows by Σ_j w_j ‖v_i* − ξ_j‖² (eq 3), and the winner and its
+    /// neighbours move by ε Σ_j w_j (ξ_j − v) (eq 4). `activity` receives s^p (eq 1).
+    /// Nothing is learned (`None`) unless the cloud's mean moved `min_motion` since the
+    /// previous call: learning only while the person moves.
+    pub fn learn_person(
+        &mut self,
+        xy: &[[f32; 2]],
+        weights: &[f32],
+        activity: &mut Vec<f32>,
+    ) -> Option<Adaptation> {
+        activities(self, xy, weights, activity);
+        let total: f32 = weights.iter().sum();
+        if xy.is_empty() || xy.len() != weights.len() || !(total > 0.0) {
+            return None;
+        }
+        let mut mean = [0.0_f32; 2];
+        for (p, &w) in xy.iter().zip(weights) {
+            mean[0] += w * p[0] / total;
+            mean[1] += w * p[1] / total;
+        }
+        let moved = self
+            .last_person
+            .is_some_and(|m| dist2(m, mean).sqrt() >= self.params.min_motion);
+        self.last_person = Some(mean);
+        if !moved {
+            return None;
+        }
+        // Eq 2, with the two nearest to the mean when no neuron sees the cloud at all
+        // (e.g. the two random neurons of the start, far from the person).
+        let (w, s) = match top_two(activity) {
+            Some(ws) => ws,
+            None => self.two_nearest(mean),
+        };
+        let v = self.nodes[w].position;
+        let error = xy
+            .iter()
+            .zip(weights)
+            .map(|(p, &wj)| wj * dist2(v, *p))
+            .sum::<f32>();
+        Some(self.adapt(w, s, mean, total, error))
+    }
+
+    /// Steps 4–10 with winner `w`, second `s`, the target `mean` of the signal(s), their
+    /// total weight (so that ε Σ_j w_j (ξ_j − v) = ε·total·(mean − v)) and the error.
+    fn adapt(&mut self, w: usize, s: usize, mean: [f32; 2], total: f32, error: f32) -> Adaptation {
+        let p = self.params;
+        // Step 4.
+        for e in &mut self.edges {
+            if e.a as usize == w || e.b as usize == w {
+                e.age += 1;
+            }
+        }
+        // Step 5 (eq 3).
+        self.nodes[w].error += error;
+        // Step 6 (eq 4).
+        let mut touched = vec![w];
+        move_towards(&mut self.nodes[w].position, mean, p.epsilon_b * total);
+        for e in &self.edges {
+            let n = if e.a as usize == w {
+                e.b as usize
+            } else if e.b as usize == w {
+                e.a as usize
+            } else {
+                continue;
+            };
+            move_towards(&mut self.nodes[n].position, mean, p.epsilon_n * total);
+            touched.push(n);
+        }
+        // Step 7.
+        self.connect(w, s);
+        // Step 8.
+        let a_max = p.a_max;
+        self.edges.retain(|e| e.age <= a_max);
+        let mut degree = vec![0_u32; self.nodes.len()];
+        for e in &self.edges {
+            degree[e.a as usize] += 1;
+            degree[e.b as usize] += 1;
+        }
+        let mut removed = Vec::new();
+        for (i, n) in self.nodes.iter_mut().enumerate() {
+            if n.alive && degree[i] == 0 {
+                n.alive = false;
+                n.error = 0.0;
+                removed.push(i);
+            }
+        }
+        touched.retain(|i| self.nodes[*i].alive);
+        // Step 9.
+        self.signals += 1;
+        let mut inserted = None;
+        if self.signals.is_multiple_of(p.lambda as u64) && self.len() < p.max_nodes {
+            inserted = self.insert();
+            touched.extend(inserted);
+        }
+        // Step 10.
+        for n in &mut self.nodes {
+            n.error *= p.d;
+        }
+        Adaptation {
+            winner: w,
+            second: s,
+            touched,
+            inserted,
+            removed,
+        }
+    }
+
+    /// Step 9: a neuron r halfway between q (largest error) and its neighbour f with the
+    /// largest error.
+    fn insert(&mut self) -> Option<usize> {
+        let q = argmax(
+            self.nodes
+                .iter()
+                .map(|n| if n.alive { n.error } else { f32::MIN }),
+        )?;
+        let f = argmax(self.edges.iter().map(|e| {
+            if e.a as usize == q {
+                self.nodes[e.b as usize].error
+            } else if e.b as usize == q {
+                self.nodes[e.a as usize].error
+            } else {
+                f32::MIN
+            }
+        }))
+        .map(|k| &self.edges[k])
+        .filter(|e| e.a as usize == q || e.b as usize == q)
+        .map(|e| if e.a as usize == q { e.b } else { e.a } as usize)?;
+        let (vq, vf) = (self.nodes[q].position, self.nodes[f].position);
+        let node = Node {
+            position: [0.5 * (vq[0] + vf[0]), 0.5 * (vq[1] + vf[1])],
+            error: 0.0,
+            alive: true,
+        };
+        let r = match self.nodes.iter().position(|n| !n.alive) {
+            Some(r) => {
+                self.nodes[r] = node;
+                r
+            }
+            None => {
+                self.nodes.push(node);
+                self.nodes.len() - 1
+            }
+        };
+        if let Some(k) = self.edge(q, f) {
+            self.edges.remove(k);
+        }
+        self.connect(r, q);
+        self.connect(r, f);
+        self.nodes[q].error *= self.params.alpha;
+        self.nodes[f].error *= self.params.alpha;
+        self.nodes[r].error = self.nodes[q].error;
+        Some(r)
+    }
+
+    /// Step 3: the nearest and second-nearest living neurons to ξ.
+    fn two_nearest(&self, xi: [f32; 2]) -> (usize, usize) {
+        let mut best = [(f32::INFINITY, 0_usize); 2];
+        for (i, n) in self.nodes.iter().enumerate().filter(|(_, n)| n.alive) {
+            let d = dist2(n.position, xi);
+            if d < best[0].0 {
+                best[1] = best[0];
+                best[0] = (d, i);
+            } else if d < best[1].0 {
+                best[1] = (d, i);
+            }
+        }
+        (best[0].1, best[1].1)
+    }
+
+    /// Mean squared distance from each sample to its nearest neuron (px²).
+    pub fn quantization_error(&self, samples: &[[f32; 2]]) -> f32 {
+        let total: f32 = samples
+            .iter()
+            .map(|&s| dist2(self.nodes[self.two_nearest(s).0].position, s))
+            .sum();
+        total / samples.len().max(1) as f32
+    }
+
+    /// Whether the living neurons form one connected graph.
+    pub fn is_connected(&self) -> bool {
+        let adj = self.adjacency();
+        let Some(start) = self.nodes.iter().position(|n| n.alive) else {
+            return true;
+        };
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack = vec![start];
+        seen[start] = true;
+        while let Some(i) = stack.pop() {
+            for &(j, _) in &adj[i] {
+                if !seen[j as usize] {
+                    seen[j as usize] = true;
+                    stack.push(j as usize);
+                }
+            }
+        }
+        self.nodes.iter().zip(&seen).all(|(n, s)| !n.alive || *s)
+    }
+}
+
+fn dist2(a: [f32; 2], b: [f32; 2]) -> f32 {
+    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
+}
+
+fn move_towards(v: &mut [f32; 2], to: [f32; 2], rate: f32) {
+    v[0] += rate * (to[0] - v[0]);
+    v[1] += rate * (to[1] - v[1]);
+}
+
+/// The first index of the largest value, `None` when empty.
+fn argmax(values: impl Iterator<Item = f32>) -> Option<usize> {
+    let mut best: Option<(usize, f32)> = None;
+    for (i, v) in values.enumerate() {
+        if best.is_none_or(|b| v > b.1) {
+            best = Some((i, v));
+        }
+    }
+    best.map(|b| b.0)
+}
+
+/// The two most active slots, `None` unless at least two are positive.
+fn top_two(a: &[f32]) -> Option<(usize, usize)> {
+    let mut best = [(0.0_f32, usize::MAX); 2];
+    for (i, &v) in a.iter().enumerate() {
+        if v > best[0].0 {
+            best[1] = best[0];
+            best[0] = (v, i);
+        } else if v > best[1].0 {
+            best[1] = (v, i);
+        }
+    }
+    (best[1].1 != usize::MAX).then_some((best[0].1, best[1].1))
+}

@@ -1,0 +1,155 @@
+//! Robot–environment interaction (Section II.E, eqs 21–22): the two chest sonars lower
+//! the connection weight c_ij of the link being followed, and a reflex stops the robot
+//! and turns it slowly towards the freer side until neither sonar detects anything.
+
+use serde::{Deserialize, Serialize};
+
+use super::growing_neural_gas::GrowingNeuralGas;
+use crate::senses::Motor;
+
+/// Parameters of eqs 21–22 and of the reflex. The sonar range is the paper's; the
+/// rest is ours.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InteractionParams {
+    /// Nearest distance the sonars measure (m): 30 cm.
+    pub sonar_min: f32,
+    /// Farthest distance the sonars detect (m): 80 cm. A reading at or beyond it means
+    /// no obstacle.
+    pub sonar_max: f32,
+    /// τ of eq 21, the learning rate of c_ij per step. Ours: 0.1.
+    pub rate: f32,
+    /// c of eq 22, the offset (cm; G reads the sonar values in centimetres). Ours:
+    /// 120 cm: both sonars at 60 cm give G = ½.
+    pub offset: f32,
+    /// The reflex's turn rate (rad/s): "rotates the robot slowly". Ours: 0.3.
+    pub reflex_turn: f64,
+    /// The reflex's forward speed (m/s): "the robot stops". 0.
+    pub reflex_forward: f64,
+}
+
+impl Default for InteractionParams {
+    fn default() -> Self {
+        Self {
+            sonar_min: 0.3,
+            sonar_max: 0.8,
+            rate: 0.1,
+            offset: 120.0,
+            reflex_turn: 0.3,
+            reflex_forward: 0.0,
+        }
+    }
+}
+
+impl InteractionParams {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.sonar_min >= 0.0 && self.sonar_min < self.sonar_max && self.sonar_max.is_finite())
+        {
+            return Err(format!(
+                "interaction.sonar_min and sonar_max must satisfy 0 ≤ min < max, got {} and {}",
+                self.sonar_min, self.sonar_max
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.rate) {
+            return Err(format!(
+                "interaction.rate must be in [0, 1], got {}",
+                self.rate
+            ));
+        }
+        if !self.offset.is_finite() {
+            return Err(format!(
+                "interaction.offset must be finite, got {}",
+                self.offset
+            ));
+        }
+        if !(self.reflex_turn.is_finite() && self.reflex_forward.is_finite()) {
+            return Err("interaction.reflex_turn and reflex_forward must be finite".to_string());
+        }
+        Ok(())
+    }
+}
+
+/// The two chest sonars' readings (m), left and right of the chest.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Sonars {
+    /// Left sonar (m).
+    pub left: f32,
+    /// Right sonar (m).
+    pub right: f32,
+}
+
+/// Eqs 21–22 and the reflex.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Interaction {
+    params: InteractionParams,
+}
+
+impl Interaction {
+    /// With checked parameters.
+    pub fn new(params: InteractionParams) -> Result<Self, String> {
+        params.validate()?;
+        Ok(Self { params })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &InteractionParams {
+        &self.params
+    }
+
+    /// The readings clamped to the sonars' range (m); NaN reads as nothing detected.
+    fn clamp(&self, s: Sonars) -> (f32, f32) {
+        let p = &self.params;
+        let c = |v: f32| {
+            if v.is_nan() {
+                p.sonar_max
+            } else {
+                v.clamp(p.sonar_min, p.sonar_max)
+            }
+        };
+        (c(s.left), c(s.right))
+    }
+
+    /// Whether either sonar detects an obstacle (a reading under its farthest range).
+    pub fn detects(&self, s: Sonars) -> bool {
+        let (l, r) = self.clamp(s);
+        l < self.params.sonar_max || r < self.params.sonar_max
+    }
+
+    /// Eq 22: G(s1, s2) = 1 / (1 + e^{−(s1 + s2 − c)}) with the readings in cm. The
+    /// printed e^{+(s1+s2−c)} would make G fall as the obstacle recedes, the opposite
+    /// of the text ("decreased and even converge to zero when the obstacle gets too
+    /// close"), so the sign is ours.
+    pub fn g(&self, s: Sonars) -> f32 {
+        let (l, r) = self.clamp(s);
+        let x = 100.0 * (l + r) - self.params.offset;
+        1.0 / (1.0 + (-x).exp())
+    }
+
+    /// Eq 21 on the link being followed, `edge` (an index into `gng.edges()`), while
+    /// a sonar detects something: Δc_ij = τ(G(s1, s2) − c_ij). Returns the new c_ij, or
+    /// `None` when nothing was changed (no detection, or no such edge).
+    pub fn adapt(&self, gng: &mut GrowingNeuralGas, edge: usize, s: Sonars) -> Option<f32> {
+        if !self.detects(s) {
+            return None;
+        }
+        let g = self.g(s);
+        let e = gng.edges_mut().get_mut(edge)?;
+        e.c = (e.c + self.params.rate * (g - e.c)).clamp(0.0, 1.0);
+        Some(e.c)
+    }
+
+    /// The reflex: while a sonar detects an obstacle, stop (reflex_forward) and turn
+    /// slowly towards the side reading the larger distance (left, counter-clockwise,
+    /// on a tie). `None` when neither detects anything.
+    pub fn reflex(&self, s: Sonars) -> Option<Motor> {
+        if !self.detects(s) {
+            return None;
+        }
+        let (l, r) = self.clamp(s);
+        let dir = if r > l { -1.0 } else { 1.0 };
+        Some(Motor {
+            forward: self.params.reflex_forward,
+            turn: dir * self.params.reflex_turn,
+        })
+    }
+}

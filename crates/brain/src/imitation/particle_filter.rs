@@ -1,0 +1,391 @@
+//! The particle filters of Section II (after ref. [26]): one for the person, ξ^p = {x, y},
+//! predicted by a random walk ("the direction of a person's motion is hard to predict"),
+//! and one for the robot, ξ^r = {x, y, o}, predicted from the robot's own motor commands.
+//! Both are weighted by detections in PIXEL coordinates of the uncalibrated ceiling
+//! camera, with a Gaussian likelihood in pixels, and resampled systematically.
+//!
+//! The robot's orientation o is never observed: particles whose o disagrees with the
+//! motion the detections show drift away from them and lose their weight, so o becomes
+//! consistent once the robot walks.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+/// Parameters of both filters. None are in the paper (its filters are ref. [5]'s); all
+/// are ours, in pixels of the camera image and seconds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ParticleParams {
+    /// Particles per filter. Ours: 200.
+    pub particles: usize,
+    /// σ of the Gaussian detection likelihood (px). Ours: 10 px (about a person's
+    /// bounding-box half-width in a fish-eye image of a room).
+    pub detection_sigma: f32,
+    /// The person's random walk: σ of the displacement per √s (px/√s). Ours: 60, so
+    /// that a walk of ~1 m/s at ~80 px/m stays inside the cloud at 10 Hz.
+    pub person_walk: f32,
+    /// Diffusion of the robot's position per √s on top of its commanded motion (px/√s).
+    /// Ours: 8.
+    pub robot_walk: f32,
+    /// Diffusion of the robot's orientation per √s (rad/√s). Ours: 0.15.
+    pub robot_turn_noise: f32,
+    /// Relative σ of the commanded step length in pixels: the spread of the local
+    /// pixels-per-metre scale of the fish-eye image around `Camera::pixels_per_metre`.
+    /// Ours: 0.3.
+    pub scale_noise: f32,
+    /// Resample when the effective sample size falls under this fraction of the
+    /// particles. Ours: 0.5 (the usual choice).
+    pub resample_below: f32,
+}
+
+impl Default for ParticleParams {
+    fn default() -> Self {
+        Self {
+            particles: 200,
+            detection_sigma: 10.0,
+            person_walk: 60.0,
+            robot_walk: 8.0,
+            robot_turn_noise: 0.15,
+            scale_noise: 0.3,
+            resample_below: 0.5,
+        }
+    }
+}
+
+impl ParticleParams {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.particles == 0 || self.particles > u32::MAX as usize {
+            return Err(format!(
+                "particles.particles must be in [1, 2^32), got {}",
+                self.particles
+            ));
+        }
+        for (name, v) in [
+            ("detection_sigma", self.detection_sigma),
+            ("person_walk", self.person_walk),
+            ("robot_walk", self.robot_walk),
+            ("robot_turn_noise", self.robot_turn_noise),
+            ("scale_noise", self.scale_noise),
+        ] {
+            let ok = if name == "detection_sigma" {
+                v.is_finite() && v > 0.0
+            } else {
+                v.is_finite() && v >= 0.0
+            };
+            if !ok {
+                return Err(format!(
+                    "particles.{name} must be finite and positive, got {v}"
+                ));
+            }
+        }
+        if !(0.0..=1.0).contains(&self.resample_below) {
+            return Err(format!(
+                "particles.resample_below must be in [0, 1], got {}",
+                self.resample_below
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// How the robot's metric motion appears in the uncalibrated image. The camera is never
+/// calibrated; these two numbers are the only assumption about it (see DECISIONS.md).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Camera {
+    /// Assumed pixels per metre on the floor, one number for the whole image; the
+    /// fish-eye's varying scale is absorbed by `ParticleParams::scale_noise`. Ours: 80.
+    pub pixels_per_metre: f32,
+    /// +1 when a counter-clockwise turn on the floor increases the image angle
+    /// atan2(Δrow, Δcolumn), −1 when it decreases it: a ceiling camera's image with rows
+    /// growing downwards mirrors the floor, hence ours −1 (it is also why eq 20 turns by
+    /// −c when the desired image angle is larger).
+    pub handedness: f32,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Self {
+            pixels_per_metre: 80.0,
+            handedness: -1.0,
+        }
+    }
+}
+
+impl Camera {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.pixels_per_metre.is_finite() && self.pixels_per_metre > 0.0) {
+            return Err(format!(
+                "camera.pixels_per_metre must be finite and positive, got {}",
+                self.pixels_per_metre
+            ));
+        }
+        if self.handedness != 1.0 && self.handedness != -1.0 {
+            return Err(format!(
+                "camera.handedness must be 1 or -1, got {}",
+                self.handedness
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Weighted particles in the image plane: what eqs 1 and 5 read.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Particles {
+    /// Positions ξ_j (px).
+    pub xy: Vec<[f32; 2]>,
+    /// Weights w_j, summing to 1.
+    pub weights: Vec<f32>,
+}
+
+impl Particles {
+    /// `n` particles spread uniformly over an image of `size` = [columns, rows] px.
+    fn uniform(n: usize, size: [f32; 2], rng: &mut ChaCha8Rng) -> Self {
+        let xy = (0..n)
+            .map(|_| [rng.random::<f32>() * size[0], rng.random::<f32>() * size[1]])
+            .collect();
+        Self {
+            xy,
+            weights: vec![1.0 / n as f32; n],
+        }
+    }
+
+    /// The weighted mean position (px).
+    pub fn mean(&self) -> [f32; 2] {
+        let mut m = [0.0_f64; 2];
+        for (p, &w) in self.xy.iter().zip(&self.weights) {
+            m[0] += (w * p[0]) as f64;
+            m[1] += (w * p[1]) as f64;
+        }
+        [m[0] as f32, m[1] as f32]
+    }
+
+    /// Multiplies each weight by the Gaussian likelihood of a detection at `z` (px)
+    /// and renormalises. Done in the log domain so that a detection far from every
+    /// particle still leaves the nearest ones weighted rather than all weights zero.
+    fn weigh(&mut self, z: [f32; 2], sigma: f32) {
+        let k = 1.0 / (2.0 * sigma * sigma);
+        let mut top = f32::NEG_INFINITY;
+        let logs: Vec<f32> = self
+            .xy
+            .iter()
+            .zip(&self.weights)
+            .map(|(p, &w)| {
+                let d2 = (p[0] - z[0]).powi(2) + (p[1] - z[1]).powi(2);
+                let l = w.ln() - k * d2;
+                top = top.max(l);
+                l
+            })
+            .collect();
+        if !top.is_finite() {
+            return;
+        }
+        let mut sum = 0.0;
+        for (w, l) in self.weights.iter_mut().zip(&logs) {
+            *w = (l - top).exp();
+            sum += *w;
+        }
+        for w in &mut self.weights {
+            *w /= sum;
+        }
+    }
+
+    /// Effective sample size 1 / Σ w².
+    pub fn effective(&self) -> f32 {
+        1.0 / self.weights.iter().map(|w| w * w).sum::<f32>()
+    }
+}
+
+/// Systematic (low-variance) resampling: the indices of the particles to keep, one
+/// comb of N evenly spaced teeth with a single random offset laid over the cumulative
+/// weights.
+pub fn systematic(weights: &[f32], rng: &mut ChaCha8Rng) -> Vec<usize> {
+    let n = weights.len();
+    let step = 1.0 / n as f64;
+    let mut u = rng.random::<f64>() * step;
+    let mut out = Vec::with_capacity(n);
+    let mut cum = 0.0_f64;
+    let mut i = 0;
+    for (j, &w) in weights.iter().enumerate() {
+        cum += w as f64;
+        while u < cum && out.len() < n {
+            out.push(j);
+            u += step;
+        }
+        i = j;
+    }
+    // Rounding can leave the comb's last teeth past the sum: they take the last one.
+    while out.len() < n {
+        out.push(i);
+    }
+    out
+}
+
+/// The person's filter: ξ^p = {x, y} (px), random-walk prediction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PersonFilter {
+    params: ParticleParams,
+    particles: Particles,
+    rng: ChaCha8Rng,
+}
+
+impl PersonFilter {
+    /// Particles spread uniformly over an image of `size` = [columns, rows] px, with
+    /// their own random stream.
+    pub fn new(params: ParticleParams, size: [f32; 2], seed: u64) -> Result<Self, String> {
+        params.validate()?;
+        check_size(size)?;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let particles = Particles::uniform(params.particles, size, &mut rng);
+        Ok(Self {
+            params,
+            particles,
+            rng,
+        })
+    }
+
+    /// The particles.
+    pub fn particles(&self) -> &Particles {
+        &self.particles
+    }
+
+    /// The estimate: the weighted mean (px).
+    pub fn estimate(&self) -> [f32; 2] {
+        self.particles.mean()
+    }
+
+    /// One step of `dt` seconds: random-walk prediction, then, when the person was
+    /// detected at `detection` (px), weighting and resampling. A missed detection
+    /// (`None`) only predicts, so the cloud spreads until the person is seen again.
+    pub fn step(&mut self, dt: f32, detection: Option<[f32; 2]>) {
+        let s = self.params.person_walk * dt.max(0.0).sqrt();
+        for p in &mut self.particles.xy {
+            let (a, b): (f32, f32) = (
+                StandardNormal.sample(&mut self.rng),
+                StandardNormal.sample(&mut self.rng),
+            );
+            p[0] += s * a;
+            p[1] += s * b;
+        }
+        if let Some(z) = detection.filter(|z| z[0].is_finite() && z[1].is_finite()) {
+            self.particles.weigh(z, self.params.detection_sigma);
+            let n = self.particles.xy.len() as f32;
+            if self.particles.effective() < self.params.resample_below * n {
+                let keep = systematic(&self.particles.weights, &mut self.rng);
+                self.particles.xy = keep.iter().map(|&i| self.particles.xy[i]).collect();
+                self.particles.weights.fill(1.0 / n);
+            }
+        }
+    }
+}
+
+/// The robot's filter: ξ^r = {x, y, o} (px, px, image angle in rad), predicted from
+/// the motor command through the `Camera` model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobotFilter {
+    params: ParticleParams,
+    camera: Camera,
+    particles: Particles,
+    /// o_j: image angle atan2(Δrow, Δcolumn) of each particle's heading, in [0, 2π).
+    orientation: Vec<f32>,
+    rng: ChaCha8Rng,
+}
+
+impl RobotFilter {
+    /// Particles spread uniformly over the image with uniform orientations.
+    pub fn new(
+        params: ParticleParams,
+        camera: Camera,
+        size: [f32; 2],
+        seed: u64,
+    ) -> Result<Self, String> {
+        params.validate()?;
+        camera.validate()?;
+        check_size(size)?;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let particles = Particles::uniform(params.particles, size, &mut rng);
+        let orientation = (0..params.particles)
+            .map(|_| rng.random::<f32>() * std::f32::consts::TAU)
+            .collect();
+        Ok(Self {
+            params,
+            camera,
+            particles,
+            orientation,
+            rng,
+        })
+    }
+
+    /// The particles' positions and weights.
+    pub fn particles(&self) -> &Particles {
+        &self.particles
+    }
+
+    /// The particles' orientations o_j (rad, image angle).
+    pub fn orientations(&self) -> &[f32] {
+        &self.orientation
+    }
+
+    /// The estimate (x, y, o): weighted mean position and circular mean orientation,
+    /// O^p of eq 20.
+    pub fn estimate(&self) -> [f32; 3] {
+        let [x, y] = self.particles.mean();
+        let (mut s, mut c) = (0.0_f32, 0.0_f32);
+        for (&o, &w) in self.orientation.iter().zip(&self.particles.weights) {
+            s += w * o.sin();
+            c += w * o.cos();
+        }
+        [x, y, s.atan2(c).rem_euclid(std::f32::consts::TAU)]
+    }
+
+    /// One step of `dt` seconds under the command `forward` (m/s) and `turn` (rad/s,
+    /// counter-clockwise on the floor): each particle turns by handedness·turn·dt and
+    /// advances forward·dt·pixels_per_metre·(1 + scale noise) px along its own o, plus
+    /// diffusion; then weighting by `detection` (px) and resampling as the person's.
+    pub fn step(&mut self, dt: f32, forward: f32, turn: f32, detection: Option<[f32; 2]>) {
+        let p = self.params;
+        let dt = dt.max(0.0);
+        let root = dt.sqrt();
+        let (forward, turn) = (finite_or_zero(forward), finite_or_zero(turn));
+        let step = forward * dt * self.camera.pixels_per_metre;
+        for (xy, o) in self.particles.xy.iter_mut().zip(&mut self.orientation) {
+            let n: [f32; 4] = std::array::from_fn(|_| StandardNormal.sample(&mut self.rng));
+            *o = (*o + self.camera.handedness * turn * dt + p.robot_turn_noise * root * n[0])
+                .rem_euclid(std::f32::consts::TAU);
+            let len = step * (1.0 + p.scale_noise * n[1]);
+            xy[0] += len * o.cos() + p.robot_walk * root * n[2];
+            xy[1] += len * o.sin() + p.robot_walk * root * n[3];
+        }
+        if let Some(z) = detection.filter(|z| z[0].is_finite() && z[1].is_finite()) {
+            self.particles.weigh(z, p.detection_sigma);
+            let n = self.particles.xy.len() as f32;
+            if self.particles.effective() < p.resample_below * n {
+                let keep = systematic(&self.particles.weights, &mut self.rng);
+                self.particles.xy = keep.iter().map(|&i| self.particles.xy[i]).collect();
+                self.orientation = keep.iter().map(|&i| self.orientation[i]).collect();
+                self.particles.weights.fill(1.0 / n);
+            }
+        }
+    }
+}
+
+fn finite_or_zero(v: f32) -> f32 {
+    if v.is_finite() {
+        v
+    } else {
+        0.0
+    }
+}
+
+fn check_size(size: [f32; 2]) -> Result<(), String> {
+    if size.iter().all(|s| s.is_finite() && *s > 0.0) {
+        Ok(())
+    } else {
+        Err(format!(
+            "image size must be finite and positive, got {size:?}"
+        ))
+    }
+}

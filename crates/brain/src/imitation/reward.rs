@@ -1,0 +1,172 @@
+//! Path planning (Section II.B): the reward spreading from the person's winner with an
+//! exponential decrease (eqs 6–7) and the belief over the robot's next state (eqs 8–9).
+
+use serde::{Deserialize, Serialize};
+
+use super::growing_neural_gas::GrowingNeuralGas;
+
+/// Parameters of eqs 6–9. The paper gives no values; all are ours.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RewardParams {
+    /// r, the person's winner's initial reward r^p_{i*}(0). Ours: 1.
+    pub reward: f32,
+    /// λ of eq 6, the discount per link. Ours: 0.9.
+    pub discount: f32,
+    /// The robot's state α: the neurons whose activity s^r is at least this fraction of
+    /// the largest. Ours: 0.2.
+    pub alpha_fraction: f32,
+    /// β, the gain of the soft-max of eq 9, applied to b̃el_j / max b̃el (ours: eq 9
+    /// literally is not scale-invariant, see DECISIONS.md). Ours: 10.
+    pub belief_gain: f32,
+}
+
+impl Default for RewardParams {
+    fn default() -> Self {
+        Self {
+            reward: 1.0,
+            discount: 0.9,
+            alpha_fraction: 0.2,
+            belief_gain: 10.0,
+        }
+    }
+}
+
+impl RewardParams {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.reward.is_finite() && self.reward > 0.0) {
+            return Err(format!(
+                "reward.reward must be positive, got {}",
+                self.reward
+            ));
+        }
+        if !(self.discount > 0.0 && self.discount < 1.0) {
+            return Err(format!(
+                "reward.discount must be in (0, 1), got {}",
+                self.discount
+            ));
+        }
+        if !(self.alpha_fraction > 0.0 && self.alpha_fraction <= 1.0) {
+            return Err(format!(
+                "reward.alpha_fraction must be in (0, 1], got {}",
+                self.alpha_fraction
+            ));
+        }
+        if !(self.belief_gain.is_finite() && self.belief_gain >= 0.0) {
+            return Err(format!(
+                "reward.belief_gain must be finite and non-negative, got {}",
+                self.belief_gain
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Eqs 6–7: r_{i*} = r, then each sweep gives every neuron that is still unrewarded and
+/// connects with the frontier n the frontier's reward times λ, and makes those neurons
+/// the next frontier; so r_j = r·λ^{hops from i*}. Neurons not connected with i* (and
+/// dead slots) keep 0. `out` is resized to `gng.slots()`. Returns the sweeps made.
+pub fn spread_reward(
+    gng: &GrowingNeuralGas,
+    winner: usize,
+    params: &RewardParams,
+    adjacency: &[Vec<(u32, u32)>],
+    out: &mut Vec<f32>,
+) -> usize {
+    out.clear();
+    out.resize(gng.slots(), 0.0);
+    if winner >= out.len() || !gng.nodes()[winner].alive {
+        return 0;
+    }
+    out[winner] = params.reward;
+    let mut frontier = vec![winner];
+    let mut next = Vec::new();
+    let mut sweeps = 0;
+    while !frontier.is_empty() {
+        next.clear();
+        for &i in &frontier {
+            let r = params.discount * out[i];
+            for &(j, _) in &adjacency[i] {
+                let j = j as usize;
+                if out[j] == 0.0 {
+                    out[j] = r;
+                    next.push(j);
+                }
+            }
+        }
+        std::mem::swap(&mut frontier, &mut next);
+        sweeps += 1;
+    }
+    sweeps
+}
+
+/// The belief over the robot's next state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Belief {
+    /// bel_j for every slot (eq 9), 0 outside the neighbourhood of α.
+    pub values: Vec<f32>,
+    /// The link being followed: (i, j, edge index) with the largest term c_ij s^r_i r_j
+    /// of eq 8, `None` when the robot's neighbourhood has no reward.
+    pub followed: Option<(usize, usize, usize)>,
+}
+
+/// Eqs 8–9: for each neighbour j of a neuron i of the robot's state α (neurons with
+/// s^r_i ≥ alpha_fraction · max s^r), b̃el_j = Σ_{i∈α} c_ij s^r_i r_j, then
+/// bel_j = e^{β b̃el_j / m} / Σ e^{β b̃el / m} with m = max b̃el.
+pub fn belief(
+    gng: &GrowingNeuralGas,
+    robot: &[f32],
+    reward: &[f32],
+    params: &RewardParams,
+    adjacency: &[Vec<(u32, u32)>],
+    out: &mut Belief,
+) {
+    let n = gng.slots();
+    out.values.clear();
+    out.values.resize(n, 0.0);
+    out.followed = None;
+    let top = robot.iter().take(n).copied().fold(0.0_f32, f32::max);
+    if top <= 0.0 || reward.len() < n {
+        return;
+    }
+    let mut reached = vec![false; n];
+    let mut best = 0.0_f32;
+    for (i, &s) in robot.iter().enumerate().take(n) {
+        if s < params.alpha_fraction * top {
+            continue;
+        }
+        for &(j, e) in &adjacency[i] {
+            let (j, e) = (j as usize, e as usize);
+            let term = gng.edges()[e].c() * s * reward[j];
+            out.values[j] += term;
+            reached[j] = true;
+            if term > best {
+                best = term;
+                out.followed = Some((i, j, e));
+            }
+        }
+    }
+    let m = out.values.iter().copied().fold(0.0_f32, f32::max);
+    if m <= 0.0 {
+        // No reward anywhere near: an even belief over the neighbourhood.
+        let count = reached.iter().filter(|r| **r).count().max(1) as f32;
+        for (v, r) in out.values.iter_mut().zip(&reached) {
+            *v = if *r { 1.0 / count } else { 0.0 };
+        }
+        return;
+    }
+    let k = params.belief_gain / m;
+    // Subtracting the largest exponent (β) keeps the soft-max finite for any gain.
+    let mut sum = 0.0;
+    for (v, r) in out.values.iter_mut().zip(&reached) {
+        *v = if *r {
+            (k * *v - params.belief_gain).exp()
+        } else {
+            0.0
+        };
+        sum += *v;
+    }
+    for v in &mut out.values {
+        *v /= sum;
+    }
+}

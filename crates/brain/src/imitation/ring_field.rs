@@ -1,0 +1,258 @@
+//! The ring dynamic neural field of Section II.D (Amari, ref. [28]): 36 neurons whose
+//! potentials integrate the Sigma-Pi's action codes (eqs 15–17), the desired orientation
+//! read by vector averaging (eqs 18–19), and the differential turning command (eq 20).
+
+use std::f32::consts::TAU;
+
+use serde::{Deserialize, Serialize};
+
+use super::particle_filter::Camera;
+
+/// Parameters of eqs 15–17. The paper gives the 36 neurons; the rest are ours, chosen
+/// (by simulation, see DECISIONS.md) so that an action code of peak ~0.4–0.9 raises a
+/// bump of ~50–70° that decays when the code goes: an input-driven field that still
+/// smooths the robot's turning.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldParams {
+    /// Neurons on the ring, neuron k preferring the image angle 2πk/neurons. 36.
+    pub neurons: usize,
+    /// τ of eq 15 (s). Ours: 0.5 s.
+    pub tau: f32,
+    /// h, the resting potential. Ours: −0.5.
+    pub h: f32,
+    /// β of eq 16, the excitation's scale. Ours: 1.
+    pub beta: f32,
+    /// σ of eq 16, the excitation's width (neurons). Ours: 2 (20°).
+    pub sigma: f32,
+    /// c of eq 16, the global inhibition. Ours: 0.25.
+    pub c: f32,
+    /// Euler integration: steps of at most this fraction of τ. Ours: 0.1.
+    pub max_step: f32,
+}
+
+impl Default for FieldParams {
+    fn default() -> Self {
+        Self {
+            neurons: 36,
+            tau: 0.5,
+            h: -0.5,
+            beta: 1.0,
+            sigma: 2.0,
+            c: 0.25,
+            max_step: 0.1,
+        }
+    }
+}
+
+impl FieldParams {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(3..=3600).contains(&self.neurons) {
+            return Err(format!(
+                "field.neurons must be in [3, 3600], got {}",
+                self.neurons
+            ));
+        }
+        for (name, v) in [
+            ("tau", self.tau),
+            ("sigma", self.sigma),
+            ("max_step", self.max_step),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("field.{name} must be finite and positive, got {v}"));
+            }
+        }
+        if self.max_step > 1.0 {
+            return Err(format!(
+                "field.max_step must be at most 1 (Euler), got {}",
+                self.max_step
+            ));
+        }
+        for (name, v) in [("h", self.h), ("beta", self.beta), ("c", self.c)] {
+            if !v.is_finite() {
+                return Err(format!("field.{name} must be finite, got {v}"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Eq 17: f(u) = 1 / (1 + e^{−u}).
+pub fn sigmoid(u: f32) -> f32 {
+    1.0 / (1.0 + (-u).exp())
+}
+
+/// The ring field: the potentials u_k.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "StoredField")]
+pub struct RingField {
+    params: FieldParams,
+    u: Vec<f32>,
+    /// n(d) of eq 16 for ring distances d = 0..neurons (derived, not stored).
+    #[serde(skip)]
+    kernel: Vec<f32>,
+}
+
+/// The serialised form, checked on the way in.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StoredField {
+    params: FieldParams,
+    u: Vec<f32>,
+}
+
+impl TryFrom<StoredField> for RingField {
+    type Error = String;
+
+    fn try_from(s: StoredField) -> Result<Self, String> {
+        let mut f = RingField::new(s.params)?;
+        if s.u.len() != f.u.len() || s.u.iter().any(|v| !v.is_finite()) {
+            return Err(format!(
+                "field: {} finite potentials expected, got {}",
+                f.u.len(),
+                s.u.len()
+            ));
+        }
+        f.u = s.u;
+        Ok(f)
+    }
+}
+
+impl RingField {
+    /// A field at rest (u_k = h).
+    pub fn new(params: FieldParams) -> Result<Self, String> {
+        params.validate()?;
+        let n = params.neurons;
+        let kernel = (0..n)
+            .map(|d| {
+                // Eq 16 with k − j the distance along the ring.
+                let d = d.min(n - d) as f32;
+                params.beta * (-d * d / (2.0 * params.sigma * params.sigma)).exp() - params.c
+            })
+            .collect();
+        Ok(Self {
+            params,
+            u: vec![params.h; n],
+            kernel,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &FieldParams {
+        &self.params
+    }
+
+    /// The potentials u_k.
+    pub fn potentials(&self) -> &[f32] {
+        &self.u
+    }
+
+    /// Back to rest.
+    pub fn reset(&mut self) {
+        self.u.fill(self.params.h);
+    }
+
+    /// Eq 15 over `dt` seconds, τ du_k/dt = −u_k + Σ_j n_kj f(u_j) + I_k + h, by Euler
+    /// steps of at most max_step·τ. `input` is I (missing entries read 0).
+    pub fn step(&mut self, input: &[f32], dt: f32) {
+        if !(dt.is_finite() && dt > 0.0) {
+            return;
+        }
+        let p = self.params;
+        let n = p.neurons;
+        let substeps = (dt / (p.max_step * p.tau)).ceil().clamp(1.0, 1e6) as usize;
+        let rate = dt / substeps as f32 / p.tau;
+        let mut f = vec![0.0_f32; n];
+        let mut du = vec![0.0_f32; n];
+        for _ in 0..substeps {
+            for (fj, &uj) in f.iter_mut().zip(&self.u) {
+                *fj = sigmoid(uj);
+            }
+            for (k, d) in du.iter_mut().enumerate() {
+                let mut lateral = 0.0;
+                for (j, fj) in f.iter().enumerate() {
+                    lateral += self.kernel[(k + n - j) % n] * fj;
+                }
+                let i = input
+                    .get(k)
+                    .copied()
+                    .filter(|v| v.is_finite())
+                    .unwrap_or(0.0);
+                *d = -self.u[k] + lateral + i + p.h;
+            }
+            for (u, d) in self.u.iter_mut().zip(&du) {
+                *u += rate * d;
+            }
+        }
+    }
+
+    /// Eqs 18–19: the desired orientation O^d (image angle in [0, 2π)), the direction of
+    /// Σ_k [u_k]⁺ (cos φ_k, sin φ_k) with φ_k = 2πk/neurons. Ours: the positive part of
+    /// the potentials (see DECISIONS.md); `None` when no neuron is above 0 (no bump).
+    pub fn desired_orientation(&self) -> Option<f32> {
+        let n = self.params.neurons as f32;
+        let (mut s, mut c) = (0.0_f32, 0.0_f32);
+        for (k, &u) in self.u.iter().enumerate() {
+            if u > 0.0 {
+                let phi = TAU * k as f32 / n;
+                s += u * phi.sin();
+                c += u * phi.cos();
+            }
+        }
+        (s != 0.0 || c != 0.0).then(|| s.atan2(c).rem_euclid(TAU))
+    }
+}
+
+/// Parameters of eq 20. The paper gives none; ours.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SteerParams {
+    /// c of eq 20, the rotation speed (rad/s). Ours: 0.5.
+    pub rotation_speed: f64,
+    /// d of eq 20, the dead band (rad). Ours: 0.15 (≈ 9°, under one field neuron).
+    pub threshold: f64,
+}
+
+impl Default for SteerParams {
+    fn default() -> Self {
+        Self {
+            rotation_speed: 0.5,
+            threshold: 0.15,
+        }
+    }
+}
+
+impl SteerParams {
+    /// Checks the ranges.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.rotation_speed.is_finite() && self.rotation_speed >= 0.0) {
+            return Err(format!(
+                "steer.rotation_speed must be finite and non-negative, got {}",
+                self.rotation_speed
+            ));
+        }
+        if !(self.threshold.is_finite() && self.threshold >= 0.0) {
+            return Err(format!(
+                "steer.threshold must be finite and non-negative, got {}",
+                self.threshold
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Eq 20: the turn rate (rad/s, counter-clockwise on the floor) from the desired image
+/// orientation O^d and the filter's estimate O^p. The image angle grows by
+/// handedness·turn, so a positive difference O^d − O^p > d needs a turn of
+/// handedness·c; with the mirrored ceiling image (handedness −1) this is eq 20 as
+/// printed: ΔO = −c if O^d − O^p > d, c if O^d − O^p < −d, 0 otherwise. Ours: the
+/// difference is wrapped to (−π, π], or the raw one would turn the long way across 0.
+pub fn turn_command(desired: f32, estimated: f32, p: &SteerParams, camera: &Camera) -> f64 {
+    let diff = crate::steering::wrap(desired as f64 - estimated as f64);
+    if diff > p.threshold {
+        (camera.handedness as f64) * p.rotation_speed
+    } else if diff < -p.threshold {
+        -(camera.handedness as f64) * p.rotation_speed
+    } else {
+        0.0
+    }
+}
