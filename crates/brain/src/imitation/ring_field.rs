@@ -16,7 +16,8 @@ use super::particle_filter::Camera;
 pub struct FieldParams {
     /// Neurons on the ring, neuron k preferring the image angle 2πk/neurons. 36.
     pub neurons: usize,
-    /// τ of eq 15 (s). Ours: 0.5 s.
+    /// τ of eq 15 (s). Ours: 0.2 s (the bump then lags a code turning at 10°/s by
+    /// about 8°).
     pub tau: f32,
     /// h, the resting potential. Ours: −0.5.
     pub h: f32,
@@ -34,7 +35,7 @@ impl Default for FieldParams {
     fn default() -> Self {
         Self {
             neurons: 36,
-            tau: 0.5,
+            tau: 0.2,
             h: -0.5,
             beta: 1.0,
             sigma: 2.0,
@@ -254,5 +255,114 @@ pub fn turn_command(desired: f32, estimated: f32, p: &SteerParams, camera: &Came
         -(camera.handedness as f64) * p.rotation_speed
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::sigma_pi::von_mises_bump;
+
+    fn stimulus(deg: f32, peak: f32) -> Vec<f32> {
+        let mut p = vec![0.0; 36];
+        von_mises_bump(deg.to_radians(), 5.0, &mut p);
+        let top = p.iter().copied().fold(0.0, f32::max);
+        p.iter().map(|v| v * peak / top).collect()
+    }
+
+    fn run(f: &mut RingField, input: &[f32], seconds: f32) {
+        for _ in 0..(seconds / 0.05) as usize {
+            f.step(input, 0.05);
+        }
+    }
+
+    fn angle_error(a: f32, deg: f32) -> f32 {
+        crate::steering::wrap((a - deg.to_radians()) as f64).abs() as f32
+    }
+
+    #[test]
+    fn a_bump_forms_under_a_stimulus_at_its_direction_and_decays_without() {
+        let mut f = RingField::new(FieldParams::default()).unwrap();
+        run(&mut f, &[], 5.0);
+        assert!(f.potentials().iter().all(|&u| u < 0.0), "rest: no bump");
+        assert_eq!(f.desired_orientation(), None);
+        run(&mut f, &stimulus(130.0, 0.8), 5.0);
+        let above = f.potentials().iter().filter(|&&u| u > 0.0).count();
+        assert!((3..=9).contains(&above), "a local bump of {above} neurons");
+        let o = f.desired_orientation().unwrap();
+        assert!(angle_error(o, 130.0) < 1e-3, "decoded {}°", o.to_degrees());
+        // The default field is input-driven: the bump goes with the stimulus.
+        run(&mut f, &[], 5.0);
+        assert_eq!(f.desired_orientation(), None);
+    }
+
+    #[test]
+    fn a_self_sustained_bump_survives_a_brief_removal() {
+        let params = FieldParams {
+            beta: 2.0,
+            c: 0.5,
+            h: -1.0,
+            ..FieldParams::default()
+        };
+        let mut f = RingField::new(params).unwrap();
+        run(&mut f, &[], 5.0);
+        assert_eq!(f.desired_orientation(), None, "no bump without input");
+        run(&mut f, &stimulus(250.0, 0.8), 3.0);
+        run(&mut f, &[], 2.0);
+        let o = f.desired_orientation().expect("the bump stays");
+        assert!(angle_error(o, 250.0) < 1e-3);
+    }
+
+    #[test]
+    fn the_bump_follows_a_moving_stimulus() {
+        let mut f = RingField::new(FieldParams::default()).unwrap();
+        let mut deg = 0.0;
+        run(&mut f, &stimulus(deg, 0.8), 3.0);
+        let mut track = Vec::new();
+        for _ in 0..40 {
+            deg += 5.0;
+            run(&mut f, &stimulus(deg, 0.8), 0.5);
+            track.push((deg, f.desired_orientation().unwrap().to_degrees()));
+        }
+        // It lags a stimulus turning at 10°/s, but keeps up: the lag stays bounded.
+        for &(want, got) in &track[10..] {
+            assert!(
+                angle_error(got.to_radians(), want) < 12_f32.to_radians(),
+                "{track:?}"
+            );
+        }
+        run(&mut f, &stimulus(deg, 0.8), 5.0);
+        assert!(angle_error(f.desired_orientation().unwrap(), deg) < 1_f32.to_radians());
+    }
+
+    #[test]
+    fn turn_command_is_eq_20_in_the_mirrored_image() {
+        let p = SteerParams::default();
+        let cam = Camera::default();
+        assert_eq!(turn_command(1.0, 0.5, &p, &cam), -0.5, "O^d − O^p > d: −c");
+        assert_eq!(turn_command(0.5, 1.0, &p, &cam), 0.5, "O^d − O^p < −d: c");
+        assert_eq!(turn_command(0.55, 0.5, &p, &cam), 0.0, "dead band");
+        // Wrapped: from 350° to 10° is +20°, not −340°.
+        let (a, b) = (10_f32.to_radians(), 350_f32.to_radians());
+        assert_eq!(turn_command(a, b, &p, &cam), -0.5);
+        let unmirrored = Camera {
+            handedness: 1.0,
+            ..cam
+        };
+        assert_eq!(turn_command(1.0, 0.5, &p, &unmirrored), 0.5);
+    }
+
+    #[test]
+    fn saved_and_loaded_identically() {
+        let mut f = RingField::new(FieldParams::default()).unwrap();
+        run(&mut f, &stimulus(40.0, 0.8), 1.0);
+        let json = serde_json::to_string(&f).unwrap();
+        let back: RingField = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, f);
+        let short = json.replacen("[", "[1.0,", 2);
+        assert!(serde_json::from_str::<RingField>(&short).is_err());
+        let mut p = FieldParams::default();
+        p.tau = 0.0;
+        assert!(RingField::new(p).unwrap_err().contains("field.tau"));
     }
 }

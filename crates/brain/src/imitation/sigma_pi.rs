@@ -167,3 +167,90 @@ impl SigmaPi {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::growing_neural_gas::{GngParams, GrowingNeuralGas};
+
+    #[test]
+    fn bessel_i0_known_values() {
+        // Abramowitz & Stegun table 9.8 / scipy.special.i0.
+        for (x, want) in [
+            (0.0, 1.0),
+            (1.0, 1.2660658777520082),
+            (5.0, 27.239871823604442),
+            (10.0, 2815.716628466254),
+            (-1.0, 1.2660658777520082),
+        ] {
+            let got = bessel_i0(x);
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "I0({x}) = {got}, want {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_bump_is_a_sampled_density_peaking_at_the_orientation() {
+        let mut p = vec![0.0; 36];
+        von_mises_bump(100_f32.to_radians(), 5.0, &mut p);
+        let peak = (0..36).max_by(|&a, &b| p[a].total_cmp(&p[b])).unwrap();
+        assert_eq!(peak, 10);
+        // 36 samples of a density on the circle sum to ≈ 36/2π.
+        let sum: f32 = p.iter().sum();
+        assert!((sum - 36.0 / std::f32::consts::TAU).abs() < 1e-3, "{sum}");
+    }
+
+    #[test]
+    fn link_orientations_follow_eq_11() {
+        let o = link_orientation([0.0, 0.0], [-1.0, 1.0]);
+        assert!((o - 135_f32.to_radians()).abs() < 1e-6);
+        let o = link_orientation([0.0, 0.0], [1.0, -1.0]);
+        assert!((o - 315_f32.to_radians()).abs() < 1e-5);
+    }
+
+    #[test]
+    fn after_training_one_link_the_output_peaks_at_its_orientation() {
+        // Neuron 1 at 60° from neuron 0 (image angle).
+        let a = 60_f32.to_radians();
+        let pos = [
+            [100.0, 100.0],
+            [100.0 + 50.0 * a.cos(), 100.0 + 50.0 * a.sin()],
+        ];
+        let mut g = GrowingNeuralGas::from_graph(GngParams::default(), &pos, &[(0, 1)]).unwrap();
+        let net = SigmaPi::new(SigmaPiParams::default()).unwrap();
+        let mut out = Vec::new();
+        net.output(&g, &[1.0, 0.0], &[0.0, 1.0], &mut out);
+        assert!(out.iter().all(|&v| v == 0.0), "weights start at 0");
+        for _ in 0..20 {
+            net.train(&mut g, &[0]);
+        }
+        let peak = |v: &[f32]| (0..36).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap();
+        // From 0 to 1: 60°, neuron 6; from 1 to 0: 240°, neuron 24.
+        net.output(&g, &[1.0, 0.0], &[0.0, 1.0], &mut out);
+        assert_eq!(peak(&out), 6);
+        let mut p = vec![0.0; 36];
+        von_mises_bump(a, 5.0, &mut p);
+        assert!((out[6] - p[6]).abs() < 1e-5, "w → p (eq 14)");
+        net.output(&g, &[0.0, 1.0], &[1.0, 0.0], &mut out);
+        assert_eq!(peak(&out), 24);
+        // Weights only on the link: 2 × 36.
+        assert_eq!(
+            g.edges()[0].action(0).len() + g.edges()[0].action(1).len(),
+            72
+        );
+    }
+
+    #[test]
+    fn untouched_links_are_not_trained() {
+        let pos = [[0.0, 0.0], [10.0, 0.0], [20.0, 0.0], [30.0, 0.0]];
+        let mut g =
+            GrowingNeuralGas::from_graph(GngParams::default(), &pos, &[(0, 1), (2, 3)]).unwrap();
+        SigmaPi::new(SigmaPiParams::default())
+            .unwrap()
+            .train(&mut g, &[1]);
+        assert_eq!(g.edges()[0].action(0).len(), 36);
+        assert!(g.edges()[1].action(2).is_empty());
+    }
+}
