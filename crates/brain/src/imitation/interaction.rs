@@ -153,3 +153,104 @@ impl Interaction {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::growing_neural_gas::GngParams;
+
+    fn pair() -> GrowingNeuralGas {
+        GrowingNeuralGas::from_graph(GngParams::default(), &[[0.0, 0.0], [30.0, 0.0]], &[(0, 1)])
+            .unwrap()
+    }
+
+    #[test]
+    fn a_sonar_reading_in_range_lowers_c_by_eq_21() {
+        let it = Interaction::new(InteractionParams::default()).unwrap();
+        let mut g = pair();
+        let s = Sonars {
+            left: 0.5,
+            right: 0.4,
+        };
+        // Eq 22: s1 + s2 = 90 cm, c = 120 cm.
+        let g_val = 1.0 / (1.0 + 30.0_f32.exp());
+        assert!((it.g(s) - g_val).abs() < 1e-9);
+        let c = it.adapt(&mut g, 0, s).unwrap();
+        assert!((c - (1.0 + 0.1 * (g_val - 1.0))).abs() < 1e-7, "{c}");
+        assert_eq!(g.edges()[0].c(), c);
+        // Repeated, c converges to G ≈ 0.
+        for _ in 0..200 {
+            it.adapt(&mut g, 0, s);
+        }
+        assert!(g.edges()[0].c() < 1e-6);
+    }
+
+    #[test]
+    fn far_readings_change_nothing_and_g_rises_with_distance() {
+        let it = Interaction::new(InteractionParams::default()).unwrap();
+        let mut g = pair();
+        let clear = Sonars {
+            left: 2.0,
+            right: f32::NAN,
+        };
+        assert!(!it.detects(clear));
+        assert_eq!(it.adapt(&mut g, 0, clear), None);
+        assert_eq!(g.edges()[0].c(), 1.0);
+        let near = it.g(Sonars {
+            left: 0.35,
+            right: 0.35,
+        });
+        let mid = it.g(Sonars {
+            left: 0.6,
+            right: 0.6,
+        });
+        let far = it.g(Sonars {
+            left: 0.79,
+            right: 0.79,
+        });
+        assert!(near < mid && mid < far && (mid - 0.5).abs() < 1e-4);
+        assert_eq!(
+            it.adapt(
+                &mut g,
+                7,
+                Sonars {
+                    left: 0.4,
+                    right: 0.4
+                }
+            ),
+            None
+        );
+    }
+
+    #[test]
+    fn the_reflex_stops_and_turns_slowly_towards_the_freer_side() {
+        let it = Interaction::new(InteractionParams::default()).unwrap();
+        let m = it
+            .reflex(Sonars {
+                left: 0.7,
+                right: 0.4,
+            })
+            .unwrap();
+        assert_eq!((m.forward, m.turn), (0.0, 0.3), "left is freer: turn left");
+        let m = it
+            .reflex(Sonars {
+                left: 0.35,
+                right: 0.6,
+            })
+            .unwrap();
+        assert_eq!(m.turn, -0.3);
+        assert!(it
+            .reflex(Sonars {
+                left: 0.8,
+                right: 0.9
+            })
+            .is_none());
+        let bad = InteractionParams {
+            rate: 2.0,
+            ..InteractionParams::default()
+        };
+        assert!(Interaction::new(bad)
+            .unwrap_err()
+            .contains("interaction.rate"));
+    }
+}

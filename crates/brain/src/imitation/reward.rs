@@ -170,3 +170,79 @@ pub fn belief(
         *v /= sum;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::growing_neural_gas::GngParams;
+
+    /// A chain 0–1–2–3 with a branch 1–4, and a separate pair 5–6.
+    fn hand_graph() -> GrowingNeuralGas {
+        let pos: Vec<[f32; 2]> = (0..7).map(|i| [40.0 * i as f32, 0.0]).collect();
+        let links = [(0, 1), (1, 2), (2, 3), (1, 4), (5, 6)];
+        GrowingNeuralGas::from_graph(GngParams::default(), &pos, &links).unwrap()
+    }
+
+    #[test]
+    fn reward_spreads_with_the_discount_per_link() {
+        let g = hand_graph();
+        let p = RewardParams::default();
+        let mut r = Vec::new();
+        let sweeps = spread_reward(&g, 0, &p, &g.adjacency(), &mut r);
+        let want = [1.0, 0.9, 0.81, 0.729, 0.81, 0.0, 0.0];
+        for (got, want) in r.iter().zip(want) {
+            assert!((got - want).abs() < 1e-6, "{r:?}");
+        }
+        // Three sweeps reach the chain's end, the fourth finds nothing new.
+        assert_eq!(sweeps, 4);
+        // From the middle the values are symmetric in hops.
+        spread_reward(&g, 2, &p, &g.adjacency(), &mut r);
+        assert!((r[1] - 0.9).abs() < 1e-6 && (r[3] - 0.9).abs() < 1e-6);
+        assert!((r[0] - 0.81).abs() < 1e-6 && (r[4] - 0.81).abs() < 1e-6);
+    }
+
+    #[test]
+    fn belief_prefers_the_rewarded_neighbour_and_c_lowers_it() {
+        let mut g = hand_graph();
+        let p = RewardParams::default();
+        let adj = g.adjacency();
+        let mut r = Vec::new();
+        spread_reward(&g, 0, &p, &adj, &mut r);
+        // The robot at neuron 2.
+        let mut s = vec![0.0; 7];
+        s[2] = 0.8;
+        let mut b = Belief::default();
+        belief(&g, &s, &r, &p, &adj, &mut b);
+        // Eq 8: b̃el_1 = 0.8·0.9, b̃el_3 = 0.8·0.729; eq 9 with gain β / max.
+        let (b1, b3) = (0.8 * 0.9_f32, 0.8 * 0.729_f32);
+        let k = p.belief_gain / b1;
+        let want1 = 1.0 / (1.0 + (k * (b3 - b1)).exp());
+        assert!((b.values[1] - want1).abs() < 1e-6, "{:?}", b.values);
+        assert!((b.values[1] + b.values[3] - 1.0).abs() < 1e-6);
+        assert_eq!(b.values[0], 0.0);
+        let e21 = g.edge(2, 1).unwrap();
+        assert_eq!(b.followed, Some((2, 1, e21)));
+        // A lowered c_21 (the robot met an obstacle on that link) turns the plan to 3.
+        g.edges_mut()[e21].c = 0.5;
+        belief(&g, &s, &r, &p, &adj, &mut b);
+        assert!(b.values[3] > b.values[1]);
+        assert_eq!(b.followed, Some((2, 3, g.edge(2, 3).unwrap())));
+    }
+
+    #[test]
+    fn no_robot_no_belief() {
+        let g = hand_graph();
+        let p = RewardParams::default();
+        let adj = g.adjacency();
+        let mut r = Vec::new();
+        spread_reward(&g, 0, &p, &adj, &mut r);
+        let mut b = Belief::default();
+        belief(&g, &[0.0; 7], &r, &p, &adj, &mut b);
+        assert!(b.values.iter().all(|&v| v == 0.0) && b.followed.is_none());
+        // The robot on the unrewarded pair: an even belief, nothing followed.
+        let mut s = vec![0.0; 7];
+        s[5] = 1.0;
+        belief(&g, &s, &r, &p, &adj, &mut b);
+        assert_eq!((b.values[6], b.followed), (1.0, None));
+    }
+}
