@@ -37,6 +37,14 @@ pub struct ParticleParams {
     /// Resample when the effective sample size falls under this fraction of the
     /// particles. Ours: 0.5 (the usual choice).
     pub resample_below: f32,
+    /// The filter is lost when no particle lies within this many `detection_sigma` of
+    /// a detection; it then restarts around the detection (a person entering the room,
+    /// the first sight of the robot). Ours: 3.
+    pub lost_sigmas: f32,
+    /// At each resampling, this fraction of the particles is drawn afresh around the
+    /// detection (with a random orientation for the robot), so that the unobserved
+    /// orientation keeps candidates and a wrong mode can be left. Ours: 0.05.
+    pub inject: f32,
 }
 
 impl Default for ParticleParams {
@@ -49,6 +57,8 @@ impl Default for ParticleParams {
             robot_turn_noise: 0.15,
             scale_noise: 0.3,
             resample_below: 0.5,
+            lost_sigmas: 3.0,
+            inject: 0.05,
         }
     }
 }
@@ -79,6 +89,18 @@ impl ParticleParams {
                     "particles.{name} must be finite and positive, got {v}"
                 ));
             }
+        }
+        if !(self.lost_sigmas.is_finite() && self.lost_sigmas > 0.0) {
+            return Err(format!(
+                "particles.lost_sigmas must be finite and positive, got {}",
+                self.lost_sigmas
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.inject) {
+            return Err(format!(
+                "particles.inject must be in [0, 1], got {}",
+                self.inject
+            ));
         }
         if !(0.0..=1.0).contains(&self.resample_below) {
             return Err(format!(
@@ -193,6 +215,52 @@ impl Particles {
         }
     }
 
+    /// The measurement update for a detection at `z` (px): weighting, then, when the
+    /// effective sample size is low, systematic resampling with a few fresh particles;
+    /// or a restart around `z` when the filter is lost. Returns where each particle now
+    /// comes from (`Some(old index)`, or `None` for a fresh one), or `None` when the
+    /// particles were only reweighted.
+    fn update(
+        &mut self,
+        z: [f32; 2],
+        p: &ParticleParams,
+        rng: &mut ChaCha8Rng,
+    ) -> Option<Vec<Option<usize>>> {
+        let n = self.xy.len();
+        let reach = (p.lost_sigmas * p.detection_sigma).powi(2);
+        let lost = self
+            .xy
+            .iter()
+            .all(|q| (q[0] - z[0]).powi(2) + (q[1] - z[1]).powi(2) > reach);
+        let fresh = |xy: &mut [f32; 2], rng: &mut ChaCha8Rng| {
+            let (a, b): (f32, f32) = (StandardNormal.sample(rng), StandardNormal.sample(rng));
+            *xy = [z[0] + p.detection_sigma * a, z[1] + p.detection_sigma * b];
+        };
+        if lost {
+            for xy in &mut self.xy {
+                fresh(xy, rng);
+            }
+            self.weights.fill(1.0 / n as f32);
+            return Some(vec![None; n]);
+        }
+        self.weigh(z, p.detection_sigma);
+        if self.effective() >= p.resample_below * n as f32 {
+            return None;
+        }
+        let mut source: Vec<Option<usize>> = systematic(&self.weights, rng)
+            .into_iter()
+            .map(Some)
+            .collect();
+        self.xy = source.iter().flatten().map(|&i| self.xy[i]).collect();
+        for _ in 0..(p.inject * n as f32).round() as usize {
+            let k = rng.random_range(0..n);
+            fresh(&mut self.xy[k], rng);
+            source[k] = None;
+        }
+        self.weights.fill(1.0 / n as f32);
+        Some(source)
+    }
+
     /// Effective sample size 1 / Σ w².
     pub fn effective(&self) -> f32 {
         1.0 / self.weights.iter().map(|w| w * w).sum::<f32>()
@@ -271,13 +339,7 @@ impl PersonFilter {
             p[1] += s * b;
         }
         if let Some(z) = detection.filter(|z| z[0].is_finite() && z[1].is_finite()) {
-            self.particles.weigh(z, self.params.detection_sigma);
-            let n = self.particles.xy.len() as f32;
-            if self.particles.effective() < self.params.resample_below * n {
-                let keep = systematic(&self.particles.weights, &mut self.rng);
-                self.particles.xy = keep.iter().map(|&i| self.particles.xy[i]).collect();
-                self.particles.weights.fill(1.0 / n);
-            }
+            self.particles.update(z, &self.params, &mut self.rng);
         }
     }
 }
@@ -360,13 +422,15 @@ impl RobotFilter {
             xy[1] += len * o.sin() + p.robot_walk * root * n[3];
         }
         if let Some(z) = detection.filter(|z| z[0].is_finite() && z[1].is_finite()) {
-            self.particles.weigh(z, p.detection_sigma);
-            let n = self.particles.xy.len() as f32;
-            if self.particles.effective() < p.resample_below * n {
-                let keep = systematic(&self.particles.weights, &mut self.rng);
-                self.particles.xy = keep.iter().map(|&i| self.particles.xy[i]).collect();
-                self.orientation = keep.iter().map(|&i| self.orientation[i]).collect();
-                self.particles.weights.fill(1.0 / n);
+            if let Some(source) = self.particles.update(z, &p, &mut self.rng) {
+                let old = std::mem::take(&mut self.orientation);
+                self.orientation = source
+                    .iter()
+                    .map(|s| match s {
+                        Some(i) => old[*i],
+                        None => self.rng.random::<f32>() * std::f32::consts::TAU,
+                    })
+                    .collect();
             }
         }
     }
@@ -387,5 +451,127 @@ fn check_size(size: [f32; 2]) -> Result<(), String> {
         Err(format!(
             "image size must be finite and positive, got {size:?}"
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SIZE: [f32; 2] = [640.0, 480.0];
+
+    fn noisy(rng: &mut ChaCha8Rng, z: [f32; 2], s: f32) -> [f32; 2] {
+        let (a, b): (f32, f32) = (StandardNormal.sample(rng), StandardNormal.sample(rng));
+        [z[0] + s * a, z[1] + s * b]
+    }
+
+    fn dist(a: [f32; 2], b: [f32; 2]) -> f32 {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+    }
+
+    #[test]
+    fn the_person_filter_converges_from_a_spread_start() {
+        let mut f = PersonFilter::new(ParticleParams::default(), SIZE, 5).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let start = f.estimate();
+        let truth = [500.0, 100.0];
+        assert!(dist(start, truth) > 100.0, "starts spread over the image");
+        for _ in 0..30 {
+            f.step(0.1, Some(noisy(&mut rng, truth, 5.0)));
+        }
+        assert!(dist(f.estimate(), truth) < 6.0, "{:?}", f.estimate());
+        let sum: f32 = f.particles().weights.iter().sum();
+        assert!((sum - 1.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_missed_detection_only_predicts() {
+        let mut f = PersonFilter::new(ParticleParams::default(), SIZE, 5).unwrap();
+        for _ in 0..30 {
+            f.step(0.1, Some([300.0, 300.0]));
+        }
+        let spread = |f: &PersonFilter| {
+            let m = f.estimate();
+            f.particles().xy.iter().map(|p| dist(*p, m)).sum::<f32>()
+        };
+        let (before, weights) = (spread(&f), f.particles().weights.clone());
+        f.step(0.1, None);
+        f.step(0.1, Some([f32::NAN, 0.0]));
+        assert_eq!(f.particles().weights, weights, "weights untouched");
+        assert!(spread(&f) > before, "the cloud spreads");
+        assert!(dist(f.estimate(), [300.0, 300.0]) < 10.0);
+    }
+
+    /// The robot walking a curve under a known command, in the image the `Camera`
+    /// describes (the filter's own model, without its noise).
+    #[test]
+    fn the_robot_filter_finds_position_and_the_unobserved_orientation() {
+        let cam = Camera::default();
+        let mut f = RobotFilter::new(ParticleParams::default(), cam, SIZE, 11).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let (mut x, mut y, mut o) = (150.0_f32, 200.0_f32, 0.3_f32);
+        let (dt, forward, turn) = (0.1, 0.4, 0.15);
+        for _ in 0..80 {
+            o += cam.handedness * turn * dt;
+            x += forward * dt * cam.pixels_per_metre * o.cos();
+            y += forward * dt * cam.pixels_per_metre * o.sin();
+            f.step(dt, forward, turn, Some(noisy(&mut rng, [x, y], 3.0)));
+        }
+        let [ex, ey, eo] = f.estimate();
+        assert!(dist([ex, ey], [x, y]) < 8.0, "({ex}, {ey}) vs ({x}, {y})");
+        let err = crate::steering::wrap((eo - o) as f64).abs();
+        assert!(
+            err < 0.25,
+            "orientation {eo} vs {}",
+            o.rem_euclid(std::f32::consts::TAU)
+        );
+    }
+
+    #[test]
+    fn same_seed_same_bits_and_a_saved_filter_continues_identically() {
+        let run = |seed| {
+            let mut f =
+                RobotFilter::new(ParticleParams::default(), Camera::default(), SIZE, seed).unwrap();
+            for t in 0..20 {
+                let z = (t % 3 != 0).then_some([100.0 + t as f32, 100.0]);
+                f.step(0.1, 0.2, 0.1, z);
+            }
+            f
+        };
+        let (a, b) = (run(1), run(1));
+        assert_eq!(a, b);
+        assert_ne!(a, run(2));
+        let json = serde_json::to_string(&a).unwrap();
+        let mut back: RobotFilter = serde_json::from_str(&json).unwrap();
+        let mut a = a;
+        a.step(0.1, 0.2, 0.0, Some([130.0, 100.0]));
+        back.step(0.1, 0.2, 0.0, Some([130.0, 100.0]));
+        assert_eq!(a, back);
+    }
+
+    #[test]
+    fn systematic_resampling_keeps_the_weighted_counts() {
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let keep = systematic(&[0.5, 0.25, 0.0, 0.25], &mut rng);
+        let count = |i| keep.iter().filter(|&&k| k == i).count();
+        assert_eq!((count(0), count(1), count(2), count(3)), (2, 1, 0, 1));
+    }
+
+    #[test]
+    fn bad_parameters_are_errors_naming_the_field() {
+        let p = ParticleParams {
+            particles: 0,
+            ..ParticleParams::default()
+        };
+        assert!(PersonFilter::new(p, SIZE, 0)
+            .unwrap_err()
+            .contains("particles.particles"));
+        let cam = Camera {
+            pixels_per_metre: -1.0,
+            ..Camera::default()
+        };
+        let e = RobotFilter::new(ParticleParams::default(), cam, SIZE, 0).unwrap_err();
+        assert!(e.contains("camera.pixels_per_metre"));
+        assert!(PersonFilter::new(ParticleParams::default(), [0.0, 1.0], 0).is_err());
     }
 }
