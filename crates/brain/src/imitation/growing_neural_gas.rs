@@ -368,7 +368,7 @@ impl GrowingNeuralGas {
     ) -> Option<Adaptation> {
         activities(self, xy, weights, activity);
         let total: f32 = weights.iter().sum();
-        if xy.is_empty() || xy.len() != weights.len() || !(total > 0.0) {
+        if xy.is_empty() || xy.len() != weights.len() || total.is_nan() || total <= 0.0 {
             return None;
         }
         let mut mean = [0.0_f32; 2];

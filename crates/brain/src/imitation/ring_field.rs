@@ -361,8 +361,10 @@ mod tests {
         assert_eq!(back, f);
         let short = json.replacen("[", "[1.0,", 2);
         assert!(serde_json::from_str::<RingField>(&short).is_err());
-        let mut p = FieldParams::default();
-        p.tau = 0.0;
+        let p = FieldParams {
+            tau: 0.0,
+            ..FieldParams::default()
+        };
         assert!(RingField::new(p).unwrap_err().contains("field.tau"));
     }
 }
