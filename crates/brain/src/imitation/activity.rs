@@ -35,3 +35,41 @@ pub fn activities(gng: &GrowingNeuralGas, xy: &[[f32; 2]], weights: &[f32], out:
         *s = p.activity_scale * sum;
     }
 }
+
+/// Eq 2: the winner i* = argmax_i s_i (the first on a tie), `None` when no neuron is
+/// active (nobody seen near the map).
+pub fn winner(activity: &[f32]) -> Option<usize> {
+    let mut best: Option<(usize, f32)> = None;
+    for (i, &v) in activity.iter().enumerate() {
+        if v > 0.0 && best.is_none_or(|b| v > b.1) {
+            best = Some((i, v));
+        }
+    }
+    best.map(|b| b.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::imitation::growing_neural_gas::GngParams;
+
+    #[test]
+    fn activity_is_eq_1() {
+        let g = GrowingNeuralGas::from_graph(
+            GngParams::default(),
+            &[[100.0, 100.0], [130.0, 100.0], [400.0, 100.0]],
+            &[(0, 1), (1, 2)],
+        )
+        .unwrap();
+        let xy = [[100.0, 100.0], [110.0, 120.0]];
+        let w = [0.75, 0.25];
+        let mut s = Vec::new();
+        activities(&g, &xy, &w, &mut s);
+        let k = |dx: f32, dy: f32| (-(dx * dx + dy * dy) / (2.0 * 400.0)).exp();
+        assert!((s[0] - (0.75 + 0.25 * k(10.0, 20.0))).abs() < 1e-6);
+        assert!((s[1] - (0.75 * k(30.0, 0.0) + 0.25 * k(20.0, 20.0))).abs() < 1e-6);
+        assert_eq!(s[2], 0.0, "beyond 4.5 σ");
+        assert_eq!(winner(&s), Some(0));
+        assert_eq!(winner(&[0.0, 0.0]), None);
+    }
+}

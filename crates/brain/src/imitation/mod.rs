@@ -26,7 +26,7 @@ pub mod sigma_pi;
 #[cfg(test)]
 mod growing_neural_gas_tests;
 
-pub use activity::activities;
+pub use activity::{activities, winner};
 pub use growing_neural_gas::{Adaptation, Edge, GngParams, GrowingNeuralGas, Node};
 pub use interaction::{Interaction, InteractionParams, Sonars};
 pub use params::Paper002Params;

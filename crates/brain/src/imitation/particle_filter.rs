@@ -292,12 +292,55 @@ pub fn systematic(weights: &[f32], rng: &mut ChaCha8Rng) -> Vec<usize> {
     out
 }
 
+/// Checks a loaded particle set: as many finite positions as weights, and weights
+/// that can be normalised.
+fn check_loaded(p: &ParticleParams, particles: &Particles, extra: usize) -> Result<(), String> {
+    p.validate()?;
+    let n = particles.xy.len();
+    let sum: f32 = particles.weights.iter().sum();
+    if n == 0 || particles.weights.len() != n || extra != n {
+        return Err(format!(
+            "particles: {n} positions, {} weights and {extra} states must agree",
+            particles.weights.len()
+        ));
+    }
+    let finite = particles.xy.iter().flatten().all(|v| v.is_finite())
+        && particles.weights.iter().all(|w| w.is_finite() && *w >= 0.0);
+    if !(finite && sum > 0.0 && sum.is_finite()) {
+        return Err("particles must be finite with positive total weight".to_string());
+    }
+    Ok(())
+}
+
 /// The person's filter: ξ^p = {x, y} (px), random-walk prediction.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "StoredPerson")]
 pub struct PersonFilter {
     params: ParticleParams,
     particles: Particles,
     rng: ChaCha8Rng,
+}
+
+/// The serialised form, checked on the way in.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StoredPerson {
+    params: ParticleParams,
+    particles: Particles,
+    rng: ChaCha8Rng,
+}
+
+impl TryFrom<StoredPerson> for PersonFilter {
+    type Error = String;
+
+    fn try_from(s: StoredPerson) -> Result<Self, String> {
+        check_loaded(&s.params, &s.particles, s.particles.xy.len())?;
+        Ok(Self {
+            params: s.params,
+            particles: s.particles,
+            rng: s.rng,
+        })
+    }
 }
 
 impl PersonFilter {
@@ -347,6 +390,7 @@ impl PersonFilter {
 /// The robot's filter: ξ^r = {x, y, o} (px, px, image angle in rad), predicted from
 /// the motor command through the `Camera` model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "StoredRobot")]
 pub struct RobotFilter {
     params: ParticleParams,
     camera: Camera,
@@ -354,6 +398,36 @@ pub struct RobotFilter {
     /// o_j: image angle atan2(Δrow, Δcolumn) of each particle's heading, in [0, 2π).
     orientation: Vec<f32>,
     rng: ChaCha8Rng,
+}
+
+/// The serialised form, checked on the way in.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StoredRobot {
+    params: ParticleParams,
+    camera: Camera,
+    particles: Particles,
+    orientation: Vec<f32>,
+    rng: ChaCha8Rng,
+}
+
+impl TryFrom<StoredRobot> for RobotFilter {
+    type Error = String;
+
+    fn try_from(s: StoredRobot) -> Result<Self, String> {
+        check_loaded(&s.params, &s.particles, s.orientation.len())?;
+        s.camera.validate()?;
+        if s.orientation.iter().any(|o| !o.is_finite()) {
+            return Err("robot particles' orientations must be finite".to_string());
+        }
+        Ok(Self {
+            params: s.params,
+            camera: s.camera,
+            particles: s.particles,
+            orientation: s.orientation,
+            rng: s.rng,
+        })
+    }
 }
 
 impl RobotFilter {
@@ -547,6 +621,10 @@ mod tests {
         a.step(0.1, 0.2, 0.0, Some([130.0, 100.0]));
         back.step(0.1, 0.2, 0.0, Some([130.0, 100.0]));
         assert_eq!(a, back);
+        // A file with one orientation too few is refused, not a later panic.
+        let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        v["orientation"].as_array_mut().unwrap().pop();
+        assert!(serde_json::from_value::<RobotFilter>(v).is_err());
     }
 
     #[test]

@@ -65,7 +65,9 @@ impl RewardParams {
 /// Eqs 6–7: r_{i*} = r, then each sweep gives every neuron that is still unrewarded and
 /// connects with the frontier n the frontier's reward times λ, and makes those neurons
 /// the next frontier; so r_j = r·λ^{hops from i*}. Neurons not connected with i* (and
-/// dead slots) keep 0. `out` is resized to `gng.slots()`. Returns the sweeps made.
+/// dead slots) keep 0. `out` is resized to `gng.slots()`. `adjacency` is
+/// `gng.adjacency()` (built once per step and shared with `belief`). Returns the sweeps
+/// made.
 pub fn spread_reward(
     gng: &GrowingNeuralGas,
     winner: usize,
@@ -86,9 +88,9 @@ pub fn spread_reward(
         next.clear();
         for &i in &frontier {
             let r = params.discount * out[i];
-            for &(j, _) in &adjacency[i] {
+            for &(j, _) in adjacency.get(i).map_or(&[][..], Vec::as_slice) {
                 let j = j as usize;
-                if out[j] == 0.0 {
+                if j < out.len() && out[j] == 0.0 {
                     out[j] = r;
                     next.push(j);
                 }
@@ -135,9 +137,12 @@ pub fn belief(
         if s < params.alpha_fraction * top {
             continue;
         }
-        for &(j, e) in &adjacency[i] {
+        for &(j, e) in adjacency.get(i).map_or(&[][..], Vec::as_slice) {
             let (j, e) = (j as usize, e as usize);
-            let term = gng.edges()[e].c() * s * reward[j];
+            let Some(edge) = gng.edges().get(e).filter(|_| j < n) else {
+                continue;
+            };
+            let term = edge.c() * s * reward[j];
             out.values[j] += term;
             reached[j] = true;
             if term > best {
