@@ -26,7 +26,7 @@ pub struct ParticleParams {
     /// that a walk of ~1 m/s at ~80 px/m stays inside the cloud at 10 Hz.
     pub person_walk: f32,
     /// Diffusion of the robot's position per √s on top of its commanded motion (px/√s).
-    /// Ours: 8.
+    /// Ours: 3 (the commanded motion, not diffusion, must dominate for o to be learnt).
     pub robot_walk: f32,
     /// Diffusion of the robot's orientation per √s (rad/√s). Ours: 0.15.
     pub robot_turn_noise: f32,
@@ -53,7 +53,7 @@ impl Default for ParticleParams {
             particles: 200,
             detection_sigma: 10.0,
             person_walk: 60.0,
-            robot_walk: 8.0,
+            robot_walk: 3.0,
             robot_turn_noise: 0.15,
             scale_noise: 0.3,
             resample_below: 0.5,

@@ -13,7 +13,7 @@ pub struct RewardParams {
     /// λ of eq 6, the discount per link. Ours: 0.9.
     pub discount: f32,
     /// The robot's state α: the neurons whose activity s^r is at least this fraction of
-    /// the largest. Ours: 0.2.
+    /// the largest. Ours: 0.5.
     pub alpha_fraction: f32,
     /// β, the gain of the soft-max of eq 9, applied to b̃el_j / max b̃el (ours: eq 9
     /// literally is not scale-invariant, see DECISIONS.md). Ours: 10.
@@ -25,7 +25,7 @@ impl Default for RewardParams {
         Self {
             reward: 1.0,
             discount: 0.9,
-            alpha_fraction: 0.2,
+            alpha_fraction: 0.5,
             belief_gain: 10.0,
         }
     }
@@ -112,8 +112,8 @@ pub struct Belief {
     pub followed: Option<(usize, usize, usize)>,
 }
 
-/// Eqs 8–9: for each neighbour j of a neuron i of the robot's state α (neurons with
-/// s^r_i ≥ alpha_fraction · max s^r), b̃el_j = Σ_{i∈α} c_ij s^r_i r_j, then
+/// Eqs 8–9: for each neighbour j outside α of a neuron i of the robot's state α (the
+/// neurons with s^r_i ≥ alpha_fraction · max s^r), b̃el_j = Σ_{i∈α} c_ij s^r_i r_j, then
 /// bel_j = e^{β b̃el_j / m} / Σ e^{β b̃el / m} with m = max b̃el.
 pub fn belief(
     gng: &GrowingNeuralGas,
@@ -131,15 +131,21 @@ pub fn belief(
     if top <= 0.0 || reward.len() < n {
         return;
     }
+    let alpha: Vec<bool> = robot
+        .iter()
+        .take(n)
+        .map(|&s| s >= params.alpha_fraction * top)
+        .collect();
     let mut reached = vec![false; n];
     let mut best = 0.0_f32;
     for (i, &s) in robot.iter().enumerate().take(n) {
-        if s < params.alpha_fraction * top {
+        if !alpha[i] {
             continue;
         }
         for &(j, e) in adjacency.get(i).map_or(&[][..], Vec::as_slice) {
             let (j, e) = (j as usize, e as usize);
-            let Some(edge) = gng.edges().get(e).filter(|_| j < n) else {
+            // The next state lies outside α: a neuron of α is where the robot is.
+            let Some(edge) = gng.edges().get(e).filter(|_| j < n && !alpha[j]) else {
                 continue;
             };
             let term = edge.c() * s * reward[j];
@@ -232,6 +238,32 @@ mod tests {
         belief(&g, &s, &r, &p, &adj, &mut b);
         assert!(b.values[3] > b.values[1]);
         assert_eq!(b.followed, Some((2, 3, g.edge(2, 3).unwrap())));
+    }
+
+    #[test]
+    fn the_next_state_lies_outside_the_robots_state() {
+        let g = hand_graph();
+        let p = RewardParams::default();
+        let adj = g.adjacency();
+        let mut r = Vec::new();
+        spread_reward(&g, 0, &p, &adj, &mut r);
+        // α = {1, 2} (0.7 ≥ 0.5 · 0.8); candidates 0, 4 (from 1) and 3 (from 2).
+        let mut s = vec![0.0; 7];
+        s[1] = 0.8;
+        s[2] = 0.7;
+        let mut b = Belief::default();
+        belief(&g, &s, &r, &p, &adj, &mut b);
+        assert_eq!((b.values[1], b.values[2]), (0.0, 0.0));
+        let raw = [0.8 * 1.0_f32, 0.8 * 0.81, 0.7 * 0.729];
+        let e: Vec<f32> = raw
+            .iter()
+            .map(|v| (p.belief_gain * (v / raw[0] - 1.0)).exp())
+            .collect();
+        let sum: f32 = e.iter().sum();
+        for (j, want) in [0, 4, 3].into_iter().zip(&e) {
+            assert!((b.values[j] - want / sum).abs() < 1e-6, "{:?}", b.values);
+        }
+        assert_eq!(b.followed, Some((1, 0, g.edge(0, 1).unwrap())));
     }
 
     #[test]

@@ -19,7 +19,7 @@ pub struct FieldParams {
     /// τ of eq 15 (s). Ours: 0.2 s (the bump then lags a code turning at 10°/s by
     /// about 8°).
     pub tau: f32,
-    /// h, the resting potential. Ours: −0.5.
+    /// h, the resting potential. Ours: −0.3.
     pub h: f32,
     /// β of eq 16, the excitation's scale. Ours: 1.
     pub beta: f32,
@@ -36,7 +36,7 @@ impl Default for FieldParams {
         Self {
             neurons: 36,
             tau: 0.2,
-            h: -0.5,
+            h: -0.3,
             beta: 1.0,
             sigma: 2.0,
             c: 0.25,
