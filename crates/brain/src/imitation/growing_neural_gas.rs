@@ -243,6 +243,19 @@ impl GrowingNeuralGas {
         Self::from_graph(params, &[a, b], &[(0, 1)])
     }
 
+    /// Two linked neurons at `a` and `b` (px), e.g. the person's first two estimates:
+    /// ours, an alternative to `new` for the paper's non-stationary input, where a
+    /// random neuron far from where the person walks can take thousands of signals to
+    /// age out (see DECISIONS.md).
+    pub fn starting_at(params: GngParams, a: [f32; 2], b: [f32; 2]) -> Result<Self, String> {
+        if a == b {
+            return Err(format!(
+                "gng: the two first neurons must differ, both at {a:?}"
+            ));
+        }
+        Self::from_graph(params, &[a, b], &[(0, 1)])
+    }
+
     /// A GNG from given neuron positions and links (for tests, benches, loading).
     pub fn from_graph(
         params: GngParams,

@@ -25,6 +25,8 @@ pub mod sigma_pi;
 
 #[cfg(test)]
 mod growing_neural_gas_tests;
+#[cfg(test)]
+mod pipeline_tests;
 
 pub use activity::{activities, winner};
 pub use growing_neural_gas::{Adaptation, Edge, GngParams, GrowingNeuralGas, Node};

@@ -13,7 +13,9 @@ pub struct RewardParams {
     /// λ of eq 6, the discount per link. Ours: 0.9.
     pub discount: f32,
     /// The robot's state α: the neurons whose activity s^r is at least this fraction of
-    /// the largest. Ours: 0.5.
+    /// the largest. Ours: 1, the robot's winner alone: with a larger α the sum of eq 8
+    /// favours a neighbour linked to several neurons of α over the better-rewarded one,
+    /// and the robot circles (see DECISIONS.md).
     pub alpha_fraction: f32,
     /// β, the gain of the soft-max of eq 9, applied to b̃el_j / max b̃el (ours: eq 9
     /// literally is not scale-invariant, see DECISIONS.md). Ours: 10.
@@ -25,7 +27,7 @@ impl Default for RewardParams {
         Self {
             reward: 1.0,
             discount: 0.9,
-            alpha_fraction: 0.5,
+            alpha_fraction: 1.0,
             belief_gain: 10.0,
         }
     }
@@ -243,7 +245,10 @@ mod tests {
     #[test]
     fn the_next_state_lies_outside_the_robots_state() {
         let g = hand_graph();
-        let p = RewardParams::default();
+        let p = RewardParams {
+            alpha_fraction: 0.5,
+            ..RewardParams::default()
+        };
         let adj = g.adjacency();
         let mut r = Vec::new();
         spread_reward(&g, 0, &p, &adj, &mut r);
