@@ -19,12 +19,15 @@ pub mod growing_neural_gas;
 pub mod interaction;
 pub mod params;
 pub mod particle_filter;
+pub mod particles;
 pub mod reward;
 pub mod ring_field;
 pub mod sigma_pi;
 
 #[cfg(test)]
 mod growing_neural_gas_tests;
+#[cfg(test)]
+mod particle_filter_tests;
 #[cfg(test)]
 mod pipeline_tests;
 

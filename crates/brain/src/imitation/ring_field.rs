@@ -9,8 +9,8 @@ use serde::{Deserialize, Serialize};
 use super::particle_filter::Camera;
 
 /// Parameters of eqs 15–17. The paper gives the 36 neurons; the rest are ours, chosen
-/// (by simulation, see DECISIONS.md) so that an action code of peak ~0.4–0.9 raises a
-/// bump of ~50–70° that decays when the code goes: an input-driven field that still
+/// (by simulation, see DECISIONS.md) so that an action code of peak above ~0.3 raises a
+/// bump of ~50–90° that decays when the code goes: an input-driven field that still
 /// smooths the robot's turning.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FieldParams {
