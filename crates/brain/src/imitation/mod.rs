@@ -15,6 +15,8 @@
 //! this file.
 
 pub mod activity;
+pub mod gng_params;
+pub mod gng_units;
 pub mod growing_neural_gas;
 pub mod interaction;
 pub mod params;
