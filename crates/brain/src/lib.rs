@@ -7,6 +7,7 @@
 pub mod brain;
 pub mod commands;
 pub mod hmax;
+pub mod imitation;
 pub mod perac;
 pub mod random_walk;
 pub mod rate;
