@@ -67,3 +67,26 @@ pub trait Brain: Send {
     /// Writes this step's exported values (called after `step`).
     fn export(&self, _out: &mut Exports) {}
 }
+
+/// A boxed brain is a brain (the bindings keep controllers as `Box<dyn Brain>`).
+impl<B: Brain + ?Sized> Brain for Box<B> {
+    fn name(&self) -> &str {
+        (**self).name()
+    }
+
+    fn needs(&self) -> Needs {
+        (**self).needs()
+    }
+
+    fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
+        (**self).step(senses)
+    }
+
+    fn reset(&mut self) {
+        (**self).reset()
+    }
+
+    fn export(&self, out: &mut Exports) {
+        (**self).export(out)
+    }
+}

@@ -166,6 +166,20 @@ impl Commands {
     }
 }
 
+impl RandomWalk {
+    /// Locks the brain, refusing re-entrant use.
+    pub fn lock(&self) -> Result<std::sync::MutexGuard<'_, Box<dyn Brain>>> {
+        lock(&self.inner)
+    }
+}
+
+impl Commands {
+    /// Locks the brain, refusing re-entrant use.
+    pub fn lock(&self) -> Result<std::sync::MutexGuard<'_, Box<dyn Brain>>> {
+        lock(&self.inner)
+    }
+}
+
 /// Locks a native brain, refusing re-entrant use.
 pub fn lock(m: &Native) -> Result<std::sync::MutexGuard<'_, Box<dyn Brain>>> {
     m.try_lock()

@@ -277,8 +277,3 @@ impl PerAcBrain {
         }
     }
 }
-
-/// The brain as the simulator's trait object.
-pub fn as_brain<'a>(g: &'a mut MutexGuard<'_, Rust>) -> &'a mut dyn Brain {
-    &mut **g
-}

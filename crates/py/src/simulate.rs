@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 
 use std::sync::MutexGuard;
 
-use crate::brains::{lock, Commands, PyBrain, RandomWalk};
+use crate::brains::{Commands, PyBrain, RandomWalk};
 use crate::errors::{Error, Result};
 use crate::map_brain::MapBrain;
 use crate::perac::PerAcBrain;
@@ -15,6 +15,21 @@ use crate::trace::Trace;
 use crate::transition::TransitionBrain;
 use crate::world::World;
 
+/// Every native brain class of this module: each has `lock()` giving a guard of a
+/// `Brain`. A new brain is one more name here.
+macro_rules! native_brains {
+    ($apply:ident) => {
+        $apply!(
+            RandomWalk,
+            Commands,
+            TransitionBrain,
+            PerAcBrain,
+            MapBrain,
+            SurvivalBrain
+        )
+    };
+}
+
 /// The brain argument: a native brain of this module, or a Python object with `step`.
 enum BrainArg {
     Native,
@@ -22,12 +37,10 @@ enum BrainArg {
 }
 
 fn is_native(obj: &Bound<'_, PyAny>) -> bool {
-    obj.cast::<RandomWalk>().is_ok()
-        || obj.cast::<Commands>().is_ok()
-        || obj.cast::<TransitionBrain>().is_ok()
-        || obj.cast::<PerAcBrain>().is_ok()
-        || obj.cast::<MapBrain>().is_ok()
-        || obj.cast::<SurvivalBrain>().is_ok()
+    macro_rules! any_of {
+        ($($t:ty),*) => { false $(|| obj.cast::<$t>().is_ok())* };
+    }
+    native_brains!(any_of)
 }
 
 fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
@@ -39,43 +52,38 @@ fn brain_arg(obj: &Bound<'_, PyAny>) -> PyResult<BrainArg> {
 }
 
 /// A locked native brain.
-enum Guard<'a> {
-    Boxed(MutexGuard<'a, Box<dyn Brain>>),
-    Transition(MutexGuard<'a, animat_brain::transition::TransitionBrain>),
-    PerAc(MutexGuard<'a, animat_brain::perac::PerAcBrain>),
-    Map(MutexGuard<'a, animat_brain::perac::MapBrain>),
-    Survival(MutexGuard<'a, animat_brain::perac::SurvivalBrain>),
+trait Locked {
+    fn brain(&mut self) -> &mut dyn Brain;
 }
+
+impl<T: Brain> Locked for MutexGuard<'_, T> {
+    fn brain(&mut self) -> &mut dyn Brain {
+        &mut **self
+    }
+}
+
+/// A locked native brain.
+struct Guard<'a>(Box<dyn Locked + 'a>);
 
 impl Guard<'_> {
     fn brain(&mut self) -> &mut dyn Brain {
-        match self {
-            Guard::Boxed(g) => g.as_mut(),
-            Guard::Transition(g) => crate::transition::as_brain(g),
-            Guard::PerAc(g) => crate::perac::as_brain(g),
-            Guard::Map(g) => crate::map_brain::as_brain(g),
-            Guard::Survival(g) => crate::survival::as_brain(g),
-        }
+        self.0.brain()
     }
 }
 
 /// Locks a native brain (the caller checked `is_native`).
 fn lock_native<'a>(obj: &'a Bound<'_, PyAny>) -> Result<Guard<'a>> {
-    if let Ok(r) = obj.cast::<RandomWalk>() {
-        Ok(Guard::Boxed(lock(&r.get().inner)?))
-    } else if let Ok(c) = obj.cast::<Commands>() {
-        Ok(Guard::Boxed(lock(&c.get().inner)?))
-    } else if let Ok(t) = obj.cast::<TransitionBrain>() {
-        Ok(Guard::Transition(t.get().lock()?))
-    } else if let Ok(t) = obj.cast::<PerAcBrain>() {
-        Ok(Guard::PerAc(t.get().lock()?))
-    } else if let Ok(t) = obj.cast::<MapBrain>() {
-        Ok(Guard::Map(t.get().lock()?))
-    } else if let Ok(t) = obj.cast::<SurvivalBrain>() {
-        Ok(Guard::Survival(t.get().lock()?))
-    } else {
-        Err(Error::parameter("brain", "not a native brain"))
+    macro_rules! first_of {
+        ($($t:ty),*) => {
+            $(
+                if let Ok(b) = obj.cast::<$t>() {
+                    return Ok(Guard(Box::new(b.get().lock()?)));
+                }
+            )*
+        };
     }
+    native_brains!(first_of);
+    Err(Error::parameter("brain", "not a native brain"))
 }
 
 fn steps_arg(steps: i64) -> Result<usize> {

@@ -297,8 +297,3 @@ impl SurvivalBrain {
         }
     }
 }
-
-/// The brain as the simulator's trait object.
-pub fn as_brain<'a>(g: &'a mut MutexGuard<'_, Rust>) -> &'a mut dyn Brain {
-    &mut **g
-}

@@ -393,8 +393,3 @@ impl TransitionBrain {
         }
     }
 }
-
-/// The brain as the simulator's trait object.
-pub fn as_brain<'a>(g: &'a mut MutexGuard<'_, Rust>) -> &'a mut dyn Brain {
-    &mut **g
-}
