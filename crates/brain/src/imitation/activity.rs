@@ -19,11 +19,24 @@ pub fn activities(gng: &GrowingNeuralGas, xy: &[[f32; 2]], weights: &[f32], out:
     let (cx, cy) = (CUTOFF_SIGMAS * sx, CUTOFF_SIGMAS * sy);
     out.clear();
     out.resize(gng.slots(), 0.0);
+    // The cloud's bounding box: neurons beyond it by more than the cutoff see nothing,
+    // which makes the sum cost O(neurons + particles × nearby neurons).
+    let mut lo = [f32::INFINITY; 2];
+    let mut hi = [f32::NEG_INFINITY; 2];
+    for q in xy.iter().take(weights.len()) {
+        for a in 0..2 {
+            lo[a] = lo[a].min(q[a]);
+            hi[a] = hi[a].max(q[a]);
+        }
+    }
     for (s, n) in out.iter_mut().zip(gng.nodes()) {
         if !n.alive {
             continue;
         }
         let [x, y] = n.position;
+        if x < lo[0] - cx || x > hi[0] + cx || y < lo[1] - cy || y > hi[1] + cy {
+            continue;
+        }
         let mut sum = 0.0_f32;
         for (q, &w) in xy.iter().zip(weights) {
             let (dx, dy) = (x - q[0], y - q[1]);
