@@ -320,18 +320,20 @@ impl GrowingNeuralGas {
                 .iter()
                 .map(|n| if n.alive { n.error } else { f32::MIN }),
         )?;
-        let f = argmax(self.edges.iter().map(|e| {
-            if e.a as usize == q {
-                self.nodes[e.b as usize].error
-            } else if e.b as usize == q {
-                self.nodes[e.a as usize].error
-            } else {
-                f32::MIN
+        // f: the neighbour of q with the largest error (on a tie, the older link).
+        let mut f: Option<(usize, f32)> = None;
+        for e in &self.edges {
+            let n = match (e.a as usize, e.b as usize) {
+                (a, b) if a == q => b,
+                (a, b) if b == q => a,
+                _ => continue,
+            };
+            let err = self.nodes[n].error;
+            if f.is_none_or(|(_, best)| err > best) {
+                f = Some((n, err));
             }
-        }))
-        .map(|k| &self.edges[k])
-        .filter(|e| e.a as usize == q || e.b as usize == q)
-        .map(|e| if e.a as usize == q { e.b } else { e.a } as usize)?;
+        }
+        let (f, _) = f?;
         let (vq, vf) = (self.nodes[q].position, self.nodes[f].position);
         let node = Node {
             position: [0.5 * (vq[0] + vf[0]), 0.5 * (vq[1] + vf[1])],
