@@ -196,11 +196,15 @@ impl GrowingNeuralGas {
         }
     }
 
-    /// Algorithm 1, steps 2–10, for one signal ξ (px): the original model.
-    pub fn learn_signal(&mut self, xi: [f32; 2]) -> Adaptation {
+    /// Algorithm 1, steps 2–10, for one signal ξ (px): the original model. A
+    /// non-finite signal is ignored (`None`).
+    pub fn learn_signal(&mut self, xi: [f32; 2]) -> Option<Adaptation> {
+        if !(xi[0].is_finite() && xi[1].is_finite()) {
+            return None;
+        }
         let (w, s) = self.two_nearest(xi);
         let d2 = dist2(self.nodes[w].position, xi);
-        self.adapt(w, s, xi, 1.0, d2)
+        Some(self.adapt(w, s, xi, 1.0, d2))
     }
 
     /// The paper's variant, eqs 1–4, on the person's particle cloud (weights summing
@@ -224,6 +228,9 @@ impl GrowingNeuralGas {
         for (p, &w) in xy.iter().zip(weights) {
             mean[0] += w * p[0] / total;
             mean[1] += w * p[1] / total;
+        }
+        if !(mean[0].is_finite() && mean[1].is_finite()) {
+            return None;
         }
         let moved = self
             .last_person
@@ -274,7 +281,9 @@ impl GrowingNeuralGas {
             touched.push(n);
         }
         // Step 7.
-        self.connect(w, s);
+        if w != s {
+            self.connect(w, s);
+        }
         // Step 8.
         let a_max = p.a_max;
         self.edges.retain(|e| e.age <= a_max);
@@ -410,7 +419,10 @@ fn dist2(a: [f32; 2], b: [f32; 2]) -> f32 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
 }
 
+/// v += rate·(to − v), the rate clamped to [0, 1] so that unnormalised particle
+/// weights cannot overshoot.
 fn move_towards(v: &mut [f32; 2], to: [f32; 2], rate: f32) {
+    let rate = rate.clamp(0.0, 1.0);
     v[0] += rate * (to[0] - v[0]);
     v[1] += rate * (to[1] - v[1]);
 }

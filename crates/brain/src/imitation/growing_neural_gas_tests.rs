@@ -32,7 +32,7 @@ fn corner(params: GngParams) -> GrowingNeuralGas {
 #[test]
 fn one_signal_by_hand() {
     let mut g = corner(GngParams::default());
-    let a = g.learn_signal([2.0, 1.0]);
+    let a = g.learn_signal([2.0, 1.0]).unwrap();
     // Step 3: d²(0) = 5, d²(1) = 65, d²(2) = 85.
     assert_eq!((a.winner, a.second), (0, 1));
     // Step 6: the winner moves by ε_b = 0.2, its neighbours by ε_n = 0.006.
@@ -58,7 +58,7 @@ fn a_missing_edge_between_winners_is_created_with_c_one() {
     )
     .unwrap();
     // d²(0) = 10, d²(1) = 90, d²(2) = 50: winner 0, second 2, not linked yet.
-    let a = g.learn_signal([1.0, 3.0]);
+    let a = g.learn_signal([1.0, 3.0]).unwrap();
     assert_eq!((a.winner, a.second), (0, 2));
     let e = &g.edges()[g.edge(0, 2).expect("edge 0–2 created")];
     assert_eq!((e.age(), e.c()), (0, 1.0));
@@ -76,7 +76,7 @@ fn insertion_between_q_and_its_worst_neighbour() {
     assert_at(&g, 2, [0.0, 9.8]);
     assert_at(&g, 0, [0.0, 0.054]);
     // Signal 2 near neuron 0: q = 0; its neighbours 1 (error 0) and 2 (error d), f = 2.
-    let a = g.learn_signal([0.0, -3.0]);
+    let a = g.learn_signal([0.0, -3.0]).unwrap();
     let e0 = (0.054_f32 + 3.0).powi(2);
     let v0 = [0.0, 0.054 + 0.2 * (-3.0 - 0.054)];
     let v2 = [0.0, 9.8 + 0.006 * (-3.0 - 9.8)];
@@ -104,14 +104,14 @@ fn old_edges_go_and_isolated_neurons_with_them_and_slots_are_reused() {
     let mut g = corner(params);
     // Signals near neuron 0 with neuron 1 second: edge 0–2 ages 1, 2, 3 > a_max.
     for _ in 0..2 {
-        assert!(g.learn_signal([3.0, 0.0]).removed.is_empty());
+        assert!(g.learn_signal([3.0, 0.0]).unwrap().removed.is_empty());
     }
-    let a = g.learn_signal([3.0, 0.0]);
+    let a = g.learn_signal([3.0, 0.0]).unwrap();
     assert_eq!(a.removed, vec![2]);
     assert!(!g.nodes()[2].alive && g.edge(0, 2).is_none());
     assert_eq!((g.len(), g.slots()), (2, 3));
     // The fourth signal inserts a neuron, into the free slot 2.
-    assert_eq!(g.learn_signal([3.0, 0.0]).inserted, Some(2));
+    assert_eq!(g.learn_signal([3.0, 0.0]).unwrap().inserted, Some(2));
     assert_eq!((g.len(), g.slots()), (3, 3));
     assert!(g.is_connected());
 }
@@ -249,6 +249,18 @@ fn saved_and_loaded_identically_and_checked_on_load() {
     bad.edges_mut()[0].b = 10_000;
     let json = serde_json::to_string(&bad).unwrap();
     assert!(serde_json::from_str::<GrowingNeuralGas>(&json).is_err());
+}
+
+#[test]
+fn non_finite_input_is_ignored() {
+    let mut g = corner(GngParams::default());
+    let before = g.clone();
+    assert!(g.learn_signal([f32::NAN, 1.0]).is_none());
+    let mut s = Vec::new();
+    let bad = [[f32::INFINITY, 0.0], [1.0, 1.0]];
+    assert!(g.learn_person(&bad, &[0.5, 0.5], &mut s).is_none());
+    assert!(g.learn_person(&[[1.0, 1.0]], &[0.0], &mut s).is_none());
+    assert_eq!(g, before);
 }
 
 #[test]
