@@ -58,6 +58,15 @@ def test_survival_small_run_learns_every_source_and_saves_identical(tmp_path) ->
     assert b.place_count == s["survival.map_places"]
 
 
+def test_survival_three_hours_without_dying() -> None:
+    # Seed 0 of the default configuration (docs/reproduction.md lists ten seeds).
+    s = survival(hours=3.0, seed=0)
+    assert s["survival.deaths"] == 0
+    for n in ("food", "water", "rest"):
+        assert s[f"survival.comfort_fraction.{n}"] > 0.6
+    assert min(v for k, v in s.items() if k.startswith("survival.visits.")) >= 5
+
+
 def test_survival_is_deterministic() -> None:
     a = survival(hours=0.1, seed=3)
     b = survival(hours=0.1, seed=3)
@@ -67,7 +76,7 @@ def test_survival_is_deterministic() -> None:
 
 
 def test_danger_runs_both_cases() -> None:
-    s = danger(hours=0.25, seed=0)
+    s = danger(hours=0.25, lives=2, seed=0)
     assert 0.0 <= s["danger.occupancy_with"] <= 1.0
     assert 0.0 < s["danger.occupancy_without"] <= 1.0
     assert s["danger.occupancy_ratio"] == pytest.approx(
@@ -95,6 +104,8 @@ def test_negative_reward_weakens_the_links_made_in_danger() -> None:
 def test_danger_needs_dangerous_zones() -> None:
     with pytest.raises(ParameterError, match="danger"):
         danger(arena="open-field", hours=0.1)
+    with pytest.raises(ParameterError, match="lives"):
+        danger(lives=0, hours=0.1)
 
 
 def test_cli_survival(tmp_path) -> None:

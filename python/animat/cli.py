@@ -68,10 +68,9 @@ def _run(args: argparse.Namespace) -> int:
     )
     if args.experiment == "explore":
         summary = run(steps=6000 if args.steps is None else args.steps, **common)
-    elif args.experiment == "t-maze":
-        summary = run(episodes=args.episodes, **common)
-    elif args.experiment in ("survival", "danger"):
-        summary = run(hours=args.hours, **common)
+    elif args.experiment in ("survival", "danger", "t-maze"):
+        hours = {} if args.hours is None else {"hours": args.hours}
+        summary = run(**hours, **common)
     elif args.experiment in ("perac", "detour"):
         summary = run(trials=args.trials, **common)
     else:
@@ -153,13 +152,10 @@ def parser() -> argparse.ArgumentParser:
         help="homing: the goal, discovered when first passed (default: where the walk ends)",
     )
     r.add_argument(
-        "--episodes", type=int, default=40, help="t-maze: episodes from the nest (default: 40)"
-    )
-    r.add_argument(
         "--hours",
         type=float,
-        default=2.0,
-        help="survival, danger: simulated hours of life (default: 2)",
+        default=None,
+        help="survival, danger, t-maze: simulated hours of life (default: 2; t-maze 3)",
     )
     r.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     r.add_argument("--dt", type=float, default=0.05, help="time step in seconds (default: 0.05)")

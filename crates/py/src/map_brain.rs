@@ -165,6 +165,16 @@ pub(crate) fn params_from(
                 check(&key, v, v > 0.0, "a positive distance (m)")?;
                 p.probe.step = v as f32;
             }
+            "source_rt" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..=1.0).contains(&v), "in [0, 1] (0: off)")?;
+                p.source_rt = v as f32;
+            }
+            "homing_rt" => {
+                let v = num(&value)?;
+                check(&key, v, (0.0..=1.0).contains(&v), "in [0, 1]")?;
+                p.homing_rt = v as f32;
+            }
             "both_ways" => {
                 p.both_ways = value
                     .extract::<bool>()
@@ -378,6 +388,18 @@ impl MapBrain {
         let b = self.lock()?;
         let w: Vec<f32> = b.map.links.iter().flatten().map(|e| e.1).collect();
         Ok(w.into_pyarray(py))
+    }
+
+    /// The PerAc goal places as (motivation, direction to the goal in rad).
+    fn goal_place_directions(&self) -> Result<Vec<(u32, Option<f32>)>> {
+        let b = self.lock()?;
+        let h = &b.homing;
+        Ok((0..h.cells.len())
+            .map(|i| {
+                let m = h.motivation.get(i).copied().unwrap_or(0);
+                (m, h.perac.directions.get(i).copied().flatten())
+            })
+            .collect())
     }
 
     /// The learned movement direction from place `i` to place `j` (rad), or None.

@@ -1,11 +1,12 @@
 """`animat run danger`: paper 001, Section 6.1, Figs. 12–13.
 
 Three motivations (food, water, rest at the nest) in the `danger` preset, whose two
-dangerous areas lie across the direct routes from the nest. The same animat (same
-seeds) lives twice: with the negative reward in the dangerous areas (dR/dt < 0, so the
-links learned there are reinforced less and paths through them look longer) and
-without. Summary: `danger.occupancy_ratio`, the time spent in the dangerous areas with
-the negative reward over the time without (below 1: avoidance, Fig. 13).
+dangerous areas lie across the direct routes from the nest. `lives` animats (seeds from
+the run seed) each live twice: with the negative reward in the dangerous areas (dR/dt < 0
+over a transition, so the links learned across them are reinforced less and paths
+through them look longer) and without. Summary: `danger.occupancy_ratio`, the time spent
+in the dangerous areas with the negative reward over the time without, over all lives
+(below 1: avoidance, Fig. 13).
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ def danger(
     *,
     arena: str | Path | Arena = "danger",
     hours: float = 2.0,
+    lives: int = 4,
     seed: int = 0,
     explore_s: float = 600.0,
     explore_max_s: float = 7200.0,
@@ -56,46 +58,64 @@ def danger(
     kinds = zone_indices(arena)
     if not kinds["danger"]:
         raise ParameterError(f"arena: {arena.name!r} has no zone of kind 'danger'")
-    world_seed, brain_seed, _ = split_seed(seed)
+    if not isinstance(lives, int) or lives <= 0:
+        raise ParameterError(f"lives: must be a positive integer, got {lives!r}")
+    seeds = split_seed(seed, 2 * lives)
     t0 = time.perf_counter()
-    lives: dict[str, Life] = {}
+    runs: dict[str, list[Life]] = {"with": [], "without": []}
     brains: dict[str, SurvivalBrain] = {}
-    for case in ("with", "without"):
-        world = World(arena, seed=world_seed, dt=dt)
-        brain = SurvivalBrain(
-            food=kinds["food"],
-            water=kinds["water"],
-            nest=kinds["nest"],
-            danger=kinds["danger"] if case == "with" else [],
-            seed=brain_seed,
-            **(brain_params or {}),
-        )
-        lives[case] = live(
-            world, brain, hours=hours, explore_s=explore_s, explore_max_s=explore_max_s, dt=dt
-        )
-        brains[case] = brain
+    for n in range(lives):
+        # The same animat (seeds) with and without the negative reward.
+        for case in ("with", "without"):
+            world = World(arena, seed=seeds[2 * n], dt=dt)
+            brain = SurvivalBrain(
+                food=kinds["food"],
+                water=kinds["water"],
+                nest=kinds["nest"],
+                danger=kinds["danger"] if case == "with" else [],
+                seed=seeds[2 * n + 1],
+                **(brain_params or {}),
+            )
+            runs[case].append(
+                live(
+                    world,
+                    brain,
+                    hours=hours,
+                    explore_s=explore_s,
+                    explore_max_s=explore_max_s,
+                    dt=dt,
+                )
+            )
+            brains[case] = brain
+    inside = {
+        case: [_in_danger(arena, x.pose[x.alive.astype(bool), :2]) for x in group]
+        for case, group in runs.items()
+    }
     occupancy = {}
-    for case, life in lives.items():
-        alive = life.alive.astype(bool)
-        occupancy[case] = (
-            float(_in_danger(arena, life.pose[alive, :2]).mean()) if alive.any() else 0.0
-        )
+    for case, parts in inside.items():
+        steps = sum(len(v) for v in parts)
+        occupancy[case] = float(sum(v.sum() for v in parts) / steps) if steps else 0.0
+    merged = {case: _merge(group) for case, group in runs.items()}
     e = brains["with"].params["essentials"]
     summary: dict[str, Any] = {
         "experiment": "danger",
         "arena": arena.name,
         "seed": seed,
         "danger.hours": hours,
+        "danger.lives": lives,
         "danger.occupancy_with": occupancy["with"],
         "danger.occupancy_without": occupancy["without"],
         "danger.occupancy_ratio": (
             occupancy["with"] / occupancy["without"] if occupancy["without"] > 0 else None
         ),
     }
-    for case, life in lives.items():
-        comfort = life.comfort(e["lt"], e["ht"])
-        summary[f"danger.{case}.time_alive_s"] = life.time_alive_s
-        summary[f"danger.{case}.deaths"] = int(life.died)
+    for case, group in runs.items():
+        comfort = merged[case].comfort(e["lt"], e["ht"])
+        summary[f"danger.{case}.time_alive_s"] = sum(x.time_alive_s for x in group)
+        summary[f"danger.{case}.deaths"] = sum(int(x.died) for x in group)
+        summary[f"danger.{case}.occupancy_per_life"] = [
+            float(v.mean()) if len(v) else 0.0 for v in inside[case]
+        ]
         for n in NEEDS:
             summary[f"danger.{case}.comfort_fraction.{n}"] = comfort[n]
     summary["timing.total_s"] = time.perf_counter() - t0
@@ -110,7 +130,14 @@ def danger(
     folder = RunFolder(out)
     config = toml_table(
         "experiment",
-        {"name": "danger", "hours": hours, "seed": seed, "dt": dt, "explore_s": explore_s},
+        {
+            "name": "danger",
+            "hours": hours,
+            "lives": lives,
+            "seed": seed,
+            "dt": dt,
+            "explore_s": explore_s,
+        },
     )
     config += "\n" + toml_table("essentials", summary_params(brains["with"]))
     config += "\n" + toml_table(
@@ -118,11 +145,26 @@ def danger(
     )
     config += "\n# The arena, every default filled in:\n" + arena.to_toml()
     folder.write_text("config.toml", config)
-    _figure(folder, arena, lives)
+    _figure(folder, arena, merged)
     brains["with"].save(folder.file("brain_with.json"))
     brains["without"].save(folder.file("brain_without.json"))
     folder.write_json("summary.json", summary)
     return summary
+
+
+def _merge(group: list[Life]) -> Life:
+    """The lives of one case as one (steps concatenated), for occupancy and comfort."""
+    return Life(
+        explore_steps=sum(x.explore_steps for x in group),
+        steps=sum(x.steps for x in group),
+        dt=group[0].dt,
+        pose=np.concatenate([x.pose for x in group]),
+        level=np.concatenate([x.level for x in group]),
+        alive=np.concatenate([x.alive for x in group]),
+        danger=np.concatenate([x.danger for x in group]),
+        place=np.concatenate([x.place for x in group]),
+        motivation=np.concatenate([x.motivation for x in group]),
+    )
 
 
 def _figure(folder: RunFolder, arena: Arena, lives: dict[str, Life]) -> None:

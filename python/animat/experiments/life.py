@@ -42,6 +42,7 @@ class Life:
     alive: np.ndarray
     danger: np.ndarray
     place: np.ndarray
+    motivation: np.ndarray
     events: list[tuple[int, str, float]] = field(default_factory=list)
     explore_pose: np.ndarray | None = None
     explore_place: np.ndarray | None = None
@@ -108,7 +109,7 @@ def live(
     total = int(round(hours * 3600 / dt))
     chunk = int(round(chunk_s / dt))
     done = 0
-    parts: dict[str, list[np.ndarray]] = {k: [] for k in ("pose", "lv", "al", "dg", "pl")}
+    parts: dict[str, list[np.ndarray]] = {k: [] for k in ("pose", "lv", "al", "dg", "pl", "mo")}
     events: list[tuple[int, str, float]] = []
     while done < total and brain.alive:
         n = min(chunk, total - done)
@@ -119,6 +120,7 @@ def live(
         parts["al"].append(ch["essentials.alive"][:, 0])
         parts["dg"].append(ch["essentials.danger"][:, 0])
         parts["pl"].append(ch["map.place"][:, 0])
+        parts["mo"].append(ch["essentials.motivation"])
         events.extend((done + s, name, v) for s, name, v in tr.events)
         done += len(tr)
     cat = {k: np.concatenate(v) for k, v in parts.items()}
@@ -131,6 +133,7 @@ def live(
         alive=cat["al"] > 0.5,
         danger=cat["dg"] > 0.5,
         place=cat["pl"].astype(np.int64),
+        motivation=cat["mo"],
         events=events,
         explore_pose=np.concatenate(xs) if xs else None,
         explore_place=np.concatenate(ps).astype(np.int64) if ps else None,

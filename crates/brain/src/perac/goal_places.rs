@@ -32,11 +32,13 @@ impl Default for GoalPlaces {
 impl GoalPlaces {
     /// The PerAc direction of the goal places for `seen`: the one of the most
     /// recognised goal place of a motivation on (scores Act·Motiv, `motivation[m]` =
-    /// Motiv_m).
+    /// Motiv_m), among those recognised at least `min` (a goal place far away, seen
+    /// through the broad azimuth code, would point the wrong way).
     pub(crate) fn movement(
         &self,
         motivation: &[f32],
         seen: &[Sighting],
+        min: f32,
         act: &mut Vec<f32>,
     ) -> Option<f32> {
         if self.cells.is_empty() {
@@ -44,6 +46,9 @@ impl GoalPlaces {
         }
         self.cells.activities(seen, act);
         for (i, a) in act.iter_mut().enumerate() {
+            if *a < min {
+                *a = 0.0;
+            }
             let m = self.motivation.get(i).copied().unwrap_or(0) as usize;
             // A repelling (negative) motivation has no goal place to home on.
             *a *= motivation.get(m).copied().unwrap_or(0.0).max(0.0);

@@ -30,6 +30,26 @@ use super::place_map::{PlaceMap, Subgoals};
 use crate::brain::{Brain, BrainError, Exports};
 use crate::senses::{Motor, Needs, Senses};
 
+/// What set the heading at an iteration (exported as `map.mode`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// Random exploration (no motivation, or no known way to a goal).
+    #[default]
+    Explore = 0,
+    /// Away from the repelling (sated) goals.
+    Repelled = 1,
+    /// The sub-goal chain.
+    Subgoal = 2,
+    /// The potential's ascent.
+    Potential = 3,
+    /// PerAc homing in a goal place.
+    Homing = 4,
+    /// Climbing a goal place's recognition (no PerAc places).
+    Climb = 5,
+    /// A few random headings after a stall.
+    Wander = 6,
+}
+
 /// The learned state and the episode's state of the cognitive-map brain.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MapBrain {
@@ -57,12 +77,18 @@ pub struct MapBrain {
     /// that takes over from the plan near the goal.
     #[serde(default)]
     pub homing: GoalPlaces,
+    /// What set the heading at the last iteration.
+    #[serde(default)]
+    pub mode: Mode,
     /// The goal activity G of the last iteration.
     pub activity: Vec<f32>,
     /// dR/dt of the coming iterations, added to `params.reward_rate` (e.g. a negative
     /// reward while crossing a dangerous area, Section 6.1).
     #[serde(default)]
     pub reward: f32,
+    /// Σ reward and iterations since the last place change.
+    #[serde(default)]
+    transit: (f32, u32),
     rng: ChaCha8Rng,
     place: Option<usize>,
     recognition: f32,
@@ -124,7 +150,9 @@ impl MapBrain {
                 ..GoalPlaces::default()
             },
             activity: Vec::new(),
+            mode: Mode::Explore,
             reward: 0.0,
+            transit: (0.0, 0),
             rng: ChaCha8Rng::seed_from_u64(seed),
             place: None,
             recognition: 0.0,
@@ -334,7 +362,19 @@ impl MapBrain {
         self.cells.activities(&seen, &mut act);
         if self.learning {
             let max = act.iter().copied().fold(0.0_f32, f32::max);
-            if self.avoided && max < self.params.avoidance_rt {
+            // "A new place is learned when the animat passes through an important place
+            // for its survival: typically, when encountering a food or water location"
+            // (Section 6): in a goal zone, unless a goal place of that zone's motivation
+            // is recognised here already.
+            let source = self.params.source_rt > 0.0
+                && self.goal_zones.iter().any(|&(z, m)| {
+                    senses.zones.contains(&z)
+                        && !self.goals[m].iter().any(|&g| {
+                            act.get(g as usize)
+                                .is_some_and(|&a| a >= self.params.source_rt)
+                        })
+                });
+            if source || self.avoided && max < self.params.avoidance_rt {
                 self.cells.force_learn(&seen, &mut act);
             } else {
                 self.cells.learn(&seen, &mut act);
@@ -355,7 +395,9 @@ impl MapBrain {
             }
         }
         let recognition = winner.map_or(0.0, |w| act[w]);
-        let homing = self.homing.movement(&self.motivation, &seen, &mut act);
+        let homing = self
+            .homing
+            .movement(&self.motivation, &seen, self.params.homing_rt, &mut act);
         self.scratch.seen = seen;
         self.scratch.act = act;
         self.map.resize(self.places());
@@ -364,9 +406,21 @@ impl MapBrain {
         // since the previous place, for the link just crossed.
         let previous = self.place;
         let changed = winner.is_some() && previous.is_some() && winner != previous;
+        // dR/dt over the transition: the mean of the iterations since the last place
+        // change, so that a dangerous area crossed within one place still weakens the
+        // link made on leaving it (with `held`, the reward of this iteration).
+        self.transit.0 += self.reward;
+        self.transit.1 += 1;
+        let reward = if self.params.map.held || !changed {
+            self.reward
+        } else {
+            self.transit.0 / self.transit.1 as f32
+        };
+        if changed || previous.is_none() {
+            self.transit = (0.0, 0);
+        }
         if self.learning {
-            self.map
-                .step(winner, self.params.reward_rate + self.reward, 1.0);
+            self.map.step(winner, self.params.reward_rate + reward, 1.0);
             if let (true, Some(i), Some(j)) = (changed, previous, winner) {
                 let [dx, dy] = self.moved;
                 if dx.hypot(dy) > 1e-9 {
@@ -407,8 +461,10 @@ impl MapBrain {
         }
         if motivated && self.wandering > 0 {
             self.wandering -= 1;
+            self.mode = Mode::Wander;
             if changed {
                 self.target = Some(self.random_heading());
+                self.mode = Mode::Wander;
             }
             return;
         }
@@ -431,6 +487,7 @@ impl MapBrain {
                 // direction of the most recognised PerAc place brings it home.
                 self.plan.release();
                 self.target = Some(direction);
+                self.mode = Mode::Homing;
                 return;
             }
             if is_goal {
@@ -439,6 +496,7 @@ impl MapBrain {
                 self.plan.release();
                 if recognition + 1e-4 < last_recognition && !changed || self.target.is_none() {
                     self.target = Some(self.random_heading());
+                    self.mode = Mode::Climb;
                 }
                 return;
             }
@@ -465,11 +523,13 @@ impl MapBrain {
                     self.plan.release();
                     self.wandering = self.params.wander;
                     self.target = Some(self.random_heading());
+                    self.mode = Mode::Wander;
                     return;
                 }
                 if potential && self.fallback == 0 {
                     if let Some(d) = self.ascend(senses, place) {
                         self.target = Some(d);
+                        self.mode = Mode::Potential;
                         return;
                     }
                 }
@@ -500,10 +560,12 @@ impl MapBrain {
                     self.plan.inhibited[t] = true;
                     self.wandering = self.params.wander;
                     self.target = Some(self.random_heading());
+                    self.mode = Mode::Wander;
                     return;
                 }
                 if let Some(d) = sub.and_then(|j| self.way(place, j)) {
                     self.target = Some(d);
+                    self.mode = Mode::Subgoal;
                     return;
                 }
             }
@@ -514,11 +576,13 @@ impl MapBrain {
         if changed || self.target.is_none() {
             if let Some(d) = self.repelled(place) {
                 self.target = Some(d);
+                self.mode = Mode::Repelled;
                 return;
             }
             let turn = self.target.is_none() || self.rng.random::<f32>() < self.params.explore_turn;
             if turn {
                 self.target = Some(self.random_heading());
+                self.mode = Mode::Explore;
             }
         }
     }
@@ -606,6 +670,8 @@ impl Brain for MapBrain {
         out.set("map.links", &[self.links() as f32]);
         out.set("map.subgoal", &[f(self.plan.target)]);
         out.set("map.goal_activity", &[self.goal_activity()]);
+        out.set("map.mode", &[self.mode as u8 as f32]);
+        out.set("map.heading", &[self.target.unwrap_or(f32::NAN)]);
     }
 }
 

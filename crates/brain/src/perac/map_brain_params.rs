@@ -67,6 +67,16 @@ pub struct MapBrainParams {
     /// by this much to win. Ours: 0 (plain winner-take-all).
     #[serde(default)]
     pub switch_margin: f32,
+    /// Entering a goal zone recruits a place there (Section 6) unless a goal place of the
+    /// zone's motivation reads at least this; 0 turns it off. Ours: 0 (the detour's goal
+    /// is taught by PerAc places); the survival brain uses 0.97.
+    #[serde(default)]
+    pub source_rt: f32,
+    /// PerAc's goal places steer only when one reads at least this. Ours: 0 (any); the
+    /// survival brain, whose goal places are learned where it happened to leave a
+    /// source, uses RT.
+    #[serde(default)]
+    pub homing_rt: f32,
     /// How the gradient is followed. Ours: the sub-goal chain.
     #[serde(default)]
     pub navigation: Navigation,
@@ -98,6 +108,8 @@ impl Default for MapBrainParams {
             both_ways: false,
             explore_turn: 1.0,
             switch_margin: 0.0,
+            source_rt: 0.0,
+            homing_rt: 0.0,
             navigation: Navigation::Subgoals,
             probe: Probe::default(),
         }

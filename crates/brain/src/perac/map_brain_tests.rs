@@ -280,3 +280,56 @@ fn motivation_levels_keep_the_plan_unless_the_sign_changes() {
     b.motivate(0, -0.2);
     assert_eq!(b.plan.target, None, "attracting → repelling releases");
 }
+
+#[test]
+fn the_potential_ascent_heads_for_the_next_place_up_the_gradient() {
+    let mut b = hand_built(&ROUTE);
+    b.learning = false;
+    b.params.navigation = Navigation::Potential;
+    b.set_goal(4, 0);
+    b.motivate(0, 1.0);
+    // Between places 1 and 2 (x = 3.2, y = 1): the potential grows toward 2 and 3, so
+    // the heading is east-ish (within one probe direction of the way to place 2 or 3).
+    b.step(&senses_at([3.2, 1.0], 0.0, 0.0)).unwrap();
+    assert_eq!(b.mode, Mode::Potential);
+    let h = b.target.unwrap();
+    assert!((-PI / 8.0..=PI / 2.0 + 1e-4).contains(&h), "heading {h}");
+    // With the goal at place 0 instead, it heads west.
+    let mut b = hand_built(&ROUTE);
+    b.learning = false;
+    b.params.navigation = Navigation::Potential;
+    b.set_goal(0, 0);
+    b.motivate(0, 1.0);
+    b.step(&senses_at([3.2, 1.0], 0.0, 0.0)).unwrap();
+    assert!(
+        (b.target.unwrap().abs() - PI).abs() <= PI / 8.0 + 1e-4,
+        "{:?}",
+        b.target
+    );
+}
+
+#[test]
+fn entering_a_source_recruits_its_goal_place_there() {
+    let mut b = hand_built(&ROUTE);
+    b.params.source_rt = 0.97;
+    b.goal_zones.push((7, 0));
+    // Midway between 1 and 2, in zone 7: no goal place of motivation 0 yet, recruit.
+    let mut s = senses_at([3.25, 1.0], 0.0, 0.0);
+    s.zones = vec![7];
+    b.step(&s).unwrap();
+    assert_eq!(b.places(), 6);
+    assert_eq!(b.goals[0], vec![5]);
+    assert_eq!(b.place(), Some(5));
+    // Still there half a second later: recognised, no second recruitment.
+    let mut s = senses_at([3.25, 1.0], 0.0, 0.5);
+    s.zones = vec![7];
+    b.step(&s).unwrap();
+    assert_eq!(b.places(), 6);
+    // Off by default.
+    let mut b = hand_built(&ROUTE);
+    b.goal_zones.push((7, 0));
+    let mut s = senses_at([3.25, 1.0], 0.0, 0.0);
+    s.zones = vec![7];
+    b.step(&s).unwrap();
+    assert_eq!(b.places(), 5);
+}

@@ -11,8 +11,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::essential::{Contacts, EssentialParams, Essentials, Need};
-use super::map_brain::{MapBrain, MapBrainParams};
-use super::place_map::MapParams;
+use super::map_brain::{MapBrain, MapBrainParams, Navigation};
+use super::place_cells::PlaceCellParams;
 use crate::brain::{Brain, BrainError, Exports};
 use crate::senses::{Motor, Needs, Senses};
 
@@ -20,14 +20,16 @@ use crate::senses::{Motor, Needs, Senses};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SurvivalParams {
     /// The cognitive map; its motivations are the three needs (0 food, 1 water, 2 rest).
-    /// Ours for a life of hours in several rooms: λ = 3·10⁻⁵ per iteration (a link
-    /// unused for an hour keeps 80 % of its weight; the detour's 3·10⁻⁴ would keep 11 %),
-    /// links used both ways, exploration runs of four places.
+    /// Ours for a life of hours in several rooms: links used both ways, exploration runs
+    /// of four places, the potential's ascent (appendix), a place recruited at each
+    /// source (Section 6), PerAc goal places trusted only above RT, and a stall given up
+    /// after 10 s for 10 s of wandering.
     pub map: MapBrainParams,
     /// Eq 4, LT, HT and the viability range.
     pub essentials: EssentialParams,
-    /// dR/dt while in a dangerous zone (negative). Ours: −0.5, so C + dR/dt = 0.5 and a
-    /// link learned there reaches half the weight (paths through it look longer).
+    /// dR/dt while in a dangerous zone (negative), averaged over a transition between
+    /// places. Ours: −0.9, so a transition made entirely in a dangerous area is
+    /// reinforced with C + dR/dt = 0.1 (paths through it look longer).
     pub danger_reward: f32,
     /// Seconds per time unit of eq 4. Ours: 2 s, the time the robot takes to move its own
     /// size (0.3 m at 0.15 m/s) — the paper's animat moves one robot size per time step,
@@ -44,16 +46,17 @@ impl Default for SurvivalParams {
         Self {
             map: MapBrainParams {
                 motivations: 3,
-                map: MapParams {
-                    lambda: 3e-5,
-                    ..MapParams::default()
-                },
                 both_ways: true,
                 explore_turn: 0.25,
+                navigation: Navigation::Potential,
+                source_rt: 0.97,
+                homing_rt: PlaceCellParams::default().rt,
+                patience: 20,
+                wander: 20,
                 ..MapBrainParams::default()
             },
             essentials: EssentialParams::default(),
-            danger_reward: -0.5,
+            danger_reward: -0.9,
             time_unit: 2.0,
             look_back: 0.35,
         }
@@ -106,7 +109,7 @@ pub struct SurvivalBrain {
     /// learns (a protected first exploration, ours).
     #[serde(default = "yes")]
     pub living: bool,
-    /// The source just left: (need, odometry x, y where the animat left it).
+    /// The source just left: (need, x, y travelled since, m).
     #[serde(default)]
     pub left: Option<(usize, f64, f64)>,
 }
@@ -174,7 +177,15 @@ impl SurvivalBrain {
     /// "Turn back and look": remembers where a source was left, and once `look_back`
     /// away (with landmarks in sight) learns a goal place pointing back at it.
     fn look_back(&mut self, now: Contacts, senses: &Senses) {
-        let [x, y, _] = senses.odometry_pose;
+        // The way travelled since the source, from the step's odometry in the robot's
+        // frame turned by the compass (the integrated odometry pose drifts in heading
+        // over a long life; the compass does not).
+        if let Some((_, x, y)) = self.left.as_mut() {
+            let [fwd, left, _] = senses.odometry;
+            let (c, s) = (senses.compass.cos(), senses.compass.sin());
+            *x += fwd * c - left * s;
+            *y += fwd * s + left * c;
+        }
         let was = self.contacts;
         for (k, (before, after)) in [
             (was.food, now.food),
@@ -185,17 +196,16 @@ impl SurvivalBrain {
         .enumerate()
         {
             if before && !after {
-                self.left = Some((k, x, y));
+                self.left = Some((k, 0.0, 0.0));
             }
             if after {
                 self.left = None;
             }
         }
-        if let Some((k, x0, y0)) = self.left {
-            let (dx, dy) = (x0 - x, y0 - y);
-            if dx.hypot(dy) >= self.params.look_back && !senses.landmarks.is_empty() {
+        if let Some((k, x, y)) = self.left {
+            if x.hypot(y) >= self.params.look_back && !senses.landmarks.is_empty() {
                 self.left = None;
-                let back = dy.atan2(dx) as f32;
+                let back = (-y).atan2(-x) as f32;
                 self.map.learn_goal_place(k, back, senses);
             }
         }

@@ -73,7 +73,7 @@ fn a_dangerous_zone_turns_the_reward_negative() {
     let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
     b.step(&senses(0.0, &[3])).unwrap();
     assert!(b.in_danger);
-    assert_eq!(b.map.reward, -0.5);
+    assert_eq!(b.map.reward, -0.9);
     b.step(&senses(0.05, &[])).unwrap();
     assert!(!b.in_danger);
     assert_eq!(b.map.reward, 0.0);
@@ -141,4 +141,39 @@ fn a_held_animat_explores_with_its_needs_frozen() {
     assert_eq!(b.essentials.level, [20.0, 50.0, 80.0]);
     b.set_living(true);
     assert!(b.map.motivation[0] > 0.0 && b.map.motivation[2] < 0.0);
+}
+
+#[test]
+fn turning_back_to_look_learns_the_way_back_to_the_source() {
+    use crate::senses::Landmark;
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    // Heading north-east (compass π/4), leaving the nest (zone 2) and driving 0.5 m.
+    let heading = std::f64::consts::FRAC_PI_4;
+    let mut s = senses(0.0, &[2]);
+    s.compass = heading;
+    s.landmarks = vec![Landmark {
+        id: 1,
+        azimuth: 0.3,
+        distance: 2.0,
+    }];
+    b.step(&s).unwrap();
+    for k in 1..=20 {
+        let mut s = senses(k as f64 * 0.05, &[]);
+        s.compass = heading;
+        s.odometry = [0.025, 0.0, 0.0];
+        s.landmarks = vec![Landmark {
+            id: 1,
+            azimuth: 0.3,
+            distance: 2.0,
+        }];
+        b.step(&s).unwrap();
+    }
+    assert_eq!(b.map.goal_places(), 1, "one goal place after 0.35 m");
+    let d = b.map.homing.perac.directions[0].unwrap();
+    let expected = heading as f32 - std::f32::consts::PI;
+    assert!(
+        (d - expected).abs() < 1e-4,
+        "back to the nest: {d} vs {expected}"
+    );
+    assert_eq!(b.map.homing.motivation[0], 2, "a rest goal place");
 }
