@@ -175,6 +175,11 @@ pub(crate) fn params_from(
                 check(&key, v, (0.0..=1.0).contains(&v), "in [0, 1]")?;
                 p.homing_rt = v as f32;
             }
+            "stall_radius" => {
+                let v = num(&value)?;
+                check(&key, v, v >= 0.0, "a non-negative distance (m; 0: off)")?;
+                p.stall_radius = v as f32;
+            }
             "both_ways" => {
                 p.both_ways = value
                     .extract::<bool>()

@@ -108,6 +108,13 @@ pub struct MapBrain {
     /// local maximum of the interpolated potential, e.g. in a doorway).
     #[serde(default)]
     fallback: u32,
+    /// Dead-reckoned position (odometry steps turned by the compass; drifts, used only
+    /// over the last `2·patience` iterations).
+    #[serde(default)]
+    position: [f64; 2],
+    /// The positions of the last `2·patience` planning iterations.
+    #[serde(default)]
+    track: std::collections::VecDeque<[f32; 2]>,
     wandering: u32,
     next_time: f64,
     hold_until: f64,
@@ -162,6 +169,8 @@ impl MapBrain {
             chase: (None, 0),
             progress: (0.0, 0),
             fallback: 0,
+            position: [0.0; 2],
+            track: std::collections::VecDeque::new(),
             wandering: 0,
             next_time: 0.0,
             hold_until: 0.0,
@@ -350,6 +359,25 @@ impl MapBrain {
         best.and_then(|(j, _)| self.way(place, j))
     }
 
+    /// Whether the robot, planning, has stayed within `stall_radius` of where it is for
+    /// the last `2·patience` iterations (going round in circles, dithering in a doorway,
+    /// among overlapping places whose winner keeps changing). Records this iteration.
+    fn circling(&mut self) -> bool {
+        let n = 2 * self.params.patience as usize;
+        let here = [self.position[0] as f32, self.position[1] as f32];
+        self.track.push_back(here);
+        while self.track.len() > n {
+            self.track.pop_front();
+        }
+        let r = self.params.stall_radius;
+        r > 0.0
+            && self.track.len() == n
+            && self
+                .track
+                .iter()
+                .all(|p| (p[0] - here[0]).hypot(p[1] - here[1]) < r)
+    }
+
     fn random_heading(&mut self) -> f32 {
         self.rng.random_range(-PI..PI)
     }
@@ -516,10 +544,14 @@ impl MapBrain {
                     self.plan.release();
                 }
                 self.fallback = self.fallback.saturating_sub(1);
-                if self.dwell >= self.params.patience || self.progress.1 >= self.params.patience {
+                let circling = self.circling();
+                if circling
+                    || self.dwell >= self.params.patience
+                    || self.progress.1 >= self.params.patience
+                {
                     self.dwell = 0;
                     self.progress = (0.0, 0);
-                    self.dwell = 0;
+                    self.track.clear();
                     self.plan.release();
                     self.wandering = self.params.wander;
                     self.target = Some(self.random_heading());
@@ -634,6 +666,11 @@ impl Brain for MapBrain {
             let target = self.target.unwrap_or(senses.compass as f32) as f64;
             crate::steering::heading(target, senses.compass, p.heading_gain, p.speed)
         };
+        // Dead reckoning from odometry turned by the compass, for `circling`.
+        let [fwd, left, _] = senses.odometry;
+        let (c, s) = (senses.compass.cos(), senses.compass.sin());
+        self.position[0] += fwd * c - left * s;
+        self.position[1] += fwd * s + left * c;
         // The movement since the last place: heading × commanded forward distance.
         let d = motor.forward * senses.dt;
         self.moved[0] += d * senses.compass.cos();
@@ -652,6 +689,7 @@ impl Brain for MapBrain {
         self.chase = (None, 0);
         self.progress = (0.0, 0);
         self.fallback = 0;
+        self.track.clear();
         self.wandering = 0;
         self.next_time = 0.0;
         self.hold_until = 0.0;

@@ -77,6 +77,11 @@ pub struct MapBrainParams {
     /// source, uses RT.
     #[serde(default)]
     pub homing_rt: f32,
+    /// While planning, a robot that stayed within this distance (m) of where it is for
+    /// the last 2·`patience` iterations is going round in circles: it wanders for a
+    /// while. 0 turns it off. Ours: 0; the survival brain uses 0.5 m.
+    #[serde(default)]
+    pub stall_radius: f32,
     /// How the gradient is followed. Ours: the sub-goal chain.
     #[serde(default)]
     pub navigation: Navigation,
@@ -110,6 +115,7 @@ impl Default for MapBrainParams {
             switch_margin: 0.0,
             source_rt: 0.0,
             homing_rt: 0.0,
+            stall_radius: 0.0,
             navigation: Navigation::Subgoals,
             probe: Probe::default(),
         }

@@ -53,6 +53,7 @@ impl Default for SurvivalParams {
                 homing_rt: PlaceCellParams::default().rt,
                 patience: 20,
                 wander: 20,
+                stall_radius: 0.5,
                 ..MapBrainParams::default()
             },
             essentials: EssentialParams::default(),
