@@ -151,10 +151,11 @@ pub(crate) fn params_from(
                 p.navigation = match v.as_str() {
                     "subgoals" => animat_brain::perac::Navigation::Subgoals,
                     "potential" => animat_brain::perac::Navigation::Potential,
+                    "attraction" => animat_brain::perac::Navigation::Attraction,
                     _ => {
                         return Err(Error::parameter(
                             key.as_str(),
-                            format!("must be 'subgoals' or 'potential', got {v:?}"),
+                            format!("must be 'subgoals', 'potential' or 'attraction', got {v:?}"),
                         )
                         .into())
                     }

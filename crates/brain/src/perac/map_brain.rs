@@ -48,6 +48,8 @@ pub enum Mode {
     Climb = 5,
     /// A few random headings after a stall.
     Wander = 6,
+    /// Climbing the recognition of the sub-goal.
+    Attraction = 7,
 }
 
 /// The learned state and the episode's state of the cognitive-map brain.
@@ -594,6 +596,13 @@ impl MapBrain {
                     self.target = Some(self.random_heading());
                     self.mode = Mode::Wander;
                     return;
+                }
+                if self.params.navigation == Navigation::Attraction {
+                    if let Some(d) = sub.and_then(|j| self.attraction(senses, j)) {
+                        self.target = Some(d);
+                        self.mode = Mode::Attraction;
+                        return;
+                    }
                 }
                 if let Some(d) = sub.and_then(|j| self.way(place, j)) {
                     self.target = Some(d);

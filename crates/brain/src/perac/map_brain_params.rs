@@ -17,6 +17,11 @@ pub enum Navigation {
     /// displacement whose predicted max_i Act_Pi·G_i over the places near the robot on
     /// the map is highest; the sub-goal chain where no displacement improves it.
     Potential,
+    /// The sub-goal chain, each sub-goal approached by climbing its own recognition over
+    /// neighbouring positions ("the most activated goal or subgoal in the neighborhood
+    /// ... is then selected and used to attract the animat in its vicinity", Section 5);
+    /// the link's learned movement where no displacement raises it.
+    Attraction,
 }
 
 /// Parameters of the cognitive-map brain.

@@ -333,3 +333,20 @@ fn entering_a_source_recruits_its_goal_place_there() {
     b.step(&s).unwrap();
     assert_eq!(b.places(), 5);
 }
+
+#[test]
+fn attraction_climbs_the_sub_goal_recognition() {
+    let mut b = hand_built(&ROUTE);
+    b.learning = false;
+    b.params.navigation = Navigation::Attraction;
+    b.set_goal(4, 0);
+    b.motivate(0, 1.0);
+    // Just south-west of place 1 (2.5, 1.0), recognised as 1: the sub-goal is 2 at
+    // (4, 1), east; the probes that raise its recognition point east-ish.
+    b.step(&senses_at([2.6, 0.9], 0.0, 0.0)).unwrap();
+    assert_eq!(b.place(), Some(1));
+    assert_eq!(b.subgoal(), Some(2));
+    assert_eq!(b.mode, Mode::Attraction);
+    let h = b.target.unwrap();
+    assert!(h.abs() <= PI / 4.0 + 1e-4, "heading {h}");
+}

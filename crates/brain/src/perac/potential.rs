@@ -143,6 +143,32 @@ impl MapBrain {
     }
 }
 
+impl MapBrain {
+    /// The heading of the probe that most raises place `j`'s recognition, when one
+    /// raises it.
+    pub(crate) fn attraction(&self, senses: &Senses, j: usize) -> Option<f32> {
+        let bearings: Vec<Bearing> = senses
+            .landmarks
+            .iter()
+            .map(|l| {
+                let theta = (senses.compass as f32 + l.azimuth).rem_euclid(TAU);
+                (l.id, theta, l.distance)
+            })
+            .collect();
+        let g: Vec<f32> = (0..=j).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
+        let mut scratch = Vec::new();
+        let (heading, there, here) = ascent(
+            &self.cells,
+            &[j],
+            &g,
+            &bearings,
+            self.params.probe,
+            &mut scratch,
+        )?;
+        (there > here + 1e-4).then_some(heading)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
