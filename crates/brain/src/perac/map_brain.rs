@@ -88,7 +88,7 @@ pub struct MapBrain {
     /// reward while crossing a dangerous area, Section 6.1).
     #[serde(default)]
     pub reward: f32,
-    /// Σ reward and iterations since the last place change.
+    /// The most negative reward and the iterations since the last place change.
     #[serde(default)]
     transit: (f32, u32),
     rng: ChaCha8Rng,
@@ -436,15 +436,15 @@ impl MapBrain {
         // since the previous place, for the link just crossed.
         let previous = self.place;
         let changed = winner.is_some() && previous.is_some() && winner != previous;
-        // dR/dt over the transition: the mean of the iterations since the last place
-        // change, so that a dangerous area crossed within one place still weakens the
-        // link made on leaving it (with `held`, the reward of this iteration).
-        self.transit.0 += self.reward;
+        // dR/dt over the transition: the most negative of the iterations since the
+        // last place change, so that a dangerous area crossed within one place still
+        // weakens the link made on leaving it (with `held`, this iteration's).
+        self.transit.0 = self.transit.0.min(self.reward);
         self.transit.1 += 1;
         let reward = if self.params.map.held || !changed {
             self.reward
         } else {
-            self.transit.0 / self.transit.1 as f32
+            self.transit.0
         };
         if changed || previous.is_none() {
             self.transit = (0.0, 0);
