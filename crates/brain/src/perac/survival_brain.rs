@@ -27,8 +27,8 @@ pub struct SurvivalParams {
     pub map: MapBrainParams,
     /// Eq 4, LT, HT and the viability range.
     pub essentials: EssentialParams,
-    /// dR/dt while in a dangerous zone (negative), averaged over a transition between
-    /// places. Ours: −0.9, so a transition made entirely in a dangerous area is
+    /// dR/dt while in a dangerous zone (negative); a transition between places that
+    /// touched one is reinforced with it. Ours: −0.9, so such a transition is
     /// reinforced with C + dR/dt = 0.1 (paths through it look longer).
     pub danger_reward: f32,
     /// Seconds per time unit of eq 4. Ours: 2 s, the time the robot takes to move its own
