@@ -3,6 +3,7 @@
 use super::*;
 use crate::perac::perac::direction_to;
 use crate::senses::{Landmark, Range};
+use std::f32::consts::PI;
 
 const LANDMARKS: [(u32, [f32; 2]); 4] = [
     (1, [5.0, 0.0]),
