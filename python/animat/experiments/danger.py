@@ -19,7 +19,7 @@ import numpy as np
 
 from animat._animat import Arena, ParameterError, SurvivalBrain, World
 from animat.experiments.common import resolve_arena, split_seed
-from animat.experiments.life import NEEDS, Life, live, summary_params, zone_indices
+from animat.experiments.life import NEEDS, Life, animat, live, summary_params, zone_indices
 from animat.runfolder import RunFolder, flat_table, toml_table
 
 __all__ = ["danger"]
@@ -68,14 +68,7 @@ def danger(
         # The same animat (seeds) with and without the negative reward.
         for case in ("with", "without"):
             world = World(arena, seed=seeds[2 * n], dt=dt)
-            brain = SurvivalBrain(
-                food=kinds["food"],
-                water=kinds["water"],
-                nest=kinds["nest"],
-                danger=kinds["danger"] if case == "with" else [],
-                seed=seeds[2 * n + 1],
-                **(brain_params or {}),
-            )
+            brain = animat(kinds, seed=seeds[2 * n + 1], danger=case == "with", params=brain_params)
             runs[case].append(
                 live(
                     world,

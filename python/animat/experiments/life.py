@@ -15,7 +15,7 @@ import numpy as np
 from animat._animat import Arena, ParameterError, SurvivalBrain, World
 from animat.sim import simulate
 
-__all__ = ["Life", "live", "zone_indices", "place_positions"]
+__all__ = ["Life", "animat", "live", "zone_indices", "place_positions"]
 
 NEEDS = ("food", "water", "rest")
 
@@ -28,6 +28,25 @@ def zone_indices(arena: Arena) -> dict[str, list[int]]:
         if z["kind"] in out:
             out[z["kind"]].append(i)
     return out
+
+
+def animat(
+    kinds: dict[str, list[int]],
+    *,
+    seed: int,
+    danger: bool = True,
+    params: dict[str, Any] | None = None,
+) -> SurvivalBrain:
+    """A newborn `SurvivalBrain` for an arena's zones (`zone_indices`); `danger=False`
+    ignores the dangerous zones (no negative reward)."""
+    return SurvivalBrain(
+        food=kinds["food"],
+        water=kinds["water"],
+        nest=kinds["nest"],
+        danger=kinds["danger"] if danger else [],
+        seed=seed,
+        **(params or {}),
+    )
 
 
 @dataclass

@@ -17,7 +17,14 @@ import numpy as np
 
 from animat._animat import Arena, SurvivalBrain, World
 from animat.experiments.common import resolve_arena, split_seed
-from animat.experiments.life import NEEDS, live, place_positions, summary_params, zone_indices
+from animat.experiments.life import (
+    NEEDS,
+    animat,
+    live,
+    place_positions,
+    summary_params,
+    zone_indices,
+)
 from animat.runfolder import RunFolder, flat_table, toml_table
 
 __all__ = ["survival"]
@@ -42,14 +49,7 @@ def survival(
     world_seed, brain_seed, _ = split_seed(seed)
     t0 = time.perf_counter()
     world = World(arena, seed=world_seed, dt=dt)
-    brain = SurvivalBrain(
-        food=kinds["food"],
-        water=kinds["water"],
-        nest=kinds["nest"],
-        danger=kinds["danger"],
-        seed=brain_seed,
-        **(brain_params or {}),
-    )
+    brain = animat(kinds, seed=brain_seed, params=brain_params)
     life = live(world, brain, hours=hours, explore_s=explore_s, explore_max_s=explore_max_s, dt=dt)
     e = brain.params["essentials"]
     comfort = life.comfort(e["lt"], e["ht"])

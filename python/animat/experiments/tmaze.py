@@ -23,9 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from animat._animat import Arena, ParameterError, SurvivalBrain, World
+from animat._animat import Arena, ParameterError, World
 from animat.experiments.common import resolve_arena, split_seed
-from animat.experiments.life import NEEDS, live, summary_params, zone_indices
+from animat.experiments.life import NEEDS, animat, live, summary_params, zone_indices
 from animat.runfolder import RunFolder, flat_table, toml_table
 
 __all__ = ["arm_of", "crossings", "tmaze"]
@@ -86,13 +86,7 @@ def tmaze(
     world_seed, brain_seed, _ = split_seed(seed)
     t0 = time.perf_counter()
     world = World(arena, seed=world_seed, dt=dt)
-    brain = SurvivalBrain(
-        food=kinds["food"],
-        water=kinds["water"],
-        nest=kinds["nest"],
-        seed=brain_seed,
-        **(brain_params or {}),
-    )
+    brain = animat(kinds, seed=brain_seed, danger=False, params=brain_params)
     life = live(world, brain, hours=hours, explore_s=explore_s, explore_max_s=explore_s, dt=dt)
     alive = int(life.alive.sum())
     cross = crossings(life.pose[:alive, :2])

@@ -100,6 +100,18 @@ pub fn ascent(
     })
 }
 
+/// The landmarks seen now as (identity, absolute azimuth, distance).
+fn bearings(senses: &Senses) -> Vec<Bearing> {
+    senses
+        .landmarks
+        .iter()
+        .map(|l| {
+            let theta = (senses.compass as f32 + l.azimuth).rem_euclid(TAU);
+            (l.id, theta, l.distance)
+        })
+        .collect()
+}
+
 impl MapBrain {
     /// The heading of the potential's ascent over the recognised place and its
     /// neighbours on the map (two links away), when a displacement improves it.
@@ -122,14 +134,7 @@ impl MapBrain {
             near.sort_unstable();
             near.dedup();
         }
-        let bearings: Vec<Bearing> = senses
-            .landmarks
-            .iter()
-            .map(|l| {
-                let theta = (senses.compass as f32 + l.azimuth).rem_euclid(TAU);
-                (l.id, theta, l.distance)
-            })
-            .collect();
+        let bearings = bearings(senses);
         let mut scratch = Vec::new();
         let (heading, there, here) = ascent(
             &self.cells,
@@ -147,14 +152,7 @@ impl MapBrain {
     /// The heading of the probe that most raises place `j`'s recognition, when one
     /// raises it.
     pub(crate) fn attraction(&self, senses: &Senses, j: usize) -> Option<f32> {
-        let bearings: Vec<Bearing> = senses
-            .landmarks
-            .iter()
-            .map(|l| {
-                let theta = (senses.compass as f32 + l.azimuth).rem_euclid(TAU);
-                (l.id, theta, l.distance)
-            })
-            .collect();
+        let bearings = bearings(senses);
         let g: Vec<f32> = (0..=j).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
         let mut scratch = Vec::new();
         let (heading, there, here) = ascent(
