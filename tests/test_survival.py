@@ -53,6 +53,7 @@ def test_survival_small_run_learns_every_source_and_saves_identical(tmp_path) ->
         assert 0.0 <= s[f"survival.comfort_fraction.{n}"] <= 1.0
     assert (tmp_path / "s" / "figures" / "essentials.png").stat().st_size > 0
     assert (tmp_path / "s" / "figures" / "place_graph.png").stat().st_size > 0
+    assert (tmp_path / "s" / "recording.rrd").stat().st_size > 0
     b = SurvivalBrain.load(tmp_path / "s" / "brain.json")
     assert SurvivalBrain.from_json(b.to_json()) == b
     assert b.place_count == s["survival.map_places"]

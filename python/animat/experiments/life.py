@@ -65,6 +65,8 @@ class Life:
     events: list[tuple[int, str, float]] = field(default_factory=list)
     explore_pose: np.ndarray | None = None
     explore_place: np.ndarray | None = None
+    #: The last chunk of the life as a `Trace` (for the recording).
+    last: Any = None
 
     @property
     def time_alive_s(self) -> float:
@@ -130,6 +132,7 @@ def live(
     done = 0
     parts: dict[str, list[np.ndarray]] = {k: [] for k in ("pose", "lv", "al", "dg", "pl", "mo")}
     events: list[tuple[int, str, float]] = []
+    tr = None
     while done < total and brain.alive:
         n = min(chunk, total - done)
         tr = simulate(world, brain, n, progress=False)
@@ -156,6 +159,7 @@ def live(
         events=events,
         explore_pose=np.concatenate(xs) if xs else None,
         explore_place=np.concatenate(ps).astype(np.int64) if ps else None,
+        last=tr,
     )
 
 

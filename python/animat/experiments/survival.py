@@ -41,6 +41,8 @@ def survival(
     dt: float = 0.05,
     progress: bool | None = None,
     brain_params: dict[str, Any] | None = None,
+    spawn: bool = False,
+    connect: str | None = None,
     **_ignored: Any,
 ) -> dict[str, Any]:
     """Run the experiment; write the run folder to `out` if given; return the summary."""
@@ -103,13 +105,17 @@ def survival(
         alive=life.alive,
         place=life.place,
     )
-    _figures(folder, arena, brain, life, e)
+    pos = _figures(folder, arena, brain, life, e)
+    if life.last is not None:
+        _record(life.last, arena, brain, pos, folder, spawn=spawn, connect=connect)
     brain.save(folder.file("brain.json"))
     folder.write_json("summary.json", summary)
     return summary
 
 
-def _figures(folder: RunFolder, arena: Arena, brain: SurvivalBrain, life: Any, e: dict) -> None:
+def _figures(
+    folder: RunFolder, arena: Arena, brain: SurvivalBrain, life: Any, e: dict
+) -> np.ndarray:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -163,3 +169,66 @@ def _figures(folder: RunFolder, arena: Arena, brain: SurvivalBrain, life: Any, e
     fig.tight_layout()
     fig.savefig(folder.file("figures/place_graph.png"), dpi=120)
     plt.close(fig)
+    return pos
+
+
+def _record(
+    trace: Any,
+    arena: Arena,
+    brain: SurvivalBrain,
+    pos: np.ndarray,
+    folder: RunFolder,
+    *,
+    spawn: bool,
+    connect: str | None,
+) -> None:
+    """recording.rrd: the life's last chunk (its essential variables and the map's
+    exports as plots) over the learned places, links and goals."""
+    import rerun as rr
+
+    from animat.recording import record
+
+    m = brain.map_brain()
+    pairs, w = m.link_pairs(), m.link_weights()
+
+    def extra(rec: rr.RecordingStream, flip: Any) -> None:
+        ok = np.isfinite(pos).all(axis=1)
+        if ok.any():
+            rec.log(
+                "arena/brain/places",
+                rr.Points2D(flip(pos[ok]), radii=0.04, colors=[150, 150, 150]),
+                static=True,
+            )
+        strips = [flip(np.array([pos[i], pos[j]])) for i, j in pairs if ok[i] and ok[j] and i != j]
+        weights = [
+            float(x) for (i, j), x in zip(pairs, w, strict=True) if ok[i] and ok[j] and i != j
+        ]
+        if strips:
+            rec.log(
+                "arena/brain/links",
+                rr.LineStrips2D(
+                    strips,
+                    radii=0.01,
+                    colors=[[40, 40, 40, int(40 + 200 * x)] for x in weights],
+                ),
+                static=True,
+            )
+        for k, (need, c) in enumerate(
+            zip(NEEDS, ([255, 127, 14], [31, 119, 180], [127, 127, 127]), strict=True)
+        ):
+            g = [i for i in brain.goals[k] if ok[i]]
+            if g:
+                rec.log(
+                    f"arena/brain/goals/{need}",
+                    rr.Points2D(flip(pos[g]), radii=0.08, colors=c),
+                    static=True,
+                )
+
+    record(
+        trace,
+        arena,
+        path=folder.file("recording.rrd"),
+        spawn=spawn,
+        connect=connect,
+        extra=extra,
+    )
