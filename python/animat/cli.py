@@ -54,6 +54,7 @@ def _run(args: argparse.Namespace) -> int:
             "t-maze": "t-maze",
             "survival": "survival",
             "danger": "danger",
+            "plus-maze": "plus-maze-front",
         }.get(args.experiment, "open-field")
     stem = Path(str(args.arena)).stem
     out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
@@ -73,12 +74,19 @@ def _run(args: argparse.Namespace) -> int:
     elif args.experiment in ("survival", "danger"):
         summary = run(hours=args.hours, **common)
     elif args.experiment in ("perac", "detour"):
-        summary = run(trials=args.trials, **common)
+        summary = run(trials=16 if args.trials is None else args.trials, **common)
+    elif args.experiment == "plus-maze":
+        summary = run(
+            trials=10 if args.trials is None else args.trials,
+            switch_every=args.switch_every,
+            network=args.network,
+            **common,
+        )
     else:
         summary = run(
             front_end=args.front_end,
             iterations=args.iterations,
-            trials=args.trials,
+            trials=16 if args.trials is None else args.trials,
             goal=args.goal,
             **common,
         )
@@ -124,7 +132,7 @@ def parser() -> argparse.ArgumentParser:
         help=(
             "preset name or arena TOML file "
             "(default: open-field; detour: two-rooms; t-maze, survival, danger: the preset of "
-            "that name)"
+            "that name; plus-maze: plus-maze-front)"
         ),
     )
     r.add_argument(
@@ -143,7 +151,22 @@ def parser() -> argparse.ArgumentParser:
         help="homing: brain iterations of the random walk (default: 3000, the paper's 45 min)",
     )
     r.add_argument(
-        "--trials", type=int, default=16, help="homing, perac: start positions (default: 16)"
+        "--trials",
+        type=int,
+        default=None,
+        help="homing, perac: start positions (default: 16); plus-maze: trials (default: 10)",
+    )
+    r.add_argument(
+        "--switch-every",
+        type=int,
+        default=4,
+        help="plus-maze: the goal moves to the next arm every N trials (default: 4; 0: never)",
+    )
+    r.add_argument(
+        "--network",
+        default=None,
+        metavar="TOML",
+        help="plus-maze: a network description file (default: the paper's Tables A1-A3)",
     )
     r.add_argument(
         "--goal",

@@ -6,6 +6,7 @@
 
 pub mod brain;
 pub mod commands;
+pub mod hippocampus;
 pub mod hmax;
 pub mod imitation;
 pub mod perac;

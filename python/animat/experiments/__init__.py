@@ -5,10 +5,21 @@ from animat.experiments.detour import detour
 from animat.experiments.explore import explore
 from animat.experiments.homing import homing
 from animat.experiments.perac import perac
+from animat.experiments.plusmaze import plusmaze
 from animat.experiments.survival import survival
 from animat.experiments.tmaze import tmaze
 
-__all__ = ["EXPERIMENTS", "danger", "detour", "explore", "homing", "perac", "survival", "tmaze"]
+__all__ = [
+    "EXPERIMENTS",
+    "danger",
+    "detour",
+    "explore",
+    "homing",
+    "perac",
+    "plusmaze",
+    "survival",
+    "tmaze",
+]
 
 #: Experiments by CLI name.
 EXPERIMENTS = {
@@ -17,6 +28,7 @@ EXPERIMENTS = {
     "explore": explore,
     "homing": homing,
     "perac": perac,
+    "plus-maze": plusmaze,
     "survival": survival,
     "t-maze": tmaze,
 }

@@ -146,6 +146,11 @@ pub struct ProjectionDescription {
     /// The learning rule.
     #[serde(default)]
     pub plasticity: Plasticity,
+    /// Input gain: multiplies the projection's input Σ_j w_ij s_j (default 1, ≥ 0). It
+    /// amplifies a pathway without changing its weights or how they learn
+    /// (docs/reproduction.md, paper 003, "input gain").
+    #[serde(default = "one")]
+    pub gain: f32,
 }
 
 /// A description error: the field path ("projections[3].to") and what is wrong.
@@ -280,10 +285,14 @@ impl ProjectionDescription {
             ("strength", self.strength),
             ("variation", self.variation),
             ("persistence", self.persistence),
+            ("gain", self.gain),
         ] {
             if !v.is_finite() {
                 return Err(DescriptionError::new(f(name), "must be finite"));
             }
+        }
+        if self.gain < 0.0 {
+            return Err(DescriptionError::new(f("gain"), "must be ≥ 0"));
         }
         if !(0.0..=1.0).contains(&self.probability) {
             return Err(DescriptionError::new(f("probability"), "must be in [0, 1]"));

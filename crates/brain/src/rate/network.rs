@@ -105,6 +105,9 @@ pub struct Projection {
     pub synapses: Csr,
     /// Synaptic persistence φ.
     pub persistence: f32,
+    /// Input gain (multiplies Σ_j w_ij s_j; 1 in the printed tables).
+    #[serde(default = "unit_gain")]
+    pub gain: f32,
     /// Whether the contribution is gated by the target's δvdep.
     pub voltage_dependent: bool,
     /// Whether the weights are negative.
@@ -118,6 +121,10 @@ pub struct Projection {
     /// Σ_j w_ij of each postsynaptic unit, kept for projections from a theta area
     /// (whose units share one activity); empty otherwise.
     pub row_sum: Vec<f32>,
+}
+
+fn unit_gain() -> f32 {
+    1.0
 }
 
 impl Projection {
@@ -213,6 +220,7 @@ impl Network {
                 to,
                 synapses,
                 persistence: p.persistence,
+                gain: p.gain,
                 voltage_dependent: p.voltage_dependent,
                 inhibitory: areas[from].inhibitory,
                 plasticity: p.plasticity,
@@ -386,6 +394,10 @@ impl Network {
                 } else {
                     p.synapses.mat_vec(pre, fresh);
                 }
+            }
+            if p.gain != 1.0 {
+                let g = p.gain;
+                fresh.iter_mut().for_each(|f| *f *= g);
             }
             if p.persistence < 1.0 {
                 let phi = p.persistence;

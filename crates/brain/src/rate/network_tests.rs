@@ -300,7 +300,13 @@ fn readout_peak_is_the_direction_of_a_noisy_hill() {
 fn the_paper_description_parses_and_builds_with_the_expected_counts() {
     let desc = NetworkDescription::paper003();
     assert_eq!(desc.areas.len(), 20, "19 areas of Table A1 + TR");
-    assert_eq!(desc.projections.len(), 37, "29 (A2) + 7 (A3) + CA1→Mhdg");
+    assert_eq!(
+        desc.projections.len(),
+        38,
+        "29 (A2) + 7 (A3) + CA1→Mhdg + HD→Mhdg"
+    );
+    let gains = desc.projections.iter().filter(|p| p.gain != 1.0).count();
+    assert_eq!(gains, 10, "the input gains of docs/reproduction.md");
     let bcm = desc
         .projections
         .iter()
@@ -331,9 +337,9 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
             a.name
         );
     }
-    // With the tables as printed the activity fades along the chain: it reaches IT,
-    // ANT and EC, but (DECISIONS.md) hardly the hippocampus proper.
-    for area in ["IT", "ANT", "ECII&III"] {
+    // With the input gains (docs/reproduction.md) the activity reaches the
+    // hippocampus proper and the motor area.
+    for area in ["IT", "ANT", "ECII&III", "DG", "CA3", "CA1", "Mhdg"] {
         assert!(
             n.activity(area).unwrap().iter().any(|&x| x > 0.0),
             "{area} is active"
@@ -343,6 +349,23 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
 
 fn err(toml: &str) -> String {
     NetworkDescription::from_toml(toml).unwrap_err().field
+}
+
+#[test]
+fn gains_multiply_the_input_and_are_checked() {
+    let toml = |gain: f32| {
+        format!(
+            "[[areas]]\nname = \"X\"\nrows = 1\ncols = 1\nrole = \"input\"\n\
+             [[areas]]\nname = \"H\"\nrows = 1\ncols = 1\n\
+             [[projections]]\nfrom = \"X\"\nto = \"H\"\ntopology = {{ type = \"nontopo\" }}\n\
+             probability = 1\nstrength = 0.2\ngain = {gain}\n"
+        )
+    };
+    let mut n = net(&toml(3.0));
+    n.set_input("X", &[1.0]).unwrap();
+    n.cycle();
+    assert!(close(n.activity("H").unwrap()[0], 0.6f64.tanh()));
+    assert_eq!(err(&toml(-1.0)), "projections[0].gain");
 }
 
 #[test]

@@ -1,0 +1,340 @@
+//! [`HippocampusBrain`]: HMAX + colour + HD cells → the rate network → Mhdg → readout.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::brain::BrainError;
+use crate::hmax::{Hmax, HmaxParams};
+use crate::rate::{
+    HeadDirectionCells, Network, NetworkDescription, PopulationReadout, ReadoutParams, Reward,
+};
+use crate::senses::Image;
+
+/// The brain's own parameters (the network's are in its description).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct HippocampusParams {
+    /// Seed of the wiring and of the prototype sampling.
+    pub seed: u64,
+    /// HMAX prototypes in all (256 fill the paper's 16 × 16 V1shape one to one).
+    pub prototypes: usize,
+    /// The first views the prototypes are sampled from (an equal share from each).
+    pub prototype_views: usize,
+    /// Silence the network before each view (each view's 13 cycles start from rest).
+    pub reset_per_view: bool,
+    /// Contrast-normalise C2 before V1shape: [(C2 − mean) / (max − mean)]⁺ over the
+    /// prototypes, so V1shape carries which prototypes this view matches best (raw C2
+    /// is high for every prototype on every view of the maze).
+    pub shape_contrast: bool,
+    /// The HMAX and colour front end.
+    pub hmax: HmaxParams,
+    /// The Mhdg population readout.
+    pub readout: ReadoutParams,
+}
+
+impl Default for HippocampusParams {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            prototypes: 256,
+            prototype_views: 4,
+            reset_per_view: true,
+            shape_contrast: true,
+            hmax: HmaxParams::default(),
+            readout: ReadoutParams::default(),
+        }
+    }
+}
+
+/// What [`HippocampusBrain::decide`] chose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Decision {
+    /// The readout's direction of the summed Mhdg (degrees in [0, 360)), if any
+    /// activity.
+    pub decoded: Option<f32>,
+    /// Index of the chosen view (of those given to `view` since the last decision).
+    pub choice: usize,
+    /// The chosen view's compass heading (degrees).
+    pub heading: f32,
+    /// The summed Mhdg.
+    pub mhdg: Vec<f32>,
+}
+
+/// Paper 003's nervous system (see the module documentation).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HippocampusBrain {
+    params: HippocampusParams,
+    network: Network,
+    hmax: Hmax,
+    readout: PopulationReadout,
+    rng: ChaCha8Rng,
+    /// Images perceived so far.
+    views_seen: usize,
+    /// Σ Mhdg over the views since the last decision.
+    mhdg_sum: Vec<f32>,
+    /// The compass headings (degrees) of those views.
+    view_headings: Vec<f32>,
+    /// The last decoded direction.
+    decoded: Option<f32>,
+    /// Inputs, reused.
+    #[serde(skip)]
+    buffers: Buffers,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Buffers {
+    shape: Vec<f32>,
+    colour: Vec<f32>,
+    hd: Vec<f32>,
+}
+
+impl PartialEq for Buffers {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// The areas the brain drives or reads by name.
+pub const REQUIRED_AREAS: [&str; 5] = ["V1shape", "V1color", "HD", "Mhdg", "CA1"];
+
+impl HippocampusBrain {
+    /// A brain wired from `description` (e.g. [`NetworkDescription::paper003`]). The
+    /// error is "field: message".
+    pub fn new(
+        params: HippocampusParams,
+        description: &NetworkDescription,
+    ) -> Result<Self, String> {
+        params.hmax.validate().map_err(|e| format!("hmax: {e}"))?;
+        if params.prototypes == 0 {
+            return Err("prototypes: must be positive".into());
+        }
+        if params.prototype_views == 0 {
+            return Err("prototype_views: must be positive".into());
+        }
+        let network = Network::new(description, params.seed)
+            .map_err(|e| format!("network.{}: {}", e.field, e.message))?;
+        for name in REQUIRED_AREAS {
+            network
+                .area_index(name)
+                .map_err(|_| format!("network: needs an area named {name:?}"))?;
+        }
+        let mhdg = network.activity("Mhdg").expect("checked").len();
+        let readout = PopulationReadout::new(ReadoutParams {
+            n: mhdg,
+            ..params.readout
+        });
+        Ok(Self {
+            params,
+            network,
+            hmax: Hmax::try_new(params.hmax).map_err(|e| e.0)?,
+            readout,
+            rng: ChaCha8Rng::seed_from_u64(params.seed ^ 0x4d41_5a45),
+            views_seen: 0,
+            mhdg_sum: vec![0.0; mhdg],
+            view_headings: Vec::new(),
+            decoded: None,
+            buffers: Buffers::default(),
+        })
+    }
+
+    /// The paper's network (`paper003.toml`) with `params`.
+    pub fn paper003(params: HippocampusParams) -> Self {
+        Self::new(params, &NetworkDescription::paper003()).expect("paper003 is valid")
+    }
+
+    /// Its parameters.
+    pub fn params(&self) -> &HippocampusParams {
+        &self.params
+    }
+
+    /// The rate network (areas, projections, weights).
+    pub fn network(&self) -> &Network {
+        &self.network
+    }
+
+    /// The visual front end.
+    pub fn hmax(&self) -> &Hmax {
+        &self.hmax
+    }
+
+    /// Images perceived so far.
+    pub fn views_seen(&self) -> usize {
+        self.views_seen
+    }
+
+    /// Σ Mhdg over the views since the last decision.
+    pub fn mhdg_sum(&self) -> &[f32] {
+        &self.mhdg_sum
+    }
+
+    /// The last decoded direction (degrees).
+    pub fn decoded(&self) -> Option<f32> {
+        self.decoded
+    }
+
+    /// Perceives `image` at compass heading `compass` (radians) and sets V1shape,
+    /// V1color and HD. Among the first `prototype_views` images, samples its share of
+    /// the prototypes from each first.
+    fn perceive(&mut self, image: &Image, compass: f64) -> Result<(), BrainError> {
+        if !compass.is_finite() {
+            return Err(BrainError("compass: must be finite".into()));
+        }
+        self.hmax.perceive(image)?;
+        if self.views_seen < self.params.prototype_views {
+            let share = self.params.prototypes.div_ceil(self.params.prototype_views);
+            let left = self
+                .params
+                .prototypes
+                .saturating_sub(self.hmax.prototypes().len());
+            self.hmax.sample_prototypes(share.min(left), &mut self.rng);
+        }
+        self.views_seen += 1;
+        let net = &mut self.network;
+        let b = &mut self.buffers;
+        b.shape
+            .resize(net.activity("V1shape").expect("checked").len(), 0.0);
+        b.colour
+            .resize(net.activity("V1color").expect("checked").len(), 0.0);
+        self.hmax.v1shape_into(&mut b.shape);
+        if self.params.shape_contrast {
+            let n = self.hmax.c2().len().min(b.shape.len());
+            contrast(&mut b.shape[..n]);
+        }
+        self.hmax.v1color_into(&mut b.colour);
+        let hd = HeadDirectionCells {
+            n: net.activity("HD").expect("checked").len(),
+        };
+        hd.activity(compass as f32, &mut b.hd);
+        if self.params.reset_per_view {
+            net.reset_activity();
+        }
+        let err = |e: crate::rate::NetworkError| BrainError(e.to_string());
+        net.set_input("V1shape", &b.shape).map_err(err)?;
+        net.set_input("V1color", &b.colour).map_err(err)?;
+        net.set_input("HD", &b.hd).map_err(err)?;
+        Ok(())
+    }
+
+    /// One view of Algorithm 1's look-around: perceive, run the network's cycles per
+    /// input (13) with a BCM step after each (no reward; none with `learn` false, a
+    /// probe), then add Mhdg to the sum.
+    pub fn view(&mut self, image: &Image, compass: f64, learn: bool) -> Result<(), BrainError> {
+        self.perceive(image, compass)?;
+        let n = self.network.cycles_per_input() as usize;
+        if learn {
+            self.network.run_and_learn(n, Reward::None);
+        } else {
+            for _ in 0..n {
+                self.network.cycle();
+            }
+        }
+        let m = self.network.activity("Mhdg").expect("checked");
+        self.mhdg_sum.iter_mut().zip(m).for_each(|(s, &x)| *s += x);
+        self.view_headings
+            .push((compass.to_degrees() as f32).rem_euclid(360.0));
+        Ok(())
+    }
+
+    /// Decoding(S_Mhdg): the readout's direction of the summed Mhdg restricted to the
+    /// units within 45° of a viewed direction (so never back, which was not viewed),
+    /// and the viewed direction nearest it. With no activity
+    /// at all, the view whose heading has the most Mhdg activity. Clears the sum and
+    /// the views. `None` when no view was given.
+    pub fn decide(&mut self) -> Option<Decision> {
+        if self.view_headings.is_empty() {
+            return None;
+        }
+        // Only the viewed directions are candidates ("never back"): the units farther
+        // than 45° from every view are masked before decoding.
+        let n = self.mhdg_sum.len().max(1) as f32;
+        let masked: Vec<f32> = (0..self.mhdg_sum.len())
+            .map(|k| {
+                let pref = 360.0 * k as f32 / n;
+                let near = self
+                    .view_headings
+                    .iter()
+                    .any(|&h| angle_between(h, pref) <= 45.0);
+                if near {
+                    self.mhdg_sum[k]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let decoded = self.readout.decode(&masked);
+        let unit = |deg: f32| ((deg / 360.0 * n).round() as usize) % self.mhdg_sum.len();
+        let choice = match decoded {
+            Some(d) => (0..self.view_headings.len())
+                .min_by(|&a, &b| {
+                    angle_between(self.view_headings[a], d)
+                        .total_cmp(&angle_between(self.view_headings[b], d))
+                })
+                .expect("non-empty"),
+            None => (0..self.view_headings.len())
+                .max_by(|&a, &b| {
+                    let (ua, ub) = (unit(self.view_headings[a]), unit(self.view_headings[b]));
+                    self.mhdg_sum[ua]
+                        .total_cmp(&self.mhdg_sum[ub])
+                        .then(b.cmp(&a))
+                })
+                .expect("non-empty"),
+        };
+        let d = Decision {
+            decoded,
+            choice,
+            heading: self.view_headings[choice],
+            mhdg: self.mhdg_sum.clone(),
+        };
+        self.decoded = decoded;
+        self.mhdg_sum.fill(0.0);
+        self.view_headings.clear();
+        Some(d)
+    }
+
+    /// RewardUpdate and the 13 learning cycles at the end of the chosen arm: perceive
+    /// `image` (the close view), then 13 × (one cycle, BCM + TD with a positive reward
+    /// if `found`, else a negative one).
+    pub fn reward(&mut self, image: &Image, compass: f64, found: bool) -> Result<(), BrainError> {
+        self.perceive(image, compass)?;
+        let n = self.network.cycles_per_input() as usize;
+        let r = if found {
+            Reward::Positive
+        } else {
+            Reward::Negative
+        };
+        self.network.run_and_learn(n, r);
+        Ok(())
+    }
+
+    /// Forgets the decision under way (the views summed so far); keeps what was
+    /// learned.
+    pub fn reset(&mut self) {
+        self.mhdg_sum.fill(0.0);
+        self.view_headings.clear();
+        self.network.reset_activity();
+    }
+}
+
+/// [(x − mean) / (max − mean)]⁺ in place (all 0 when flat).
+fn contrast(x: &mut [f32]) {
+    if x.is_empty() {
+        return;
+    }
+    let mean = x.iter().sum::<f32>() / x.len() as f32;
+    let max = x.iter().copied().fold(f32::MIN, f32::max);
+    let span = max - mean;
+    for v in x.iter_mut() {
+        *v = if span > 1e-6 {
+            ((*v - mean) / span).max(0.0)
+        } else {
+            0.0
+        };
+    }
+}
+
+/// |a − b| in degrees on the circle, in [0, 180].
+fn angle_between(a: f32, b: f32) -> f32 {
+    let d = (a - b).rem_euclid(360.0);
+    d.min(360.0 - d)
+}

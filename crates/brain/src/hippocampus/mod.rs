@@ -1,0 +1,25 @@
+//! Paper 003's whole nervous system (Huang, Tang & Tian 2014, Fig. 1): the front
+//! camera's image through HMAX (C2 → V1shape) and the colour channels (→ V1color), the
+//! compass through the head-direction cells (eq 1 → HD → ANT), the rate-coded network
+//! of Tables A1–A3 ([`crate::rate::Network`]) run 13 cycles per view with the theta
+//! rhythm, Mhdg summed over the views of a decision and decoded by the population
+//! readout, and the TD reward learning of CA1 → Mhdg (BCM inside the hippocampus).
+//!
+//! The brain perceives, decides and learns; it does not drive. Algorithm 1's motor
+//! part (drive to the intersection, turn in place to look forward, left and right,
+//! drive to the end of the chosen arm, feel the platform) is the experiment's
+//! (`python/animat/experiments/plusmaze.py`): one call per step of the algorithm,
+//!
+//! 1. [`HippocampusBrain::view`] for each of the three views (GetInput, StateUpdate,
+//!    HMAX, 13 cycles with BCM, S_Mhdg += S_Mhdg),
+//! 2. [`HippocampusBrain::decide`] (Decoding(S_Mhdg); the viewed direction nearest the
+//!    decoded one: never back),
+//! 3. [`HippocampusBrain::reward`] at the end of the arm (RewardUpdate and 13 cycles of
+//!    learning).
+
+mod brain;
+
+pub use brain::{Decision, HippocampusBrain, HippocampusParams};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,502 @@
+//! `HippocampusBrain` (paper 003's nervous system) and `RateNetwork` (its rate-coded
+//! engine on any description), for Python.
+
+use std::sync::{Mutex, MutexGuard};
+
+use animat_brain::hippocampus::{HippocampusBrain as Rust, HippocampusParams};
+use animat_brain::rate::{Network, NetworkDescription, Reward};
+use animat_brain::Image;
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray3, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::{Error, Result};
+
+/// A network description from `network=`: None (the paper's Tables A1–A3), TOML text
+/// (a str holding a newline or "="), or a path to a TOML file.
+fn description(network: Option<&Bound<'_, PyAny>>) -> PyResult<NetworkDescription> {
+    let Some(obj) = network else {
+        return Ok(NetworkDescription::paper003());
+    };
+    let text = match obj.extract::<String>() {
+        Ok(s) if s.contains('\n') || s.contains('=') => s,
+        _ => {
+            let path: std::path::PathBuf = obj.extract().map_err(|_| {
+                Error::parameter("network", "must be TOML text or a path to a TOML file")
+            })?;
+            crate::persist::read(&path)?
+        }
+    };
+    NetworkDescription::from_toml(&text)
+        .map_err(|e| Error::parameter(format!("network.{}", e.field), e.message).into())
+}
+
+/// A camera image: a (rows, columns, 3) uint8 array, as `Senses.panorama`.
+fn image(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Image> {
+    let arr: PyReadonlyArray3<'_, u8> = obj
+        .extract()
+        .map_err(|_| Error::parameter(field, "must be a (rows, columns, 3) uint8 array"))?;
+    let shape = arr.shape();
+    if shape[2] != 3 || shape[0] == 0 || shape[1] == 0 {
+        return Err(Error::parameter(
+            field,
+            format!("must be (rows, columns, 3) with rows, columns > 0, got {shape:?}"),
+        )
+        .into());
+    }
+    let (rows, columns) = (shape[0], shape[1]);
+    let pixels = arr.as_array().iter().copied().collect();
+    Ok(Image {
+        rows,
+        columns,
+        pixels,
+        depth: vec![f32::INFINITY; columns],
+        hit: vec![-1; columns],
+    })
+}
+
+fn finite(field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::parameter(field, format!("must be finite, got {v}")))
+    }
+}
+
+fn reward_of(reward: Option<&str>) -> Result<Reward> {
+    match reward {
+        None | Some("none") => Ok(Reward::None),
+        Some("positive") => Ok(Reward::Positive),
+        Some("negative") => Ok(Reward::Negative),
+        Some(r) => Err(Error::parameter(
+            "reward",
+            format!("must be None, \"none\", \"positive\" or \"negative\", got {r:?}"),
+        )),
+    }
+}
+
+fn activity<'py>(
+    py: Python<'py>,
+    net: &Network,
+    area: &str,
+) -> PyResult<Bound<'py, PyArray2<f32>>> {
+    let i = net
+        .area_index(area)
+        .map_err(|e| Error::parameter("area", e.to_string()))?;
+    let a = &net.areas()[i];
+    let arr = Array2::from_shape_vec((a.shape.rows, a.shape.cols), a.activity.clone())
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+    Ok(arr.into_pyarray(py))
+}
+
+/// The weights of the first projection `source` → `target` as a dense (post, pre)
+/// matrix (0 where no synapse).
+fn weights<'py>(
+    py: Python<'py>,
+    net: &Network,
+    source: &str,
+    target: &str,
+) -> PyResult<Bound<'py, PyArray2<f32>>> {
+    fn e(f: &'static str) -> impl Fn(animat_brain::rate::NetworkError) -> Error {
+        move |err| Error::parameter(f, err.to_string())
+    }
+    net.area_index(source).map_err(e("source"))?;
+    net.area_index(target).map_err(e("target"))?;
+    let k = net
+        .projection_index(source, target)
+        .map_err(e("source"))?
+        .ok_or_else(|| {
+            Error::parameter("target", format!("no projection {source:?} → {target:?}"))
+        })?;
+    let p = &net.projections()[k];
+    let (post, pre) = (
+        net.areas()[p.to].shape.len(),
+        net.areas()[p.from].shape.len(),
+    );
+    let mut m = Array2::<f32>::zeros((post, pre));
+    for i in 0..post {
+        let r = p.synapses.range(i);
+        for (&j, &w) in p.synapses.pre[r.clone()].iter().zip(&p.synapses.weight[r]) {
+            m[[i, j as usize]] = w;
+        }
+    }
+    Ok(m.into_pyarray(py))
+}
+
+/// Paper 003's nervous system (Huang, Tang & Tian 2014): HMAX and colour vision, HD
+/// cells, the rate-coded hippocampus of Tables A1–A3, Mhdg and its readout. It
+/// perceives (`view`), decides (`decide`) and learns (`reward`); the experiment
+/// drives the robot.
+#[pyclass(frozen, module = "animat._animat")]
+pub struct HippocampusBrain {
+    pub(crate) inner: Mutex<Rust>,
+}
+
+impl HippocampusBrain {
+    /// Locks the brain, refusing re-entrant use.
+    pub fn lock(&self) -> Result<MutexGuard<'_, Rust>> {
+        self.inner
+            .try_lock()
+            .map_err(|_| Error::parameter("brain", "this brain is busy"))
+    }
+}
+
+#[pymethods]
+impl HippocampusBrain {
+    /// `network`: the description (None = the paper's; TOML text; or a path).
+    /// `prototypes` HMAX prototypes, sampled in equal shares from the first
+    /// `prototype_views` images; `reset_per_view` silences the network before each
+    /// view; `shape_contrast` contrast-normalises C2 onto V1shape.
+    #[new]
+    #[pyo3(signature = (*, network = None, seed = None, prototypes = 256,
+        prototype_views = 4, reset_per_view = true, shape_contrast = true))]
+    fn new(
+        network: Option<&Bound<'_, PyAny>>,
+        seed: Option<&Bound<'_, PyAny>>,
+        prototypes: i64,
+        prototype_views: i64,
+        reset_per_view: bool,
+        shape_contrast: bool,
+    ) -> PyResult<Self> {
+        let desc = description(network)?;
+        let seed = seed
+            .map(|s| crate::convert::seed(s, "seed"))
+            .transpose()?
+            .unwrap_or(0);
+        if prototypes <= 0 {
+            return Err(Error::parameter("prototypes", "must be positive").into());
+        }
+        if prototype_views <= 0 {
+            return Err(Error::parameter("prototype_views", "must be positive").into());
+        }
+        let params = HippocampusParams {
+            seed,
+            prototypes: prototypes as usize,
+            prototype_views: prototype_views as usize,
+            reset_per_view,
+            shape_contrast,
+            ..Default::default()
+        };
+        let b = Rust::new(params, &desc).map_err(|m| {
+            let (field, msg) = m.split_once(": ").unwrap_or(("network", m.as_str()));
+            Error::parameter(field, msg.to_string())
+        })?;
+        Ok(Self {
+            inner: Mutex::new(b),
+        })
+    }
+
+    /// The brain's parameters, as a dict.
+    #[getter]
+    fn params(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let text = serde_json::to_string(self.lock()?.params())
+            .map_err(|e| Error::parameter("params", e.to_string()))?;
+        Ok(py.import("json")?.call_method1("loads", (text,))?.unbind())
+    }
+
+    /// One view: perceive `image` ((rows, columns, 3) uint8) at `compass` (rad), run
+    /// 13 cycles with BCM learning (none if not `learn`: a probe), add Mhdg to the
+    /// decision's sum.
+    #[pyo3(signature = (image, compass, *, learn = true))]
+    fn view(&self, image: &Bound<'_, PyAny>, compass: f64, learn: bool) -> PyResult<()> {
+        let img = self::image(image, "image")?;
+        finite("compass", compass)?;
+        self.lock()?
+            .view(&img, compass, learn)
+            .map_err(|e| Error::brain(e.0).into())
+    }
+
+    /// Decodes the summed Mhdg and chooses among the views since the last decision:
+    /// a dict (decoded: degrees or None, choice: view index, heading: degrees, mhdg:
+    /// the summed Mhdg), or None when nothing was viewed. Clears the sum.
+    fn decide<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(d) = self.lock()?.decide() else {
+            return Ok(None);
+        };
+        let out = PyDict::new(py);
+        out.set_item("decoded", d.decoded)?;
+        out.set_item("choice", d.choice)?;
+        out.set_item("heading", d.heading)?;
+        out.set_item("mhdg", d.mhdg.into_pyarray(py))?;
+        Ok(Some(out))
+    }
+
+    /// At the end of the chosen arm: perceive `image` at `compass`, then 13 cycles of
+    /// BCM + TD learning with a positive reward if `found`, else a negative one.
+    fn reward(&self, image: &Bound<'_, PyAny>, compass: f64, found: bool) -> PyResult<()> {
+        let img = self::image(image, "image")?;
+        finite("compass", compass)?;
+        self.lock()?
+            .reward(&img, compass, found)
+            .map_err(|e| Error::brain(e.0).into())
+    }
+
+    /// The activity of an area, shaped (rows, columns).
+    fn activity<'py>(&self, py: Python<'py>, area: &str) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        activity(py, self.lock()?.network(), area)
+    }
+
+    /// The weights `source` → `target` as a dense (post, pre) matrix.
+    fn weights<'py>(
+        &self,
+        py: Python<'py>,
+        source: &str,
+        target: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        weights(py, self.lock()?.network(), source, target)
+    }
+
+    /// The area names, in the description's order.
+    #[getter]
+    fn area_names(&self) -> Result<Vec<String>> {
+        Ok(self
+            .lock()?
+            .network()
+            .areas()
+            .iter()
+            .map(|a| a.name.clone())
+            .collect())
+    }
+
+    /// The last C2 responses (one per prototype).
+    #[getter]
+    fn c2<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        Ok(self.lock()?.hmax().c2().to_vec().into_pyarray(py))
+    }
+
+    /// The last colour channels (R, G, B, Y over a grid).
+    #[getter]
+    fn colour<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        Ok(self.lock()?.hmax().colour().to_vec().into_pyarray(py))
+    }
+
+    /// Σ Mhdg over the views since the last decision.
+    #[getter]
+    fn mhdg_sum<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        Ok(self.lock()?.mhdg_sum().to_vec().into_pyarray(py))
+    }
+
+    /// The last decoded direction (degrees), or None.
+    #[getter]
+    fn decoded(&self) -> Result<Option<f32>> {
+        Ok(self.lock()?.decoded())
+    }
+
+    /// Number of HMAX prototypes sampled so far.
+    #[getter]
+    fn prototype_count(&self) -> Result<usize> {
+        Ok(self.lock()?.hmax().prototypes().len())
+    }
+
+    /// Images perceived so far.
+    #[getter]
+    fn views_seen(&self) -> Result<usize> {
+        Ok(self.lock()?.views_seen())
+    }
+
+    /// Areas of the network (including the input and theta areas).
+    #[getter]
+    fn area_count(&self) -> Result<usize> {
+        Ok(self.lock()?.network().area_count())
+    }
+
+    /// Units over all areas.
+    #[getter]
+    fn neuron_count(&self) -> Result<usize> {
+        Ok(self.lock()?.network().neuron_count())
+    }
+
+    /// Synapses over all projections.
+    #[getter]
+    fn synapse_count(&self) -> Result<usize> {
+        Ok(self.lock()?.network().synapse_count())
+    }
+
+    /// Network cycles run so far.
+    #[getter]
+    fn cycle_count(&self) -> Result<u64> {
+        Ok(self.lock()?.network().cycle_count())
+    }
+
+    /// Forgets the decision under way; keeps what was learned.
+    fn reset(&self) -> Result<()> {
+        self.lock()?.reset();
+        Ok(())
+    }
+
+    /// The whole state as JSON text.
+    fn to_json(&self) -> Result<String> {
+        crate::persist::to_json(&*self.lock()?)
+    }
+
+    /// A brain from `to_json()` text.
+    #[staticmethod]
+    fn from_json(text: &str) -> Result<Self> {
+        let b: Rust = crate::persist::from_json(text, "HippocampusBrain")?;
+        Ok(Self {
+            inner: Mutex::new(b),
+        })
+    }
+
+    /// Saves the learned state to a file (JSON), atomically.
+    fn save(&self, path: std::path::PathBuf) -> Result<()> {
+        crate::persist::save(&path, &self.to_json()?)
+    }
+
+    /// Loads a brain saved by `save`.
+    #[staticmethod]
+    fn load(path: std::path::PathBuf) -> Result<Self> {
+        Self::from_json(&crate::persist::read(&path)?)
+    }
+
+    fn __eq__(&self, other: &Self) -> bool {
+        crate::persist::equal(&self.inner, &other.inner)
+    }
+
+    fn __repr__(&self) -> String {
+        match self.inner.try_lock() {
+            Ok(b) => format!(
+                "HippocampusBrain(areas={}, neurons={}, synapses={}, prototypes={})",
+                b.network().area_count(),
+                b.network().neuron_count(),
+                b.network().synapse_count(),
+                b.hmax().prototypes().len()
+            ),
+            Err(_) => "HippocampusBrain(<busy>)".into(),
+        }
+    }
+}
+
+/// The rate-coded network engine of paper 003 on any description (areas, projections,
+/// BCM/TD rules, theta): drive its input areas, run cycles, learn, read activities.
+#[pyclass(frozen, module = "animat._animat")]
+pub struct RateNetwork {
+    inner: Mutex<Network>,
+}
+
+impl RateNetwork {
+    fn lock(&self) -> Result<MutexGuard<'_, Network>> {
+        self.inner
+            .try_lock()
+            .map_err(|_| Error::parameter("network", "this network is busy"))
+    }
+}
+
+#[pymethods]
+impl RateNetwork {
+    /// `network`: the description (None = the paper's; TOML text; or a path).
+    #[new]
+    #[pyo3(signature = (network = None, *, seed = None))]
+    fn new(network: Option<&Bound<'_, PyAny>>, seed: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let desc = description(network)?;
+        let seed = seed
+            .map(|s| crate::convert::seed(s, "seed"))
+            .transpose()?
+            .unwrap_or(0);
+        let net = Network::new(&desc, seed)
+            .map_err(|e| Error::parameter(format!("network.{}", e.field), e.message))?;
+        Ok(Self {
+            inner: Mutex::new(net),
+        })
+    }
+
+    /// Sets an input area's activity (values in its row-major order).
+    fn set_input(&self, area: &str, values: Vec<f32>) -> Result<()> {
+        self.lock()?
+            .set_input(area, &values)
+            .map_err(|e| Error::parameter("area", e.to_string()))
+    }
+
+    /// Runs `cycles` cycles (eqs 2–5); with `learn`, one learning step after each
+    /// with `reward` (None, "none", "positive", "negative").
+    #[pyo3(signature = (cycles = 1, *, learn = false, reward = None))]
+    fn run(&self, cycles: i64, learn: bool, reward: Option<&str>) -> Result<()> {
+        if cycles < 0 {
+            return Err(Error::parameter("cycles", "must be ≥ 0"));
+        }
+        let r = reward_of(reward)?;
+        let mut n = self.lock()?;
+        for _ in 0..cycles {
+            n.cycle();
+            if learn {
+                n.learn(r);
+            }
+        }
+        Ok(())
+    }
+
+    /// Silences every area (weights are kept).
+    fn reset_activity(&self) -> Result<()> {
+        self.lock()?.reset_activity();
+        Ok(())
+    }
+
+    /// The activity of an area, shaped (rows, columns).
+    fn activity<'py>(&self, py: Python<'py>, area: &str) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        activity(py, &*self.lock()?, area)
+    }
+
+    /// The weights `source` → `target` as a dense (post, pre) matrix.
+    fn weights<'py>(
+        &self,
+        py: Python<'py>,
+        source: &str,
+        target: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        weights(py, &*self.lock()?, source, target)
+    }
+
+    /// The area names, in the description's order.
+    #[getter]
+    fn area_names(&self) -> Result<Vec<String>> {
+        Ok(self
+            .lock()?
+            .areas()
+            .iter()
+            .map(|a| a.name.clone())
+            .collect())
+    }
+
+    /// Areas (including the input and theta areas).
+    #[getter]
+    fn area_count(&self) -> Result<usize> {
+        Ok(self.lock()?.area_count())
+    }
+
+    /// Units over all areas.
+    #[getter]
+    fn neuron_count(&self) -> Result<usize> {
+        Ok(self.lock()?.neuron_count())
+    }
+
+    /// Synapses over all projections.
+    #[getter]
+    fn synapse_count(&self) -> Result<usize> {
+        Ok(self.lock()?.synapse_count())
+    }
+
+    /// Cycles run so far.
+    #[getter]
+    fn cycle_count(&self) -> Result<u64> {
+        Ok(self.lock()?.cycle_count())
+    }
+
+    fn __repr__(&self) -> String {
+        match self.inner.try_lock() {
+            Ok(n) => format!(
+                "RateNetwork(areas={}, neurons={}, synapses={})",
+                n.area_count(),
+                n.neuron_count(),
+                n.synapse_count()
+            ),
+            Err(_) => "RateNetwork(<busy>)".into(),
+        }
+    }
+}
+
+/// The paper's default network description (Tables A1–A3, `paper003.toml`) as text.
+#[pyfunction]
+pub fn paper003_network() -> &'static str {
+    animat_brain::rate::PAPER003_TOML
+}

@@ -1,0 +1,141 @@
+"""Paper 003: the HippocampusBrain, the rate network's description, `animat run plus-maze`."""
+
+import json
+
+import numpy as np
+import pytest
+
+import animat
+from animat import HippocampusBrain, ParameterError, RateNetwork
+from animat.experiments.plusmaze import plusmaze
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("plusmaze")
+    return out, plusmaze(trials=6, switch_every=0, seed=0, out=out)
+
+
+def test_the_goal_is_found_then_chosen(run):
+    out, s = run
+    first = s["plusmaze.trials_to_first_find"]
+    assert first is not None and first <= 3, s["plusmaze.found"]
+    assert s["plusmaze.accuracy_after_find"] == 1.0, s["plusmaze.found"]
+    assert all(c in ("east", "north", "west", "south") for c in s["plusmaze.choices"])
+    saved = json.loads((out / "summary.json").read_text())
+    assert saved["plusmaze.trials_to_first_find"] == first
+    for f in ["auto_association", "ca1_patterns", "similarity", "ca1_mhdg_weights", "mhdg"]:
+        assert (out / "figures" / f"{f}.png").stat().st_size > 0
+
+
+def test_the_network_is_in_the_paper_regime(run):
+    _, s = run
+    assert s["network.areas"] == 20
+    assert s["network.neurons"] == 8804
+    assert 100_000 < s["network.synapses"] < 200_000
+    assert 0.05 < s["ca1.active_fraction"] < 0.4
+    assert s["ca1.similarity_same_heading"] > 0.6
+    assert s["ca1.similarity_same_heading"] > s["ca1.similarity_other_heading"]
+
+
+def test_goal_switch_is_scored():
+    s = plusmaze(trials=6, switch_every=3, seed=1, probe=False)
+    assert s["plusmaze.goals"] == ["west"] * 3 + ["east"] * 3
+    assert s["plusmaze.trials_to_first_find"] is not None
+
+
+def test_bad_inputs_name_their_fields():
+    cases = [
+        (lambda: plusmaze(trials=0), "trials"),
+        (lambda: plusmaze(switch_every=-1), "switch_every"),
+        (lambda: HippocampusBrain(prototypes=0), "prototypes"),
+        (lambda: HippocampusBrain(seed=-1), "seed"),
+        (lambda: HippocampusBrain(network="[[areas]]\nname = 3\n"), "network.areas[0].name"),
+    ]
+    for make, field in cases:
+        with pytest.raises(ParameterError) as e:
+            make()
+        assert e.value.field == field, (field, e.value)
+    b = HippocampusBrain()
+    with pytest.raises(ParameterError) as e:
+        b.view(np.zeros((4, 4), np.uint8), 0.0)
+    assert e.value.field == "image"
+    with pytest.raises(ParameterError) as e:
+        b.view(np.zeros((4, 4, 3), np.uint8), float("nan"))
+    assert e.value.field == "compass"
+    with pytest.raises(ParameterError) as e:
+        b.activity("CA9")
+    assert e.value.field == "area"
+
+
+def _views(seed):
+    rng = np.random.default_rng(seed)
+    return [rng.integers(0, 255, size=(48, 64, 3), dtype=np.uint8) for _ in range(3)]
+
+
+def test_determinism_and_save_load(tmp_path):
+    def go():
+        b = HippocampusBrain(seed=3, prototypes=48, prototype_views=2)
+        for k, img in enumerate(_views(0)):
+            b.view(img, k * np.pi / 2)
+        d = b.decide()
+        b.reward(_views(1)[0], 0.0, True)
+        return b, d
+
+    (a, da), (b, db) = go(), go()
+    assert a == b
+    assert da["choice"] == db["choice"] and np.array_equal(da["mhdg"], db["mhdg"])
+    a.save(tmp_path / "brain.json")
+    c = HippocampusBrain.load(tmp_path / "brain.json")
+    assert c == a
+    assert np.array_equal(c.weights("CA1", "Mhdg"), a.weights("CA1", "Mhdg"))
+    assert HippocampusBrain.from_json(a.to_json()) == a
+
+
+def test_a_user_description_changes_a_size(tmp_path):
+    text = animat.paper003_network()
+    # CA1 20 x 20 -> 10 x 10 (its inhibitory partner too).
+    for name in ("CA1", "CA1i"):
+        text = text.replace(
+            f'name = "{name}"\nrows = 20\ncols = 20', f'name = "{name}"\nrows = 10\ncols = 10'
+        )
+    path = tmp_path / "small.toml"
+    path.write_text(text)
+    default = HippocampusBrain()
+    for network in (text, path):
+        b = HippocampusBrain(network=network)
+        assert b.activity("CA1").shape == (10, 10)
+        assert b.neuron_count == default.neuron_count - 2 * 300
+        assert b.weights("CA1", "Mhdg").shape == (60, 100)
+    n = RateNetwork(path)
+    assert n.neuron_count == default.neuron_count - 600
+    assert "CA1" in n.area_names
+
+
+def test_rate_network_runs_and_learns():
+    n = RateNetwork(
+        """
+[[areas]]
+name = "X"
+rows = 1
+cols = 2
+role = "input"
+[[areas]]
+name = "Y"
+rows = 1
+cols = 2
+[[projections]]
+from = "X"
+to = "Y"
+topology = { type = "rectangular", h = 1, w = 1 }
+probability = 1
+strength = 0.5
+gain = 2
+"""
+    )
+    n.set_input("X", [1.0, 0.0])
+    n.run(1)
+    assert np.allclose(n.activity("Y"), [[np.tanh(1.0), 0.0]])
+    with pytest.raises(ParameterError) as e:
+        n.run(1, learn=True, reward="maybe")
+    assert e.value.field == "reward"
