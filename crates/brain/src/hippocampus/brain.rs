@@ -238,7 +238,7 @@ impl HippocampusBrain {
 
     /// Decoding(S_Mhdg): the readout's direction of the summed Mhdg restricted to the
     /// units within 45° of a viewed direction (so never back, which was not viewed),
-    /// and the viewed direction nearest it. With no activity
+    /// and the viewed direction where the readout's settled hill is highest. With no activity
     /// at all, the view whose heading has the most Mhdg activity. Clears the sum and
     /// the views. `None` when no view was given.
     pub fn decide(&mut self) -> Option<Decision> {
@@ -264,22 +264,20 @@ impl HippocampusBrain {
             .collect();
         let decoded = self.readout.decode(&masked);
         let unit = |deg: f32| ((deg / 360.0 * n).round() as usize) % self.mhdg_sum.len();
-        let choice = match decoded {
-            Some(d) => (0..self.view_headings.len())
-                .min_by(|&a, &b| {
-                    angle_between(self.view_headings[a], d)
-                        .total_cmp(&angle_between(self.view_headings[b], d))
-                })
-                .expect("non-empty"),
-            None => (0..self.view_headings.len())
-                .max_by(|&a, &b| {
-                    let (ua, ub) = (unit(self.view_headings[a]), unit(self.view_headings[b]));
-                    self.mhdg_sum[ua]
-                        .total_cmp(&self.mhdg_sum[ub])
-                        .then(b.cmp(&a))
-                })
-                .expect("non-empty"),
+        // The viewed direction where the settled hill is highest (the one nearest
+        // the decoded peak unless the hill sits between two views); with no
+        // activity, the view whose heading has the most Mhdg.
+        let hill = if decoded.is_some() {
+            self.readout.settle(&masked)
+        } else {
+            self.mhdg_sum.clone()
         };
+        let choice = (0..self.view_headings.len())
+            .max_by(|&a, &b| {
+                let (ua, ub) = (unit(self.view_headings[a]), unit(self.view_headings[b]));
+                hill[ua].total_cmp(&hill[ub]).then(b.cmp(&a))
+            })
+            .expect("non-empty");
         let d = Decision {
             decoded,
             choice,
