@@ -56,6 +56,7 @@ def load(state):
                 pre=p["from"],
                 post=p["to"],
                 phi=np.float32(p["persistence"]),
+                gain=np.float32(p.get("gain", 1.0)),
                 vd=p["voltage_dependent"],
                 i=np.array(p["input"], dtype=np.float32),
             )
@@ -70,6 +71,8 @@ def cycle(areas, projections, n, period):
             a["s"][:] = tr
     for p in projections:
         fresh = p["w"] @ areas[p["pre"]]["s"]
+        if p["gain"] != 1:
+            fresh = p["gain"] * fresh
         if p["phi"] >= 1:
             p["i"] = fresh
         else:

@@ -1,7 +1,12 @@
 //! Criterion benches of the rate-coded engine on the paper's full network (Tables
-//! A1–A3): one cycle, and 39 cycles (a decision without vision: 3 looks × 13 cycles).
+//! A1–A3): one cycle, and 39 cycles (a decision without vision: 3 looks × 13 cycles);
+//! and a whole decision of the `HippocampusBrain` (3 views of 64 × 48 through HMAX,
+//! 256 prototypes, 3 × 13 cycles with BCM, the readout) and a reward (13 cycles of
+//! BCM + TD).
 
+use animat_brain::hippocampus::{HippocampusBrain, HippocampusParams};
 use animat_brain::rate::{HeadDirectionCells, Network, Reward};
+use animat_brain::Image;
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -64,5 +69,51 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// A 64 × 48 view: a coloured card with a bright square, placed at column `at`.
+fn card(colour: [u8; 3], at: usize) -> Image {
+    let (rows, columns) = (48, 64);
+    let mut pixels = vec![128u8; rows * columns * 3];
+    for r in 8..40 {
+        for c in at..(at + 24).min(columns) {
+            let bright = (14..34).contains(&r) && (at + 6..at + 18).contains(&c);
+            let px = if bright { [255, 255, 255] } else { colour };
+            pixels[(r * columns + c) * 3..][..3].copy_from_slice(&px);
+        }
+    }
+    Image {
+        rows,
+        columns,
+        pixels,
+        depth: vec![1.0; columns],
+        hit: vec![0; columns],
+    }
+}
+
+fn decision(c: &mut Criterion) {
+    let views = [
+        (card([200, 40, 40], 20), 0.0f64),
+        (card([40, 60, 200], 10), 90f64.to_radians()),
+        (card([40, 160, 60], 30), 180f64.to_radians()),
+        (card([230, 200, 20], 5), 270f64.to_radians()),
+    ];
+    let mut b = HippocampusBrain::paper003(HippocampusParams::default());
+    // The prototypes come from the first four views.
+    for (img, compass) in &views {
+        b.view(img, *compass, true).unwrap();
+    }
+    b.decide();
+    c.bench_function("hippocampus/decision_3_views_with_hmax", |bn| {
+        bn.iter(|| {
+            for (img, compass) in &views[..3] {
+                b.view(img, *compass, true).unwrap();
+            }
+            b.decide()
+        })
+    });
+    c.bench_function("hippocampus/reward_13_cycles_with_hmax", |bn| {
+        bn.iter(|| b.reward(&views[0].0, views[0].1, true).unwrap())
+    });
+}
+
+criterion_group!(benches, bench, decision);
 criterion_main!(benches);

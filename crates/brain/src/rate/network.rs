@@ -64,13 +64,33 @@ pub struct AreaParams {
 impl AreaParams {
     /// Eqs 3–4 for one unit: Φ(tanh(g·(Post + ω·s))), Φ(x) = 0 below δfire, x above.
     pub fn activation(&self, post: f32, s: f32) -> f32 {
-        let x = (self.g * (post + self.persistence * s)).tanh();
+        let x = tanh(self.g * (post + self.persistence * s));
         if x < self.fire_threshold {
             0.0
         } else {
             x
         }
     }
+}
+
+/// tanh in f32 as a rational function (Eigen's `ptanh_float`: odd degree-13 over even
+/// degree-6 polynomial, inputs clamped to ±7.9), within a few ulp of `f32::tanh` and
+/// branch-free, so the area update vectorises; about half the cost of libm's tanhf.
+#[inline]
+pub fn tanh(x: f32) -> f32 {
+    const C: f32 = 7.905_311;
+    let x = x.clamp(-C, C);
+    let x2 = x * x;
+    let p = x2 * -2.760_768_5e-16 + 2.000_187_9e-13;
+    let p = x2 * p + -8.604_671_5e-11;
+    let p = x2 * p + 5.122_297e-8;
+    let p = x2 * p + 1.485_722_4e-5;
+    let p = x2 * p + 6.372_619e-4;
+    let p = x2 * p + 4.893_524_6e-3;
+    let q = x2 * 1.198_258_4e-6 + 1.185_347e-4;
+    let q = x2 * q + 2.268_434_6e-3;
+    let q = x2 * q + 4.893_525e-3;
+    x * p / q
 }
 
 /// A neural area and its state.

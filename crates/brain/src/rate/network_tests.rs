@@ -645,3 +645,15 @@ voltage_dependent = true
         assert_eq!(n.projection_index("H", "Y"), Ok(None));
     }
 }
+
+#[test]
+fn the_rational_tanh_matches_libm() {
+    let mut worst = 0.0f32;
+    for k in -20_000..=20_000 {
+        let x = k as f32 * 0.001;
+        worst = worst.max((super::network::tanh(x) - x.tanh()).abs());
+    }
+    assert!(worst < 1e-6, "{worst}");
+    assert_eq!(super::network::tanh(0.0), 0.0);
+    assert!((super::network::tanh(50.0) - 1.0).abs() < 1e-6);
+}
