@@ -31,7 +31,7 @@ def test_the_goal_is_found_then_chosen(run):
 def test_the_network_is_in_the_paper_regime(run):
     _, s = run
     assert s["network.areas"] == 20
-    assert s["network.neurons"] == 8804
+    assert s["network.neurons"] == 8784
     assert 100_000 < s["network.synapses"] < 200_000
     assert 0.05 < s["ca1.active_fraction"] < 0.4
     assert s["ca1.similarity_same_heading"] > 0.6

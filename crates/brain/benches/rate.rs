@@ -15,7 +15,7 @@ fn driven() -> Network {
     let mut n = Network::paper003(1);
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let shape: Vec<f32> = (0..256).map(|_| rng.random::<f32>()).collect();
-    let color: Vec<f32> = (0..68).map(|i| if i < 17 { 1.0 } else { 0.0 }).collect();
+    let color: Vec<f32> = (0..48).map(|i| if i < 12 { 1.0 } else { 0.0 }).collect();
     let mut hd = Vec::new();
     HeadDirectionCells::default().activity(1.0, &mut hd);
     n.set_input("V1shape", &shape).unwrap();

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::plasticity::{BcmParams, TdParams};
 
-/// The paper's default description: Tables A1–A3 of paper 003 (see `DECISIONS.md`).
+/// The paper's default description: Tables A1–A3 of paper 003 (see docs/reproduction.md, paper 003).
 pub const PAPER003_TOML: &str = include_str!("paper003.toml");
 
 /// A whole network: its areas and the projections between them.

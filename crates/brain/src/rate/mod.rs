@@ -6,7 +6,7 @@
 //! cells (eq 1), the Mhdg population readout (Section 2.7), and the network
 //! description file with the paper's Tables A1–A3 as default (`paper003.toml`).
 //!
-//! Where the paper is garbled or silent, `DECISIONS.md` in this folder says what we
+//! Where the paper is garbled or silent, docs/reproduction.md (paper 003) says what we
 //! chose and why.
 //!
 //! # The description file (TOML)

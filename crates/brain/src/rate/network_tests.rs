@@ -314,7 +314,7 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
     assert_eq!(bcm.count(), 7);
     let n = Network::paper003(1);
     assert_eq!(n.area_count(), 20);
-    assert_eq!(n.neuron_count(), 8704 + 100);
+    assert_eq!(n.neuron_count(), 8684 + 100);
     let synapses = n.synapse_count();
     assert!((110_000..150_000).contains(&synapses), "{synapses}");
     assert_eq!(n.activity("CA1").unwrap().len(), 400);
@@ -323,7 +323,7 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
     let mut n = n;
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let shape: Vec<f32> = (0..256).map(|_| rng.random::<f32>()).collect();
-    let color: Vec<f32> = (0..68).map(|i| if i < 17 { 1.0 } else { 0.0 }).collect();
+    let color: Vec<f32> = (0..48).map(|i| if i < 12 { 1.0 } else { 0.0 }).collect();
     let mut hd = Vec::new();
     super::HeadDirectionCells::default().activity(1.0, &mut hd);
     n.set_input("V1shape", &shape).unwrap();

@@ -39,7 +39,7 @@ impl Default for BcmParams {
 }
 
 impl BcmParams {
-    /// Eq 7, reconstructed (see `DECISIONS.md`): depression −k1·s below Θ/2, the line
+    /// Eq 7, reconstructed (see docs/reproduction.md, paper 003): depression −k1·s below Θ/2, the line
     /// k1·(s − Θ) up to (1 + Θ)/2 (negative below Θ, positive above), then a saturating
     /// k2·tanh(ρ·(s − (1 + Θ)/2))/ρ + k1·(1 − Θ)/2. Continuous at both joints.
     pub fn bcm(&self, s: f32, theta: f32) -> f32 {
