@@ -518,22 +518,26 @@ impl Network {
                 if si == 0.0 {
                     continue;
                 }
+                // Eqs 6 and 8 factor as Δw_ij = f_i·s_j: f_i = η·s_i·BCM(s_i) or η·s_i·TD.
+                let f = sign
+                    * match plasticity {
+                        Plasticity::Bcm(b) => b.eta * si * b.bcm(si, post.bcm_theta[i]),
+                        Plasticity::Td(t) => t.eta * si * td,
+                        Plasticity::None => 0.0,
+                    };
+                if f == 0.0 {
+                    continue;
+                }
                 let r = p.synapses.range(i);
                 for (&j, w) in p.synapses.pre[r.clone()]
                     .iter()
                     .zip(&mut p.synapses.weight[r])
                 {
                     let sj = pre.activity[j as usize];
-                    if sj == 0.0 {
-                        continue;
+                    if sj != 0.0 {
+                        // Δw changes the magnitude: inhibitory weights grow more negative.
+                        *w = (*w + f * sj).clamp(lo, hi);
                     }
-                    let dw = match plasticity {
-                        Plasticity::Bcm(b) => b.delta(si, sj, post.bcm_theta[i]),
-                        Plasticity::Td(t) => t.delta(si, sj, td),
-                        Plasticity::None => 0.0,
-                    };
-                    // Δw changes the magnitude: inhibitory weights grow more negative.
-                    *w = (*w + sign * dw).clamp(lo, hi);
                 }
             }
             p.update_row_sum();
