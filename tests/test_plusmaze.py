@@ -26,6 +26,7 @@ def test_the_goal_is_found_then_chosen(run):
     assert saved["plusmaze.trials_to_first_find"] == first
     for f in ["auto_association", "ca1_patterns", "similarity", "ca1_mhdg_weights", "mhdg"]:
         assert (out / "figures" / f"{f}.png").stat().st_size > 0
+    assert (out / "recording.rrd").stat().st_size > 0
 
 
 def test_the_network_is_in_the_paper_regime(run):
@@ -90,6 +91,20 @@ def test_determinism_and_save_load(tmp_path):
     assert c == a
     assert np.array_equal(c.weights("CA1", "Mhdg"), a.weights("CA1", "Mhdg"))
     assert HippocampusBrain.from_json(a.to_json()) == a
+
+
+def test_recording_takes_every_cycle():
+    b = HippocampusBrain(prototypes=16, prototype_views=1)
+    b.set_recording(["CA1", "Mhdg"])
+    b.view(_views(0)[0], 0.0)
+    cycles = b.take_cycles()
+    assert [c for c, _ in cycles] == list(range(1, 14))
+    assert cycles[-1][1]["CA1"].shape == (20, 20)
+    assert np.array_equal(cycles[-1][1]["Mhdg"], b.activity("Mhdg"))
+    assert b.take_cycles() == []
+    with pytest.raises(ParameterError) as e:
+        b.set_recording(["CA9"])
+    assert e.value.field == "areas"
 
 
 def test_a_user_description_changes_a_size(tmp_path):

@@ -319,6 +319,41 @@ impl HippocampusBrain {
         Ok(self.lock()?.network().cycle_count())
     }
 
+    /// Records the activity of `areas` after every network cycle (None: stop); read
+    /// with `take_cycles`.
+    #[pyo3(signature = (areas))]
+    fn set_recording(&self, areas: Option<Vec<String>>) -> Result<()> {
+        self.lock()?
+            .set_recording(areas)
+            .map_err(|e| Error::parameter("areas", e))
+    }
+
+    /// The snapshots since the last call: a list of (cycle count, {area: activity
+    /// shaped (rows, columns)}).
+    fn take_cycles<'py>(&self, py: Python<'py>) -> PyResult<Vec<(u64, Bound<'py, PyDict>)>> {
+        let mut b = self.lock()?;
+        let names = b.recorded_areas().to_vec();
+        let shapes: Vec<(usize, usize)> = names
+            .iter()
+            .map(|n| {
+                let i = b.network().area_index(n).expect("checked");
+                let s = b.network().areas()[i].shape;
+                (s.rows, s.cols)
+            })
+            .collect();
+        let mut out = Vec::new();
+        for (cycle, frame) in b.take_cycles() {
+            let d = PyDict::new(py);
+            for ((name, shape), act) in names.iter().zip(&shapes).zip(frame) {
+                let arr = Array2::from_shape_vec(*shape, act)
+                    .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+                d.set_item(name, arr.into_pyarray(py))?;
+            }
+            out.push((cycle, d));
+        }
+        Ok(out)
+    }
+
     /// Forgets the decision under way; keeps what was learned.
     fn reset(&self) -> Result<()> {
         self.lock()?.reset();

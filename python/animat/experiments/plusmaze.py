@@ -173,12 +173,16 @@ def plusmaze(
     dt: float = 0.05,
     progress: bool | None = None,
     probe: bool = True,
+    record: bool = True,
+    spawn: bool = False,
+    connect: str | None = None,
     **_ignored: Any,
 ) -> dict[str, Any]:
     """Run Algorithm 1 for `trials` trials, the goal moving every `switch_every` (0: never).
 
     `network` is a network description (TOML text or path; default the paper's). Writes
-    the run folder to `out` if given; returns the summary.
+    the run folder to `out` if given (with `recording.rrd` if `record`; `spawn` and
+    `connect` also stream it to a viewer); returns the summary.
     """
     trials = _check_int("trials", trials, 1)
     switch_every = _check_int("switch_every", switch_every, 0)
@@ -198,6 +202,16 @@ def plusmaze(
         phase = t // switch_every if switch_every > 0 else 0
         return GOAL_ORDER[phase % len(GOAL_ORDER)]
 
+    recorder = None
+    if record and (out is not None or spawn or connect is not None):
+        from animat.experiments.plusmaze_record import AREAS, Recorder
+
+        recorder = Recorder(
+            Path(out) / "recording.rrd" if out is not None else None,
+            spawn=spawn,
+            connect=connect,
+        )
+        brain.set_recording([a for a in AREAS if a in brain.area_names])
     results: list[dict[str, Any]] = []
     weights: list[np.ndarray] = [brain.weights("CA1", "Mhdg")[units]]
     decision_ms: list[float] = []
@@ -217,17 +231,22 @@ def plusmaze(
         drive.to_intersection(math.radians(inward))
         views = [inward, (inward + 90.0) % 360.0, (inward - 90.0) % 360.0]
         ms = 0.0
-        for h in views:
+        for k, h in enumerate(views):
             drive.turn_to(math.radians(h))
             s = drive.sense(camera=True)
             c0 = time.perf_counter()
             brain.view(s.panorama, s.compass)
             ms += (time.perf_counter() - c0) * 1e3
+            if recorder is not None:
+                look = ("forward", "left", "right")[k]
+                recorder.view(brain, s.panorama, t + 1, f"look {look}", h)
         c0 = time.perf_counter()
         d = brain.decide()
         ms += (time.perf_counter() - c0) * 1e3
         decision_ms.append(ms)
         assert d is not None
+        if recorder is not None:
+            recorder.decision(brain, d, t + 1)
         heading = views[int(d["choice"])]
         drive.turn_to(math.radians(heading))
         drive.to_end(math.radians(heading))
@@ -236,6 +255,9 @@ def plusmaze(
         found = platform in [int(z) for z in s.zones]
         end = arm_of(x, y)
         brain.reward(s.panorama, s.compass, found)
+        if recorder is not None:
+            recorder.view(brain, s.panorama, t + 1, "arm end (reward)", heading)
+            recorder.outcome(brain, t + 1, bool(found), end)
         weights.append(brain.weights("CA1", "Mhdg")[units])
         results.append(
             {
@@ -263,6 +285,10 @@ def plusmaze(
     after = [r["found"] for r in pre if first is not None and r["trial"] > first]
     post = results[first_phase : first_phase + (switch_every or trials)]
     recover = next((i + 1 for i, r in enumerate(post) if r["found"]), None)
+
+    if recorder is not None:
+        brain.set_recording(None)
+        recorder.close()
 
     # Probe (no learning): close views (Fig. 6) and intersection views (Fig. 7).
     close: dict[str, np.ndarray] = {}

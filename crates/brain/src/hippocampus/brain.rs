@@ -80,6 +80,22 @@ pub struct HippocampusBrain {
     /// Inputs, reused.
     #[serde(skip)]
     buffers: Buffers,
+    /// Per-cycle snapshots while recording (neither saved nor compared).
+    #[serde(skip)]
+    log: CycleLog,
+}
+
+/// Per-cycle snapshots of some areas, kept while recording.
+#[derive(Clone, Debug, Default)]
+struct CycleLog {
+    areas: Option<Vec<String>>,
+    cycles: Vec<(u64, Vec<Vec<f32>>)>,
+}
+
+impl PartialEq for CycleLog {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 #[derive(Clone, Debug, Default)]
@@ -135,6 +151,7 @@ impl HippocampusBrain {
             view_headings: Vec::new(),
             decoded: None,
             buffers: Buffers::default(),
+            log: CycleLog::default(),
         })
     }
 
@@ -222,13 +239,7 @@ impl HippocampusBrain {
     pub fn view(&mut self, image: &Image, compass: f64, learn: bool) -> Result<(), BrainError> {
         self.perceive(image, compass)?;
         let n = self.network.cycles_per_input() as usize;
-        if learn {
-            self.network.run_and_learn(n, Reward::None);
-        } else {
-            for _ in 0..n {
-                self.network.cycle();
-            }
-        }
+        self.run_cycles(n, learn.then_some(Reward::None));
         let m = self.network.activity("Mhdg").expect("checked");
         self.mhdg_sum.iter_mut().zip(m).for_each(|(s, &x)| *s += x);
         self.view_headings
@@ -301,8 +312,57 @@ impl HippocampusBrain {
         } else {
             Reward::Negative
         };
-        self.network.run_and_learn(n, r);
+        self.run_cycles(n, Some(r));
         Ok(())
+    }
+
+    /// `n` cycles, each followed by a learning step with `learn`'s reward if any; a
+    /// snapshot of the recorded areas after each while recording.
+    fn run_cycles(&mut self, n: usize, learn: Option<Reward>) {
+        for _ in 0..n {
+            self.network.cycle();
+            if let Some(r) = learn {
+                self.network.learn(r);
+            }
+            if let Some(areas) = &self.log.areas {
+                let frame = areas
+                    .iter()
+                    .map(|a| {
+                        self.network
+                            .activity(a)
+                            .map(<[f32]>::to_vec)
+                            .unwrap_or_default()
+                    })
+                    .collect();
+                self.log.cycles.push((self.network.cycle_count(), frame));
+            }
+        }
+    }
+
+    /// Starts recording the activity of `areas` after every cycle (`None` stops and
+    /// clears); the error names an unknown area.
+    pub fn set_recording(&mut self, areas: Option<Vec<String>>) -> Result<(), String> {
+        if let Some(names) = &areas {
+            for a in names {
+                self.network.area_index(a).map_err(|e| e.to_string())?;
+            }
+        }
+        self.log = CycleLog {
+            areas,
+            cycles: Vec::new(),
+        };
+        Ok(())
+    }
+
+    /// The recorded areas' names.
+    pub fn recorded_areas(&self) -> &[String] {
+        self.log.areas.as_deref().unwrap_or(&[])
+    }
+
+    /// Takes the snapshots recorded since the last call: (cycle count, one activity
+    /// vector per recorded area).
+    pub fn take_cycles(&mut self) -> Vec<(u64, Vec<Vec<f32>>)> {
+        std::mem::take(&mut self.log.cycles)
     }
 
     /// Forgets the decision under way (the views summed so far); keeps what was
