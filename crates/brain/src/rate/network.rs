@@ -64,13 +64,33 @@ pub struct AreaParams {
 impl AreaParams {
     /// Eqs 3–4 for one unit: Φ(tanh(g·(Post + ω·s))), Φ(x) = 0 below δfire, x above.
     pub fn activation(&self, post: f32, s: f32) -> f32 {
-        let x = (self.g * (post + self.persistence * s)).tanh();
+        let x = tanh(self.g * (post + self.persistence * s));
         if x < self.fire_threshold {
             0.0
         } else {
             x
         }
     }
+}
+
+/// tanh in f32 as a rational function (Eigen's `ptanh_float`: odd degree-13 over even
+/// degree-6 polynomial, inputs clamped to ±7.9), within a few ulp of `f32::tanh` and
+/// branch-free, so the area update vectorises; about half the cost of libm's tanhf.
+#[inline]
+pub fn tanh(x: f32) -> f32 {
+    const C: f32 = 7.905_311;
+    let x = x.clamp(-C, C);
+    let x2 = x * x;
+    let p = x2 * -2.760_768_5e-16 + 2.000_188e-13;
+    let p = x2 * p + -8.604_672e-11;
+    let p = x2 * p + 5.122_297e-8;
+    let p = x2 * p + 1.485_722_4e-5;
+    let p = x2 * p + 6.372_619e-4;
+    let p = x2 * p + 4.893_524_6e-3;
+    let q = x2 * 1.198_258_4e-6 + 1.185_347e-4;
+    let q = x2 * q + 2.268_434_6e-3;
+    let q = x2 * q + 4.893_525e-3;
+    x * p / q
 }
 
 /// A neural area and its state.
@@ -105,6 +125,9 @@ pub struct Projection {
     pub synapses: Csr,
     /// Synaptic persistence φ.
     pub persistence: f32,
+    /// Input gain (multiplies Σ_j w_ij s_j; 1 in the printed tables).
+    #[serde(default = "unit_gain")]
+    pub gain: f32,
     /// Whether the contribution is gated by the target's δvdep.
     pub voltage_dependent: bool,
     /// Whether the weights are negative.
@@ -118,6 +141,10 @@ pub struct Projection {
     /// Σ_j w_ij of each postsynaptic unit, kept for projections from a theta area
     /// (whose units share one activity); empty otherwise.
     pub row_sum: Vec<f32>,
+}
+
+fn unit_gain() -> f32 {
+    1.0
 }
 
 impl Projection {
@@ -213,6 +240,7 @@ impl Network {
                 to,
                 synapses,
                 persistence: p.persistence,
+                gain: p.gain,
                 voltage_dependent: p.voltage_dependent,
                 inhibitory: areas[from].inhibitory,
                 plasticity: p.plasticity,
@@ -387,6 +415,10 @@ impl Network {
                     p.synapses.mat_vec(pre, fresh);
                 }
             }
+            if p.gain != 1.0 {
+                let g = p.gain;
+                fresh.iter_mut().for_each(|f| *f *= g);
+            }
             if p.persistence < 1.0 {
                 let phi = p.persistence;
                 for (i, f) in p.input.iter_mut().zip(self.scratch.iter()) {
@@ -486,22 +518,26 @@ impl Network {
                 if si == 0.0 {
                     continue;
                 }
+                // Eqs 6 and 8 factor as Δw_ij = f_i·s_j: f_i = η·s_i·BCM(s_i) or η·s_i·TD.
+                let f = sign
+                    * match plasticity {
+                        Plasticity::Bcm(b) => b.eta * si * b.bcm(si, post.bcm_theta[i]),
+                        Plasticity::Td(t) => t.eta * si * td,
+                        Plasticity::None => 0.0,
+                    };
+                if f == 0.0 {
+                    continue;
+                }
                 let r = p.synapses.range(i);
                 for (&j, w) in p.synapses.pre[r.clone()]
                     .iter()
                     .zip(&mut p.synapses.weight[r])
                 {
                     let sj = pre.activity[j as usize];
-                    if sj == 0.0 {
-                        continue;
+                    if sj != 0.0 {
+                        // Δw changes the magnitude: inhibitory weights grow more negative.
+                        *w = (*w + f * sj).clamp(lo, hi);
                     }
-                    let dw = match plasticity {
-                        Plasticity::Bcm(b) => b.delta(si, sj, post.bcm_theta[i]),
-                        Plasticity::Td(t) => t.delta(si, sj, td),
-                        Plasticity::None => 0.0,
-                    };
-                    // Δw changes the magnitude: inhibitory weights grow more negative.
-                    *w = (*w + sign * dw).clamp(lo, hi);
                 }
             }
             p.update_row_sum();

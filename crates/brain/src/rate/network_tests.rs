@@ -300,7 +300,13 @@ fn readout_peak_is_the_direction_of_a_noisy_hill() {
 fn the_paper_description_parses_and_builds_with_the_expected_counts() {
     let desc = NetworkDescription::paper003();
     assert_eq!(desc.areas.len(), 20, "19 areas of Table A1 + TR");
-    assert_eq!(desc.projections.len(), 37, "29 (A2) + 7 (A3) + CA1→Mhdg");
+    assert_eq!(
+        desc.projections.len(),
+        38,
+        "29 (A2) + 7 (A3) + CA1→Mhdg + HD→Mhdg"
+    );
+    let gains = desc.projections.iter().filter(|p| p.gain != 1.0).count();
+    assert_eq!(gains, 10, "the input gains of docs/reproduction.md");
     let bcm = desc
         .projections
         .iter()
@@ -308,7 +314,7 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
     assert_eq!(bcm.count(), 7);
     let n = Network::paper003(1);
     assert_eq!(n.area_count(), 20);
-    assert_eq!(n.neuron_count(), 8704 + 100);
+    assert_eq!(n.neuron_count(), 8684 + 100);
     let synapses = n.synapse_count();
     assert!((110_000..150_000).contains(&synapses), "{synapses}");
     assert_eq!(n.activity("CA1").unwrap().len(), 400);
@@ -317,7 +323,7 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
     let mut n = n;
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let shape: Vec<f32> = (0..256).map(|_| rng.random::<f32>()).collect();
-    let color: Vec<f32> = (0..68).map(|i| if i < 17 { 1.0 } else { 0.0 }).collect();
+    let color: Vec<f32> = (0..48).map(|i| if i < 12 { 1.0 } else { 0.0 }).collect();
     let mut hd = Vec::new();
     super::HeadDirectionCells::default().activity(1.0, &mut hd);
     n.set_input("V1shape", &shape).unwrap();
@@ -331,9 +337,9 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
             a.name
         );
     }
-    // With the tables as printed the activity fades along the chain: it reaches IT,
-    // ANT and EC, but (DECISIONS.md) hardly the hippocampus proper.
-    for area in ["IT", "ANT", "ECII&III"] {
+    // With the input gains (docs/reproduction.md) the activity reaches the
+    // hippocampus proper and the motor area.
+    for area in ["IT", "ANT", "ECII&III", "DG", "CA3", "CA1", "Mhdg"] {
         assert!(
             n.activity(area).unwrap().iter().any(|&x| x > 0.0),
             "{area} is active"
@@ -343,6 +349,23 @@ fn the_paper_description_parses_and_builds_with_the_expected_counts() {
 
 fn err(toml: &str) -> String {
     NetworkDescription::from_toml(toml).unwrap_err().field
+}
+
+#[test]
+fn gains_multiply_the_input_and_are_checked() {
+    let toml = |gain: f32| {
+        format!(
+            "[[areas]]\nname = \"X\"\nrows = 1\ncols = 1\nrole = \"input\"\n\
+             [[areas]]\nname = \"H\"\nrows = 1\ncols = 1\n\
+             [[projections]]\nfrom = \"X\"\nto = \"H\"\ntopology = {{ type = \"nontopo\" }}\n\
+             probability = 1\nstrength = 0.2\ngain = {gain}\n"
+        )
+    };
+    let mut n = net(&toml(3.0));
+    n.set_input("X", &[1.0]).unwrap();
+    n.cycle();
+    assert!(close(n.activity("H").unwrap()[0], 0.6f64.tanh()));
+    assert_eq!(err(&toml(-1.0)), "projections[0].gain");
 }
 
 #[test]
@@ -621,4 +644,16 @@ voltage_dependent = true
         assert_eq!(n.projection_index("Y", "H"), Ok(Some(1)));
         assert_eq!(n.projection_index("H", "Y"), Ok(None));
     }
+}
+
+#[test]
+fn the_rational_tanh_matches_libm() {
+    let mut worst = 0.0f32;
+    for k in -20_000..=20_000 {
+        let x = k as f32 * 0.001;
+        worst = worst.max((super::network::tanh(x) - x.tanh()).abs());
+    }
+    assert!(worst < 1e-6, "{worst}");
+    assert_eq!(super::network::tanh(0.0), 0.0);
+    assert!((super::network::tanh(50.0) - 1.0).abs() < 1e-6);
 }
