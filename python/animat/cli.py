@@ -159,7 +159,10 @@ def parser() -> argparse.ArgumentParser:
         "--switch-every",
         type=int,
         default=4,
-        help="plus-maze: the goal moves to the next arm every N trials (default: 4; 0: never)",
+        help=(
+            "plus-maze: the goal moves to the next arm every N trials, the last position "
+            "taking the remainder (default: 4; 0: never)"
+        ),
     )
     r.add_argument(
         "--network",

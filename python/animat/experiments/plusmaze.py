@@ -14,8 +14,9 @@ ring). Design (docs/reproduction.md, paper 003):
 - Trials: the first starts at the arena's start (south, as trial 1 of Fig. 10); each
   next one from a random arm other than the goal's (the robot can never go back, so a
   start on the goal arm could not find it). The goal is at the platform zone's arm
-  (west) and moves every `switch_every` trials through west, east, north, south (Fig.
-  10: west for four trials, then east).
+  (west) and moves every `switch_every` trials through west, east, north, south, each
+  position kept for at least `switch_every` trials (the last takes the remainder), so
+  the default ten trials and 4 give Fig. 10's west for four trials, then east for six.
 - After the trials, a probe without learning: the close view at each arm's end
   (Fig. 6) and the intersection view toward each arm (Fig. 7), their CA1 patterns and
   correlations (Fig. 8).
@@ -199,7 +200,11 @@ def plusmaze(
     units = [int(round(ARMS[a] / 360.0 * mhdg_n)) % mhdg_n for a in ARMS]
 
     def goal_at(t: int) -> str:
-        phase = t // switch_every if switch_every > 0 else 0
+        # Every goal position is kept for at least `switch_every` trials, so the last
+        # one takes the remainder: ten trials and 4 give west × 4 then east × 6 (Fig. 10).
+        if switch_every <= 0:
+            return GOAL_ORDER[0]
+        phase = min(t // switch_every, max(1, trials // switch_every) - 1)
         return GOAL_ORDER[phase % len(GOAL_ORDER)]
 
     recorder = None
