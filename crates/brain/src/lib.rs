@@ -19,4 +19,4 @@ pub mod vision;
 pub use brain::{Brain, BrainError, Exports};
 pub use commands::Commands;
 pub use random_walk::{RandomWalk, RandomWalkParams};
-pub use senses::{Image, Landmark, Motor, Needs, Range, Senses};
+pub use senses::{Ceiling, Image, Landmark, Motor, Needs, Range, Senses};

@@ -39,6 +39,18 @@ pub struct Image {
     pub hit: Vec<i32>,
 }
 
+/// The ceiling camera's detections of one frame (paper 002), in its image pixels
+/// (u right, v down); `None` for a missed or out-of-image agent.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Ceiling {
+    /// The person.
+    pub person: Option<[f32; 2]>,
+    /// The robot (a point: the camera gives no orientation).
+    pub robot: Option<[f32; 2]>,
+    /// The image's width and height (pixels).
+    pub image_size: [u32; 2],
+}
+
 /// Everything sensed at one step.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Senses {
@@ -67,6 +79,8 @@ pub struct Senses {
     /// The true pose (x, y, heading), only for brains that need it: the "any system
     /// providing a localisation gradient" of paper 000 (a GPS, an overhead tracker).
     pub position: Option<[f64; 3]>,
+    /// The ceiling camera's detections, when the arena has one (sensed every step).
+    pub ceiling: Option<Ceiling>,
 }
 
 /// Which senses a brain needs (the camera is the costly one).

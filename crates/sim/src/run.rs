@@ -1,6 +1,6 @@
 //! The closed loop: sense, decide, act, N steps without returning to Python.
 
-use animat_brain::{Brain, BrainError, Exports, Image, Landmark, Range, Senses};
+use animat_brain::{Brain, BrainError, Ceiling, Exports, Image, Landmark, Range, Senses};
 use animat_world::{Percept, SenseRequest, World};
 
 use crate::trace::{Event, RangeTrace, Trace};
@@ -83,6 +83,11 @@ pub fn to_senses(p: &Percept, dt: f64, out: &mut Senses) {
     }
     out.bump = p.bump;
     out.zones.clone_from(&p.zones);
+    out.ceiling = p.ceiling.map(|c| Ceiling {
+        person: c.person,
+        robot: c.robot,
+        image_size: c.image_size,
+    });
 }
 
 /// Fills the ground-truth pose for brains that asked for it.

@@ -62,6 +62,8 @@ pub struct CeilingDetections {
     pub person: Option<[f32; 2]>,
     /// The robot, unless missed or out of the image.
     pub robot: Option<[f32; 2]>,
+    /// The image's width and height (pixels), as configured.
+    pub image_size: [u32; 2],
 }
 
 /// A ceiling camera placed over an arena: the pure projection plus the detector.

@@ -421,6 +421,7 @@ impl World {
                 Some(CeilingDetections {
                     person: cam.detect(person, rng),
                     robot: cam.detect(Some([pose[0], pose[1]]), rng),
+                    image_size: cam.config().image_size,
                 })
             }
             None => None,

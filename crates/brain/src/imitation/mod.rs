@@ -11,10 +11,11 @@
 //! - the ring dynamic neural field and the turning command (eqs 15–20);
 //! - the sonar-driven adaptation of c_ij and the reflex (eqs 21–22).
 //!
-//! Where the paper is garbled or silent, the choices are in `DECISIONS.md` next to
-//! this file.
+//! Where the paper is garbled or silent, the choices are in `docs/reproduction.md`
+//! (paper 002).
 
 pub mod activity;
+pub mod brain;
 pub mod gng_params;
 pub mod gng_units;
 pub mod growing_neural_gas;
@@ -34,6 +35,7 @@ mod particle_filter_tests;
 mod pipeline_tests;
 
 pub use activity::{activities, winner};
+pub use brain::{FollowParams, FollowPersonBrain, Mode};
 pub use growing_neural_gas::{Adaptation, Edge, GngParams, GrowingNeuralGas, Node};
 pub use interaction::{Interaction, InteractionParams, Sonars};
 pub use params::Paper002Params;

@@ -1,0 +1,492 @@
+//! `FollowPersonBrain`: paper 002's whole loop (its Fig. 1). Every step the ceiling
+//! camera's detections drive the person's and the robot's particle filters (the robot's
+//! also predicts from its own last command). In the mapping phase the robot stands
+//! while the GNG (and the Sigma-Pi on its links) learns from the person's cloud; in the
+//! approach phase the reward spreads from the person's winner (eqs 6–7), the belief
+//! picks the next state (eqs 8–9), the Sigma-Pi's action code (eq 10) stimulates the
+//! ring field (eqs 15–17) whose decoded orientation (eqs 18–19) steers the robot by eq
+//! 20, and the chest sonars lower the followed link's c_ij and trigger the reflex (eqs
+//! 21–22). The GNG keeps learning in the approach phase while the person moves.
+
+use serde::{Deserialize, Serialize};
+
+use super::activity::{activities, winner};
+use super::growing_neural_gas::GrowingNeuralGas;
+use super::interaction::{Interaction, Sonars};
+use super::params::Paper002Params;
+use super::particle_filter::{PersonFilter, RobotFilter};
+use super::reward::{belief, spread_reward, Belief};
+use super::ring_field::{turn_command, RingField};
+use super::sigma_pi::{link_orientation, von_mises_bump, SigmaPi};
+use crate::brain::{Brain, BrainError, Exports};
+use crate::senses::{Motor, Needs, Senses};
+
+/// The two phases of the experiment.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// The robot stands still and the map learns from the person.
+    #[default]
+    Mapping,
+    /// The robot walks to the person on the map.
+    Approach,
+}
+
+/// The brain's parameters: the kernels' plus the loop's own (all ours).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FollowParams {
+    /// Every kernel (Paper002Params).
+    pub kernels: Paper002Params,
+    /// Walking speed (m/s). Ours: 0.15 (a Nao walks at about 0.1).
+    pub forward: f64,
+    /// Seconds of straight walking at the start of an approach, which makes the robot
+    /// filter's orientation consistent before eq 20 uses it. Ours: 2 s.
+    pub settle: f64,
+    /// Below this estimated robot–person distance (px) the last link is the straight
+    /// line to the person: the field is stimulated by a von Mises bump towards the
+    /// person's estimate and the sonars (which see the person) are ignored. Ours: 60 px.
+    pub near_person: f32,
+    /// Peak of that bump. Ours: 1 (the Sigma-Pi's codes peak at 0.2–1.4).
+    pub direct_gain: f32,
+    /// The robot stops when the estimated distance falls below this (px). Ours: 15.
+    pub arrive: f32,
+    /// Whether the GNG keeps learning in the approach phase (while the person moves).
+    pub learn_in_approach: bool,
+}
+
+impl Default for FollowParams {
+    fn default() -> Self {
+        let mut kernels = Paper002Params::default();
+        // Ours for the 640 × 480 fish-eye over home-lab: 2 px per frame, below a walking
+        // person's 2.5–3.5 px per 0.05 s step, above the standing person's filter jitter.
+        kernels.gng.min_motion = 1.5;
+        kernels.gng.lambda = 50;
+        kernels.camera.pixels_per_metre = 55.0;
+        Self {
+            kernels,
+            forward: 0.15,
+            settle: 2.0,
+            near_person: 60.0,
+            direct_gain: 1.0,
+            arrive: 15.0,
+            learn_in_approach: true,
+        }
+    }
+}
+
+impl FollowParams {
+    /// Checks every part; the error names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        self.kernels.validate()?;
+        let pos = |name: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{name}: must be finite and non-negative, got {v}"))
+            }
+        };
+        pos("forward", self.forward)?;
+        pos("settle", self.settle)?;
+        pos("near_person", self.near_person as f64)?;
+        pos("direct_gain", self.direct_gain as f64)?;
+        pos("arrive", self.arrive as f64)
+    }
+}
+
+/// Per-step working state, rebuilt from the learned state (not saved).
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Scratch {
+    person_activity: Vec<f32>,
+    robot_activity: Vec<f32>,
+    reward: Vec<f32>,
+    belief: Belief,
+    input: Vec<f32>,
+}
+
+/// Paper 002's robot: watches a person to learn a map, then walks to the person.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FollowPersonBrain {
+    /// Parameters.
+    pub params: FollowParams,
+    /// The phase.
+    pub mode: Mode,
+    /// The ceiling image's size (px).
+    pub size: [f32; 2],
+    /// The map (None until the person is first seen: it starts at the person).
+    pub gng: Option<GrowingNeuralGas>,
+    /// The person's filter.
+    pub person: PersonFilter,
+    /// The robot's filter.
+    pub robot: RobotFilter,
+    /// The ring field.
+    pub field: RingField,
+    sigma_pi: SigmaPi,
+    interaction: Interaction,
+    seed: u64,
+    episodes: u64,
+    last: [f64; 2],
+    elapsed: f64,
+    reflex: bool,
+    desired: Option<f32>,
+    followed: Option<(usize, usize, usize)>,
+    learned: bool,
+    #[serde(skip)]
+    scratch: Scratch,
+}
+
+fn dist(a: [f32; 2], b: [f32; 2]) -> f32 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+impl FollowPersonBrain {
+    /// A brain for a ceiling image of `size` px (width, height), in the mapping phase.
+    pub fn new(params: FollowParams, size: [f32; 2], seed: u64) -> Result<Self, String> {
+        params.validate()?;
+        let k = &params.kernels;
+        Ok(Self {
+            params,
+            mode: Mode::Mapping,
+            size,
+            gng: None,
+            person: PersonFilter::new(k.particles, size, seed)?,
+            robot: RobotFilter::new(k.particles, k.camera, size, seed ^ 0x5eed)?,
+            field: RingField::new(k.field)?,
+            sigma_pi: SigmaPi::new(k.sigma_pi)?,
+            interaction: Interaction::new(k.interaction)?,
+            seed,
+            episodes: 0,
+            last: [0.0; 2],
+            elapsed: 0.0,
+            reflex: false,
+            desired: None,
+            followed: None,
+            learned: false,
+            scratch: Scratch::default(),
+        })
+    }
+
+    /// Switches the phase (the episode's transient state is reset).
+    pub fn set_mode(&mut self, mode: Mode) {
+        self.mode = mode;
+        self.reset();
+    }
+
+    /// The reward of every GNG slot at the last step (eqs 6–7; empty before any).
+    pub fn reward(&self) -> &[f32] {
+        &self.scratch.reward
+    }
+
+    /// The belief of every slot at the last step (eq 9).
+    pub fn belief(&self) -> &[f32] {
+        &self.scratch.belief.values
+    }
+
+    /// The desired orientation (image angle, rad) of the last step.
+    pub fn desired(&self) -> Option<f32> {
+        self.desired
+    }
+
+    /// Whether the reflex drove the last step.
+    pub fn in_reflex(&self) -> bool {
+        self.reflex
+    }
+
+    /// The person's GNG winner (most active neuron), or the nearest neuron to the
+    /// person's estimate when the cloud activates none.
+    fn person_winner(&self, gng: &GrowingNeuralGas) -> Option<usize> {
+        winner(&self.scratch.person_activity).or_else(|| {
+            let p = self.person.estimate();
+            nearest(gng, p)
+        })
+    }
+
+    fn sonars(senses: &Senses) -> Option<Sonars> {
+        let r = senses.range.iter().find(|r| r.name == "sonar")?;
+        match r.values.as_slice() {
+            [l, r, ..] => Some(Sonars {
+                left: *l,
+                right: *r,
+            }),
+            _ => None,
+        }
+    }
+
+    /// One approach step on the learned map: the motor command.
+    fn approach(&mut self, senses: &Senses, dt: f32) -> Motor {
+        let p = self.params;
+        let k = p.kernels;
+        let Some(gng) = self.gng.as_mut() else {
+            return Motor::default();
+        };
+        let s = &mut self.scratch;
+        let rc = self.robot.particles();
+        activities(gng, &rc.xy, &rc.weights, &mut s.robot_activity);
+        let pw = winner(&s.person_activity).or_else(|| nearest(gng, self.person.estimate()));
+        let rw = winner(&s.robot_activity).or_else(|| nearest(gng, rc.mean()));
+        let adjacency = gng.adjacency();
+        if let Some(pw) = pw {
+            spread_reward(gng, pw, &k.reward, &adjacency, &mut s.reward);
+        }
+        belief(
+            gng,
+            &s.robot_activity,
+            &s.reward,
+            &k.reward,
+            &adjacency,
+            &mut s.belief,
+        );
+        self.followed = s.belief.followed;
+        let est = self.robot.estimate();
+        let person = self.person.estimate();
+        let gap = dist([est[0], est[1]], person);
+        let near = gap < p.near_person || (pw.is_some() && pw == rw);
+        if near {
+            s.input.resize(k.field.neurons, 0.0);
+            von_mises_bump(
+                link_orientation([est[0], est[1]], person),
+                k.sigma_pi.kappa,
+                &mut s.input,
+            );
+            let top = s.input.iter().copied().fold(0.0_f32, f32::max).max(1e-9);
+            s.input.iter_mut().for_each(|v| *v *= p.direct_gain / top);
+        } else {
+            self.sigma_pi
+                .output(gng, &s.robot_activity, &s.belief.values, &mut s.input);
+        }
+        self.field.step(&s.input, dt);
+        self.desired = self.field.desired_orientation();
+        self.reflex = false;
+        if gap < p.arrive {
+            return Motor::default();
+        }
+        if !near {
+            if let Some(sonars) = Self::sonars(senses) {
+                if let Some((_, _, e)) = self.followed {
+                    self.interaction.adapt(gng, e, sonars);
+                }
+                if let Some(m) = self.interaction.reflex(sonars) {
+                    self.reflex = true;
+                    return m;
+                }
+            }
+        }
+        let turn = match self.desired {
+            Some(d) if self.elapsed >= p.settle => turn_command(d, est[2], &k.steer, &k.camera),
+            _ => 0.0,
+        };
+        Motor {
+            forward: p.forward,
+            turn,
+        }
+    }
+}
+
+/// The living neuron nearest to `p`.
+fn nearest(gng: &GrowingNeuralGas, p: [f32; 2]) -> Option<usize> {
+    gng.nodes()
+        .iter()
+        .enumerate()
+        .filter(|(_, n)| n.alive)
+        .min_by(|a, b| dist(a.1.position, p).total_cmp(&dist(b.1.position, p)))
+        .map(|(i, _)| i)
+}
+
+impl Brain for FollowPersonBrain {
+    fn name(&self) -> &str {
+        "follow-person"
+    }
+
+    fn needs(&self) -> Needs {
+        Needs {
+            range: self.mode == Mode::Approach,
+            ..Needs::default()
+        }
+    }
+
+    fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
+        let dt = senses.dt as f32;
+        let det = senses.ceiling.unwrap_or_default();
+        self.person.step(dt, det.person);
+        self.robot
+            .step(dt, self.last[0] as f32, self.last[1] as f32, det.robot);
+        // The map starts at the person's first sight (GrowingNeuralGas::starting_at).
+        if self.gng.is_none() {
+            if let Some(d) = det.person.filter(|_| self.mode == Mode::Mapping) {
+                let g =
+                    GrowingNeuralGas::starting_at(self.params.kernels.gng, d, [d[0] + 1.0, d[1]])
+                        .map_err(BrainError)?;
+                self.gng = Some(g);
+            }
+        }
+        self.learned = false;
+        let learn = self.mode == Mode::Mapping || self.params.learn_in_approach;
+        if let Some(gng) = self.gng.as_mut() {
+            let pc = self.person.particles();
+            if learn {
+                let s = &mut self.scratch.person_activity;
+                if let Some(a) = gng.learn_person(&pc.xy, &pc.weights, s) {
+                    self.sigma_pi.train(gng, &a.touched);
+                    self.learned = true;
+                }
+            } else {
+                activities(gng, &pc.xy, &pc.weights, &mut self.scratch.person_activity);
+            }
+        }
+        let motor = match self.mode {
+            Mode::Mapping => {
+                if let Some(g) = self.gng.as_ref() {
+                    let adjacency = g.adjacency();
+                    if let Some(w) = self.person_winner(g) {
+                        let r = &mut self.scratch.reward;
+                        spread_reward(g, w, &self.params.kernels.reward, &adjacency, r);
+                    }
+                }
+                Motor::default()
+            }
+            Mode::Approach => self.approach(senses, dt),
+        };
+        self.elapsed += senses.dt;
+        self.last = [motor.forward, motor.turn];
+        Ok(motor)
+    }
+
+    /// A new episode: the field rests, the robot filter starts afresh (uniform), the
+    /// settle time restarts; the map, c_ij and the Sigma-Pi are kept.
+    fn reset(&mut self) {
+        self.episodes += 1;
+        let k = &self.params.kernels;
+        let seed = self.seed ^ 0x5eed ^ self.episodes.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        if let Ok(r) = RobotFilter::new(k.particles, k.camera, self.size, seed) {
+            self.robot = r;
+        }
+        self.field.reset();
+        self.last = [0.0; 2];
+        self.elapsed = 0.0;
+        self.reflex = false;
+        self.desired = None;
+        self.followed = None;
+    }
+
+    fn export(&self, out: &mut Exports) {
+        let (nodes, edges) = self
+            .gng
+            .as_ref()
+            .map_or((0, 0), |g| (g.len(), g.edges().len()));
+        out.set("gng_nodes", &[nodes as f32]);
+        out.set("gng_edges", &[edges as f32]);
+        out.set("field", self.field.potentials());
+        out.set("desired", &[self.desired.unwrap_or(f32::NAN)]);
+        out.set("robot_px", &self.robot.estimate());
+        out.set("person_px", &self.person.estimate());
+        let bmax = self
+            .scratch
+            .belief
+            .values
+            .iter()
+            .copied()
+            .fold(0.0, f32::max);
+        out.set("belief_max", &[bmax]);
+        out.set("reflex", &[self.reflex as u8 as f32]);
+        let c = match (self.followed, self.gng.as_ref()) {
+            (Some((_, _, e)), Some(g)) => g.edges().get(e).map_or(f32::NAN, |e| e.c()),
+            _ => f32::NAN,
+        };
+        out.set("c_followed", &[c]);
+        out.set("learned", &[self.learned as u8 as f32]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::senses::{Ceiling, Range};
+
+    fn senses(t: f64, person: [f32; 2], robot: [f32; 2]) -> Senses {
+        Senses {
+            time: t,
+            dt: 0.05,
+            ceiling: Some(Ceiling {
+                person: Some(person),
+                robot: Some(robot),
+                image_size: [640, 480],
+            }),
+            range: vec![Range {
+                name: "sonar".into(),
+                angles: vec![0.4, -0.4],
+                values: vec![0.8, 0.8],
+                max_range: 0.8,
+            }],
+            ..Senses::default()
+        }
+    }
+
+    fn mapped(seed: u64) -> FollowPersonBrain {
+        let mut b = FollowPersonBrain::new(FollowParams::default(), [640.0, 480.0], seed).unwrap();
+        for k in 0..1500 {
+            // The person walks back and forth along a line, the robot stands.
+            let x = 100.0 + (k % 150) as f32 * 3.0;
+            let x = if (k / 150) % 2 == 0 { x } else { 650.0 - x };
+            assert_eq!(
+                b.step(&senses(k as f64 * 0.05, [x, 200.0], [320.0, 400.0]))
+                    .unwrap(),
+                Motor::default()
+            );
+        }
+        b
+    }
+
+    #[test]
+    fn mapping_grows_the_map_and_the_robot_stands() {
+        let b = mapped(1);
+        let g = b.gng.as_ref().unwrap();
+        assert!(g.len() >= 10, "{} neurons", g.len());
+        assert!(g.is_connected());
+        for n in g.nodes().iter().filter(|n| n.alive) {
+            assert!((n.position[1] - 200.0).abs() < 30.0, "{:?}", n.position);
+        }
+        let mut e = Exports::default();
+        b.export(&mut e);
+        assert_eq!(e.values["field"].len(), 36);
+        assert_eq!(e.values["gng_nodes"], vec![g.len() as f32]);
+    }
+
+    #[test]
+    fn approach_moves_and_save_load_is_identical() {
+        let mut b = mapped(2);
+        b.set_mode(Mode::Approach);
+        let json = serde_json::to_string(&b).unwrap();
+        let mut c: FollowPersonBrain = serde_json::from_str(&json).unwrap();
+        assert_eq!(serde_json::to_string(&c).unwrap(), json);
+        let mut moved = false;
+        for k in 0..100 {
+            let s = senses(k as f64 * 0.05, [500.0, 200.0], [120.0, 200.0]);
+            let (m, n) = (b.step(&s).unwrap(), c.step(&s).unwrap());
+            assert_eq!(m, n);
+            moved |= m.forward > 0.0;
+        }
+        assert!(moved);
+        assert!(b.desired().is_some());
+        // A sonar reading stops the robot (the reflex) and lowers the followed link.
+        let mut s = senses(5.0, [500.0, 200.0], [120.0, 200.0]);
+        s.range[0].values = vec![0.4, 0.5];
+        let m = b.step(&s).unwrap();
+        assert!(b.in_reflex());
+        assert_eq!(m.forward, 0.0);
+        assert!(m.turn < 0.0, "towards the right, the larger reading");
+    }
+
+    #[test]
+    fn bad_parameters_name_the_field() {
+        let mut p = FollowParams {
+            forward: -1.0,
+            ..FollowParams::default()
+        };
+        let e = FollowPersonBrain::new(p, [640.0, 480.0], 0).unwrap_err();
+        assert!(e.contains("forward"), "{e}");
+        p.forward = 0.1;
+        p.kernels.gng.lambda = 0;
+        let e = FollowPersonBrain::new(p, [640.0, 480.0], 0).unwrap_err();
+        assert!(e.contains("gng.lambda"), "{e}");
+    }
+}
