@@ -54,6 +54,7 @@ def _run(args: argparse.Namespace) -> int:
             "t-maze": "t-maze",
             "survival": "survival",
             "danger": "danger",
+            "follow-person": "follow-person",
         }.get(args.experiment, "open-field")
     stem = Path(str(args.arena)).stem
     out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
@@ -72,6 +73,8 @@ def _run(args: argparse.Namespace) -> int:
         summary = run(episodes=args.episodes, **common)
     elif args.experiment in ("survival", "danger"):
         summary = run(hours=args.hours, **common)
+    elif args.experiment == "follow-person":
+        summary = run(trials=args.trials, **common)
     elif args.experiment in ("perac", "detour"):
         summary = run(trials=args.trials, **common)
     else:
@@ -123,7 +126,8 @@ def parser() -> argparse.ArgumentParser:
         default=None,
         help=(
             "preset name or arena TOML file "
-            "(default: open-field; detour: two-rooms; t-maze, survival, danger: the preset of "
+            "(default: open-field; detour: two-rooms; t-maze, survival, danger, follow-person: "
+            "the preset of "
             "that name)"
         ),
     )
@@ -143,7 +147,10 @@ def parser() -> argparse.ArgumentParser:
         help="homing: brain iterations of the random walk (default: 3000, the paper's 45 min)",
     )
     r.add_argument(
-        "--trials", type=int, default=16, help="homing, perac: start positions (default: 16)"
+        "--trials",
+        type=int,
+        default=16,
+        help="homing, perac, detour, follow-person: start positions (default: 16)",
     )
     r.add_argument(
         "--goal",

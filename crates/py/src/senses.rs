@@ -61,6 +61,16 @@ pub struct Senses {
     /// The camera's horizontal field of view (rad).
     #[pyo3(get)]
     camera_fov: f32,
+    /// The ceiling camera's detection of the person (u, v px), None when missed or
+    /// without a ceiling camera.
+    #[pyo3(get)]
+    ceiling_person: Option<(f32, f32)>,
+    /// The ceiling camera's detection of the robot (u, v px), or None.
+    #[pyo3(get)]
+    ceiling_robot: Option<(f32, f32)>,
+    /// The ceiling image's (width, height) px, None without a ceiling camera.
+    #[pyo3(get)]
+    ceiling_image_size: Option<(u32, u32)>,
 }
 
 impl Senses {
@@ -108,6 +118,9 @@ impl Senses {
             zones: PyArray1::from_vec(py, zones).into_any().unbind(),
             position: s.position.map(|p| (p[0], p[1], p[2])),
             camera_fov: s.camera_fov,
+            ceiling_person: s.ceiling.and_then(|c| c.person).map(|p| (p[0], p[1])),
+            ceiling_robot: s.ceiling.and_then(|c| c.robot).map(|p| (p[0], p[1])),
+            ceiling_image_size: s.ceiling.map(|c| (c.image_size[0], c.image_size[1])),
         })
     }
 }

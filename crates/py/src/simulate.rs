@@ -8,6 +8,7 @@ use std::sync::MutexGuard;
 
 use crate::brains::{Commands, PyBrain, RandomWalk};
 use crate::errors::{Error, Result};
+use crate::follow::FollowPersonBrain;
 use crate::map_brain::MapBrain;
 use crate::perac::PerAcBrain;
 use crate::survival::SurvivalBrain;
@@ -25,7 +26,8 @@ macro_rules! native_brains {
             TransitionBrain,
             PerAcBrain,
             MapBrain,
-            SurvivalBrain
+            SurvivalBrain,
+            FollowPersonBrain
         )
     };
 }

@@ -236,6 +236,109 @@ impl World {
         Ok(list)
     }
 
+    /// The person's pose (x, y, direction of its last motion), or None without one.
+    #[getter]
+    fn person_pose(&self) -> Result<Option<(f64, f64, f64)>> {
+        Ok(self.lock()?.person_pose().map(|p| (p[0], p[1], p[2])))
+    }
+
+    /// Whether the person moved in the last step.
+    #[getter]
+    fn person_moving(&self) -> Result<bool> {
+        Ok(self.lock()?.person_moving())
+    }
+
+    /// Puts the person at (x, y), standing still.
+    fn set_person_stand(&self, x: f64, y: f64) -> Result<()> {
+        Ok(self.lock()?.set_person_stand(x, y)?)
+    }
+
+    /// Sends the person to (x, y) along a geodesic; it stands there once arrived.
+    fn set_person_target(&self, x: f64, y: f64) -> Result<()> {
+        Ok(self.lock()?.set_person_target(x, y)?)
+    }
+
+    /// Lets the person walk to random reachable way-points again.
+    fn set_person_walking(&self) -> Result<()> {
+        Ok(self
+            .lock()?
+            .set_person_mode(animat_world::PersonMode::Waypoints)?)
+    }
+
+    /// Adds an obstacle (a wall from `start` to `end`, centre line, m) now; returns its
+    /// index among the added obstacles. `blocks` is "all" or "robot".
+    #[pyo3(signature = (start, end, *, thickness = 0.1, height = None, blocks = "all",
+        color = "#c03030"))]
+    fn add_obstacle(
+        &self,
+        start: (f64, f64),
+        end: (f64, f64),
+        thickness: f64,
+        height: Option<f64>,
+        blocks: &str,
+        color: &str,
+    ) -> Result<usize> {
+        if !matches!(blocks, "all" | "robot") {
+            return Err(Error::parameter(
+                "blocks",
+                format!("must be \"all\" or \"robot\", got {blocks:?}"),
+            ));
+        }
+        for (field, v) in [
+            ("start[0]", start.0),
+            ("start[1]", start.1),
+            ("end[0]", end.0),
+            ("end[1]", end.1),
+        ] {
+            if !v.is_finite() {
+                return Err(Error::parameter(field, format!("must be finite, got {v}")));
+            }
+        }
+        if !(thickness.is_finite() && thickness > 0.0) {
+            return Err(Error::parameter(
+                "thickness",
+                format!("must be a positive number of metres, got {thickness}"),
+            ));
+        }
+        if let Some(h) = height.filter(|h| !(h.is_finite() && *h > 0.0)) {
+            return Err(Error::parameter(
+                "height",
+                format!("must be a positive number of metres, got {h}"),
+            ));
+        }
+        let mut spec = serde_json::json!({
+            "from": [start.0, start.1],
+            "to": [end.0, end.1],
+            "thickness": thickness,
+            "blocks": blocks,
+            "color": color,
+        });
+        if let Some(h) = height {
+            spec["height"] = serde_json::json!(h);
+        }
+        let wall: animat_world::WallConfig =
+            serde_json::from_value(spec).map_err(|e| Error::parameter("color", e.to_string()))?;
+        Ok(self.lock()?.add_obstacle(wall)?)
+    }
+
+    /// The ceiling camera's noise-free image point (u, v px) of the floor point (x, y),
+    /// or None when the arena has no ceiling camera (for evaluation, not for brains).
+    fn ceiling_project(&self, x: f64, y: f64) -> Result<Option<(f64, f64)>> {
+        Ok(self.lock()?.ceiling_camera().map(|c| {
+            let p = c.project([x, y]);
+            (p[0], p[1])
+        }))
+    }
+
+    /// The ceiling image's (width, height) in pixels, or None without a ceiling camera.
+    #[getter]
+    fn ceiling_image_size(&self) -> Result<Option<(u32, u32)>> {
+        Ok(self
+            .lock()?
+            .ceiling_camera()
+            .map(|c| (c.config().image_size[0], c.config().image_size[1])))
+    }
+
     fn __repr__(&self) -> String {
         match self.inner.try_lock() {
             Ok(w) => {

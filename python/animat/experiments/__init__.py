@@ -3,18 +3,30 @@
 from animat.experiments.danger import danger
 from animat.experiments.detour import detour
 from animat.experiments.explore import explore
+from animat.experiments.follow_person import follow_person
 from animat.experiments.homing import homing
 from animat.experiments.perac import perac
 from animat.experiments.survival import survival
 from animat.experiments.tmaze import tmaze
 
-__all__ = ["EXPERIMENTS", "danger", "detour", "explore", "homing", "perac", "survival", "tmaze"]
+__all__ = [
+    "EXPERIMENTS",
+    "danger",
+    "detour",
+    "explore",
+    "follow_person",
+    "homing",
+    "perac",
+    "survival",
+    "tmaze",
+]
 
 #: Experiments by CLI name.
 EXPERIMENTS = {
     "danger": danger,
     "detour": detour,
     "explore": explore,
+    "follow-person": follow_person,
     "homing": homing,
     "perac": perac,
     "survival": survival,

@@ -45,7 +45,8 @@ pub struct FollowParams {
     pub settle: f64,
     /// Below this estimated robot–person distance (px) the last link is the straight
     /// line to the person: the field is stimulated by a von Mises bump towards the
-    /// person's estimate and the sonars (which see the person) are ignored. Ours: 60 px.
+    /// person's estimate and the reflex is off (the sonars see the person). Ours: 50 px
+    /// (0.75–1 m under home-lab's camera).
     pub near_person: f32,
     /// Peak of that bump. Ours: 1 (the Sigma-Pi's codes peak at 0.2–1.4).
     pub direct_gain: f32,
@@ -53,24 +54,47 @@ pub struct FollowParams {
     pub arrive: f32,
     /// Whether the GNG keeps learning in the approach phase (while the person moves).
     pub learn_in_approach: bool,
+    /// "Only update the network when the person's movement is detected": the person
+    /// moves when their estimate moved at least `motion_px` over the last
+    /// `motion_window` steps. Ours: 12 px over 10 steps (a walking person covers 25–35 px
+    /// in 0.5 s under home-lab's camera; a standing person's filter mean wanders at most
+    /// ~10 px, measured). The filter's frame-to-frame jitter (2–6 px) exceeds the GNG's
+    /// own `min_motion`, which alone let the GNG learn from a standing person.
+    pub motion_px: f32,
+    /// See `motion_px` (steps).
+    pub motion_window: usize,
+    /// The reflex starts when the nearer sonar reads below this (m) and ends when both
+    /// read at least this. Ours: 0.4 m. Eq 21 adapts c_ij over the sonars' whole range
+    /// (30–80 cm), but a reflex at every detection within 80 cm kept the robot turning
+    /// on the spot in home-lab's furnished passages (90–100 % of the steps of half the
+    /// trials).
+    pub reflex_below: f32,
+    /// After a reflex the robot walks this long (s) in the direction it turned to
+    /// before eq 20 steers again ("then the robot starts walking again in the new
+    /// direction", Sec. III.C). Ours: 1.5 s.
+    pub after_reflex: f64,
 }
 
 impl Default for FollowParams {
     fn default() -> Self {
         let mut kernels = Paper002Params::default();
-        // Ours for the 640 × 480 fish-eye over home-lab: 2 px per frame, below a walking
-        // person's 2.5–3.5 px per 0.05 s step, above the standing person's filter jitter.
-        kernels.gng.min_motion = 1.5;
+        // The brain decides when the person moves (`motion_px`); ours λ = 50 (a map
+        // over the room in a few minutes of walking).
+        kernels.gng.min_motion = 0.0;
         kernels.gng.lambda = 50;
         kernels.camera.pixels_per_metre = 55.0;
         Self {
             kernels,
             forward: 0.15,
             settle: 2.0,
-            near_person: 60.0,
+            near_person: 50.0,
             direct_gain: 1.0,
             arrive: 15.0,
             learn_in_approach: true,
+            motion_px: 12.0,
+            motion_window: 10,
+            reflex_below: 0.4,
+            after_reflex: 1.5,
         }
     }
 }
@@ -90,12 +114,19 @@ impl FollowParams {
         pos("settle", self.settle)?;
         pos("near_person", self.near_person as f64)?;
         pos("direct_gain", self.direct_gain as f64)?;
-        pos("arrive", self.arrive as f64)
+        pos("arrive", self.arrive as f64)?;
+        pos("motion_px", self.motion_px as f64)?;
+        pos("reflex_below", self.reflex_below as f64)?;
+        pos("after_reflex", self.after_reflex)?;
+        if self.motion_window == 0 {
+            return Err("motion_window: must be at least 1".into());
+        }
+        Ok(())
     }
 }
 
-/// Per-step working state, rebuilt from the learned state (not saved).
-#[derive(Clone, Debug, Default, PartialEq)]
+/// Per-step working state, recomputed at every step (not saved, not compared).
+#[derive(Clone, Debug, Default)]
 struct Scratch {
     person_activity: Vec<f32>,
     robot_activity: Vec<f32>,
@@ -128,12 +159,23 @@ pub struct FollowPersonBrain {
     last: [f64; 2],
     elapsed: f64,
     reflex: bool,
+    since_reflex: f64,
     desired: Option<f32>,
     followed: Option<(usize, usize, usize)>,
     learned: bool,
+    recent: std::collections::VecDeque<[f32; 2]>,
     #[serde(skip)]
     scratch: Scratch,
 }
+
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// `since_reflex` before any reflex (finite: JSON has no infinity).
+const NEVER: f64 = 1e9;
 
 fn dist(a: [f32; 2], b: [f32; 2]) -> f32 {
     (a[0] - b[0]).hypot(a[1] - b[1])
@@ -159,9 +201,11 @@ impl FollowPersonBrain {
             last: [0.0; 2],
             elapsed: 0.0,
             reflex: false,
+            since_reflex: NEVER,
             desired: None,
             followed: None,
             learned: false,
+            recent: Default::default(),
             scratch: Scratch::default(),
         })
     }
@@ -240,7 +284,7 @@ impl FollowPersonBrain {
         let est = self.robot.estimate();
         let person = self.person.estimate();
         let gap = dist([est[0], est[1]], person);
-        let near = gap < p.near_person || (pw.is_some() && pw == rw);
+        let near = gap < p.near_person || (pw.is_some() && pw == rw && gap < 2.0 * p.near_person);
         if near {
             s.input.resize(k.field.neurons, 0.0);
             von_mises_bump(
@@ -260,16 +304,27 @@ impl FollowPersonBrain {
         if gap < p.arrive {
             return Motor::default();
         }
-        if !near {
-            if let Some(sonars) = Self::sonars(senses) {
-                if let Some((_, _, e)) = self.followed {
-                    self.interaction.adapt(gng, e, sonars);
-                }
+        let sonars = Self::sonars(senses);
+        if let (Some(sonars), Some((_, _, e))) = (sonars, self.followed) {
+            // Eq 21 on the followed link, over the sonars' whole range.
+            self.interaction.adapt(gng, e, sonars);
+        }
+        if let Some(sonars) = sonars.filter(|_| !near) {
+            let nearer = sonars.left.min(sonars.right);
+            if nearer < p.reflex_below {
                 if let Some(m) = self.interaction.reflex(sonars) {
                     self.reflex = true;
+                    self.since_reflex = 0.0;
                     return m;
                 }
             }
+        }
+        self.since_reflex += senses.dt;
+        if self.since_reflex < p.after_reflex {
+            return Motor {
+                forward: p.forward,
+                turn: 0.0,
+            };
         }
         let turn = match self.desired {
             Some(d) if self.elapsed >= p.settle => turn_command(d, est[2], &k.steer, &k.camera),
@@ -320,7 +375,16 @@ impl Brain for FollowPersonBrain {
             }
         }
         self.learned = false;
-        let learn = self.mode == Mode::Mapping || self.params.learn_in_approach;
+        let now = self.person.estimate();
+        let moving = self.recent.front().is_some_and(|&then| {
+            self.recent.len() >= self.params.motion_window
+                && dist(then, now) >= self.params.motion_px
+        });
+        self.recent.push_back(now);
+        while self.recent.len() > self.params.motion_window {
+            self.recent.pop_front();
+        }
+        let learn = moving && (self.mode == Mode::Mapping || self.params.learn_in_approach);
         if let Some(gng) = self.gng.as_mut() {
             let pc = self.person.particles();
             if learn {
@@ -364,6 +428,7 @@ impl Brain for FollowPersonBrain {
         self.last = [0.0; 2];
         self.elapsed = 0.0;
         self.reflex = false;
+        self.since_reflex = NEVER;
         self.desired = None;
         self.followed = None;
     }
@@ -469,7 +534,7 @@ mod tests {
         assert!(b.desired().is_some());
         // A sonar reading stops the robot (the reflex) and lowers the followed link.
         let mut s = senses(5.0, [500.0, 200.0], [120.0, 200.0]);
-        s.range[0].values = vec![0.4, 0.5];
+        s.range[0].values = vec![0.32, 0.5];
         let m = b.step(&s).unwrap();
         assert!(b.in_reflex());
         assert_eq!(m.forward, 0.0);
