@@ -43,7 +43,8 @@ pub struct FollowParams {
     /// Seconds of straight walking at the start of an approach, which makes the robot
     /// filter's orientation consistent before eq 20 uses it. Ours: 2 s.
     pub settle: f64,
-    /// Below this estimated robot–person distance (px) the last link is the straight
+    /// Below this estimated robot–person distance (px), with the robot's winner the
+    /// person's or linked to it (c_ij ≥ `reward.min_c`), the last link is the straight
     /// line to the person: the field is stimulated by a von Mises bump towards the
     /// person's estimate and the reflex is off (the sonars see the person). Ours: 50 px
     /// (0.75–1 m under home-lab's camera).
@@ -160,6 +161,7 @@ pub struct FollowPersonBrain {
     elapsed: f64,
     reflex: bool,
     since_reflex: f64,
+    turn_side: f64,
     desired: Option<f32>,
     followed: Option<(usize, usize, usize)>,
     learned: bool,
@@ -202,6 +204,7 @@ impl FollowPersonBrain {
             elapsed: 0.0,
             reflex: false,
             since_reflex: NEVER,
+            turn_side: 0.0,
             desired: None,
             followed: None,
             learned: false,
@@ -284,7 +287,18 @@ impl FollowPersonBrain {
         let est = self.robot.estimate();
         let person = self.person.estimate();
         let gap = dist([est[0], est[1]], person);
-        let near = gap < p.near_person || (pw.is_some() && pw == rw && gap < 2.0 * p.near_person);
+        // The last link: the robot is in the person's neuron, or in a neighbour of it
+        // through a link the sonars have not unlearned.
+        let linked = match (rw, pw) {
+            (Some(a), Some(b)) => {
+                a == b
+                    || gng
+                        .edge(a, b)
+                        .is_some_and(|e| gng.edges()[e].c() >= k.reward.min_c)
+            }
+            _ => false,
+        };
+        let near = gap < p.near_person && linked;
         if near {
             s.input.resize(k.field.neurons, 0.0);
             von_mises_bump(
@@ -295,6 +309,13 @@ impl FollowPersonBrain {
             let top = s.input.iter().copied().fold(0.0_f32, f32::max).max(1e-9);
             s.input.iter_mut().for_each(|v| *v *= p.direct_gain / top);
         } else {
+            // Eq 10 with q^r = s^r / max s^r (ours): the code's strength no longer
+            // depends on how near its neuron the robot is; with q^r = s^r the field had
+            // no bump on a quarter of the steps off the person's track.
+            let top = s.robot_activity.iter().copied().fold(0.0_f32, f32::max);
+            if top > 0.0 {
+                s.robot_activity.iter_mut().for_each(|v| *v /= top);
+            }
             self.sigma_pi
                 .output(gng, &s.robot_activity, &s.belief.values, &mut s.input);
         }
@@ -312,7 +333,13 @@ impl FollowPersonBrain {
         if let Some(sonars) = sonars.filter(|_| !near) {
             let nearer = sonars.left.min(sonars.right);
             if nearer < p.reflex_below {
-                if let Some(m) = self.interaction.reflex(sonars) {
+                if let Some(mut m) = self.interaction.reflex(sonars) {
+                    // The side is chosen at the reflex's onset and kept until it ends
+                    // (ours: choosing it at every step dithered on equal readings).
+                    if self.since_reflex == 0.0 && self.turn_side != 0.0 {
+                        m.turn = self.turn_side * m.turn.abs();
+                    }
+                    self.turn_side = m.turn.signum();
                     self.reflex = true;
                     self.since_reflex = 0.0;
                     return m;

@@ -20,6 +20,13 @@ pub struct RewardParams {
     /// β, the gain of the soft-max of eq 9, applied to b̃el_j / max b̃el (ours: eq 9
     /// literally is not scale-invariant, see DECISIONS.md). Ours: 10.
     pub belief_gain: f32,
+    /// Links whose c_ij is below this carry no reward (ours: 0.3; 0 is the paper's
+    /// spreading, blind to c_ij). A link the sonars have unlearned (eq 21) is a wall
+    /// between its neurons: with the blind spreading, a robot in home-lab's hall kept
+    /// being drawn to the partition by the links the GNG made across it, each unlearned
+    /// in turn.
+    #[serde(default)]
+    pub min_c: f32,
 }
 
 impl Default for RewardParams {
@@ -29,6 +36,7 @@ impl Default for RewardParams {
             discount: 0.9,
             alpha_fraction: 1.0,
             belief_gain: 10.0,
+            min_c: 0.3,
         }
     }
 }
@@ -40,6 +48,12 @@ impl RewardParams {
             return Err(format!(
                 "reward.reward must be positive, got {}",
                 self.reward
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.min_c) {
+            return Err(format!(
+                "reward.min_c must be in [0, 1], got {}",
+                self.min_c
             ));
         }
         if !(self.discount > 0.0 && self.discount < 1.0) {
@@ -67,7 +81,7 @@ impl RewardParams {
 /// Eqs 6–7: r_{i*} = r, then each sweep gives every neuron that is still unrewarded and
 /// connects with the frontier n the frontier's reward times λ, and makes those neurons
 /// the next frontier; so r_j = r·λ^{hops from i*}. Neurons not connected with i* (and
-/// dead slots) keep 0. `out` is resized to `gng.slots()`. `adjacency` is
+/// dead slots) keep 0. Links with c_ij < `min_c` are not followed (ours). `out` is resized to `gng.slots()`. `adjacency` is
 /// `gng.adjacency()` (built once per step and shared with `belief`). Returns the sweeps
 /// made.
 pub fn spread_reward(
@@ -90,9 +104,13 @@ pub fn spread_reward(
         next.clear();
         for &i in &frontier {
             let r = params.discount * out[i];
-            for &(j, _) in adjacency.get(i).map_or(&[][..], Vec::as_slice) {
+            for &(j, e) in adjacency.get(i).map_or(&[][..], Vec::as_slice) {
                 let j = j as usize;
-                if j < out.len() && out[j] == 0.0 {
+                let open = gng
+                    .edges()
+                    .get(e as usize)
+                    .is_some_and(|e| e.c() >= params.min_c);
+                if open && j < out.len() && out[j] == 0.0 {
                     out[j] = r;
                     next.push(j);
                 }
