@@ -107,16 +107,15 @@ def _trials(
 ) -> tuple[list[dict[str, Any]], list[Any]]:
     results, traces = [], []
     for p in plan:
-        (px, py), (sx, sy, h) = p["person"], p["start"]
-        try:
-            world.teleport(sx, sy, h)
-            world.set_person_stand(px, py)
-        except AnimatError:
-            # Blocked by the obstacle: a new pair for this trial.
-            p.update(_trial_plan(world, rng, 1)[0])
+        for _ in range(50):
             (px, py), (sx, sy, h) = p["person"], p["start"]
-            world.teleport(sx, sy, h)
-            world.set_person_stand(px, py)
+            try:
+                world.teleport(sx, sy, h)
+                world.set_person_stand(px, py)
+                break
+            except AnimatError:
+                # No room for the person there (or blocked by the obstacle): a new pair.
+                p.update(_trial_plan(world, rng, 1)[0])
         brain.reset()
         tr = simulate(world, brain, timeout_steps, stop_at=(px, py, REACH), progress=False)
         traces.append(tr)

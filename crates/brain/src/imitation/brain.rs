@@ -44,10 +44,11 @@ pub struct FollowParams {
     /// filter's orientation consistent before eq 20 uses it. Ours: 2 s.
     pub settle: f64,
     /// Below this estimated robot–person distance (px), with the robot's winner the
-    /// person's or linked to it (c_ij ≥ `reward.min_c`), the last link is the straight
+    /// person's or within two links of it (each with c_ij ≥ `reward.min_c`), the last link is the straight
     /// line to the person: the field is stimulated by a von Mises bump towards the
-    /// person's estimate and the reflex is off (the sonars see the person). Ours: 50 px
-    /// (0.75–1 m under home-lab's camera).
+    /// person's estimate and the reflex is off (the sonars see the person). Ours: 70 px
+    /// (1–1.5 m under home-lab's camera; the reflex sees the person from a centre
+    /// distance of `reflex_below` + 0.4 m = 0.75 m).
     pub near_person: f32,
     /// Peak of that bump. Ours: 1 (the Sigma-Pi's codes peak at 0.2–1.4).
     pub direct_gain: f32,
@@ -65,7 +66,7 @@ pub struct FollowParams {
     /// See `motion_px` (steps).
     pub motion_window: usize,
     /// The reflex starts when the nearer sonar reads below this (m) and ends when both
-    /// read at least this. Ours: 0.4 m. Eq 21 adapts c_ij over the sonars' whole range
+    /// read at least this. Ours: 0.35 m. Eq 21 adapts c_ij over the sonars' whole range
     /// (30–80 cm), but a reflex at every detection within 80 cm kept the robot turning
     /// on the spot in home-lab's furnished passages (90–100 % of the steps of half the
     /// trials).
@@ -88,13 +89,13 @@ impl Default for FollowParams {
             kernels,
             forward: 0.15,
             settle: 2.0,
-            near_person: 50.0,
+            near_person: 70.0,
             direct_gain: 1.0,
             arrive: 15.0,
             learn_in_approach: true,
             motion_px: 12.0,
             motion_window: 10,
-            reflex_below: 0.4,
+            reflex_below: 0.35,
             after_reflex: 1.5,
         }
     }
@@ -289,12 +290,18 @@ impl FollowPersonBrain {
         let gap = dist([est[0], est[1]], person);
         // The last link: the robot is in the person's neuron, or in a neighbour of it
         // through a link the sonars have not unlearned.
+        let open = |e: u32| gng.edges()[e as usize].c() >= k.reward.min_c;
         let linked = match (rw, pw) {
             (Some(a), Some(b)) => {
+                // Within two open links.
                 a == b
-                    || gng
-                        .edge(a, b)
-                        .is_some_and(|e| gng.edges()[e].c() >= k.reward.min_c)
+                    || adjacency[a].iter().any(|&(j, e)| {
+                        open(e)
+                            && (j as usize == b
+                                || adjacency[j as usize]
+                                    .iter()
+                                    .any(|&(m, f)| m as usize == b && open(f)))
+                    })
             }
             _ => false,
         };

@@ -1,0 +1,156 @@
+"""Paper 002: `FollowPersonBrain`, the person and obstacle methods of `World`, the ceiling
+camera in `Senses`, and a small `animat run follow-person`."""
+
+import json
+
+import numpy as np
+import pytest
+
+import animat
+from animat.experiments import follow_person
+
+
+def _timing_free(summary):
+    return {k: v for k, v in summary.items() if not k.startswith("timing.")}
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("follow") / "run"
+    summary = follow_person(mapping_s=300.0, trials=6, timeout_s=90.0, seed=1, out=out)
+    return out, summary
+
+
+def test_small_run_reaches_the_person_and_writes_the_folder(small_run):
+    out, s = small_run
+    assert s["approach.success_rate"] > 0.5, s
+    assert s["gng.nodes"] >= 20
+    assert s["gng.edges"] >= s["gng.nodes"] - 1
+    assert 0 < s["gng.quantization_error"] < 40
+    for key in ("approach_obstacle.success_rate", "dnf.heading_error_median"):
+        assert key in s
+    for name in (
+        "summary.json",
+        "config.toml",
+        "trials.json",
+        "brain.json",
+        "figures/gng_growth.png",
+        "figures/navigation.png",
+        "figures/obstacle.png",
+        "figures/paths.png",
+    ):
+        assert (out / name).is_file(), name
+    assert json.loads((out / "summary.json").read_text())["gng.nodes"] == s["gng.nodes"]
+    brain = animat.FollowPersonBrain.load(out / "brain.json")
+    assert brain.node_count == s["gng.nodes"]
+    assert brain.mode == "approach"
+
+
+def test_same_seed_same_summary():
+    a = follow_person(mapping_s=60.0, trials=2, timeout_s=20.0, seed=3, obstacle=False)
+    b = follow_person(mapping_s=60.0, trials=2, timeout_s=20.0, seed=3, obstacle=False)
+    assert _timing_free(a) == _timing_free(b)
+
+
+def _mapped_brain(steps=1200):
+    world = animat.World(animat.Arena.preset("follow-person"), seed=2)
+    brain = animat.FollowPersonBrain(world.ceiling_image_size, seed=2)
+    animat.simulate(world, brain, steps, progress=False)
+    return world, brain
+
+
+def test_mapping_grows_the_map_while_the_robot_stands():
+    world, brain = _mapped_brain()
+    assert brain.mode == "mapping"
+    assert brain.node_count > 2
+    nodes = brain.nodes()
+    assert nodes.shape[1] == 2
+    edges = brain.edges()
+    assert edges.shape == (brain.edge_count, 3)
+    assert np.all((edges[:, 2] >= 0) & (edges[:, 2] <= 1))
+    assert len(brain.field()) == 36
+    person, robot = brain.particles()
+    assert person.shape[1] == 2 and robot.shape[1] == 2
+    assert world.pose[:2] == pytest.approx(
+        animat.Arena.preset("follow-person").to_dict()["robot"]["start"][:2], abs=1e-3
+    )
+
+
+def test_save_load_identical_and_continues_identically(tmp_path):
+    world, brain = _mapped_brain(600)
+    brain.set_mode("approach")
+    brain.save(tmp_path / "b.json")
+    again = animat.FollowPersonBrain.load(tmp_path / "b.json")
+    assert again == brain
+    assert again.to_json() == brain.to_json()
+    w2 = animat.World(animat.Arena.preset("follow-person"), seed=2)
+    animat.simulate(w2, animat.Commands([(0.0, 0.0)] * 600), 600, progress=False)
+    t1 = animat.simulate(world, brain, 100, progress=False)
+    t2 = animat.simulate(w2, again, 100, progress=False)
+    assert np.array_equal(t1.pose, t2.pose)
+    assert brain.to_json() == again.to_json()
+
+
+def test_bad_inputs_name_their_fields():
+    world = animat.World(animat.Arena.preset("follow-person"), seed=0)
+    size = world.ceiling_image_size
+    for kwargs, field in (
+        ({"forward": -1.0}, "forward"),
+        ({"lambda_": 0}, "lambda_"),
+        ({"particles": -3}, "particles"),
+        ({"pixels_per_metre": float("nan")}, "pixels_per_metre"),
+        ({"arrive": -2.0}, "arrive"),
+    ):
+        with pytest.raises(animat.ParameterError) as e:
+            animat.FollowPersonBrain(size, **kwargs)
+        assert e.value.field == field, kwargs
+    with pytest.raises(animat.ParameterError) as e:
+        animat.FollowPersonBrain((0.0, 480.0))
+    assert e.value.field == "image_size[0]"
+    brain = animat.FollowPersonBrain(size)
+    with pytest.raises(animat.ParameterError) as e:
+        brain.set_mode("fly")
+    assert e.value.field == "mode"
+    with pytest.raises(animat.ParameterError) as e:
+        world.add_obstacle((1.0, 1.0), (2.0, 1.0), blocks="cat")
+    assert e.value.field == "blocks"
+    with pytest.raises(animat.ParameterError) as e:
+        world.add_obstacle((1.0, float("inf")), (2.0, 1.0))
+    assert e.value.field == "start[1]"
+    with pytest.raises(animat.ParameterError) as e:
+        world.add_obstacle((1.0, 1.0), (2.0, 1.0), thickness=0.0)
+    assert e.value.field == "thickness"
+    with pytest.raises(animat.ParameterError) as e:
+        world.set_person_stand(float("nan"), 1.0)
+    assert e.value.field == "x"
+    with pytest.raises(animat.ParameterError) as e:
+        world.set_person_target(100.0, 1.0)
+    assert e.value.field == "x, y"
+
+
+def test_world_person_obstacle_and_ceiling_methods():
+    world = animat.World(animat.Arena.preset("follow-person"), seed=4)
+    assert world.ceiling_image_size == (640, 480)
+    s = world.sense(camera=False, landmarks=False)
+    assert s.ceiling_image_size == (640, 480)
+    assert s.ceiling_person is None or len(s.ceiling_person) == 2
+    assert set(s.range) == {"sonar"}
+    u, v = world.ceiling_project(3.0, 2.5)
+    assert 0 < u < 640 and 0 < v < 480
+    world.set_person_stand(1.5, 1.0)
+    world.step(0.0, 0.0)
+    assert world.person_pose[:2] == pytest.approx((1.5, 1.0))
+    assert not world.person_moving
+    world.set_person_target(2.5, 1.0)
+    for _ in range(5):
+        world.step(0.0, 0.0)
+    assert world.person_moving
+    world.set_person_walking()
+    k = world.add_obstacle((3.0, 4.0), (3.0, 4.4), thickness=0.2, height=0.4)
+    assert k == 0
+    assert not world.is_free(3.0, 4.2)
+    # Arenas without a person or a ceiling camera.
+    plain = animat.World(animat.Arena.preset("open-field"))
+    assert plain.person_pose is None and plain.ceiling_image_size is None
+    assert plain.ceiling_project(1.0, 1.0) is None
+    assert plain.sense(camera=False).ceiling_person is None
