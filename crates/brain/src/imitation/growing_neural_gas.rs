@@ -82,7 +82,7 @@ impl GrowingNeuralGas {
     /// Two linked neurons at `a` and `b` (px), e.g. the person's first two estimates:
     /// ours, an alternative to `new` for the paper's non-stationary input, where a
     /// random neuron far from where the person walks can take thousands of signals to
-    /// age out (see DECISIONS.md).
+    /// age out (see docs/reproduction.md, paper 002).
     pub fn starting_at(params: GngParams, a: [f32; 2], b: [f32; 2]) -> Result<Self, String> {
         if a == b {
             return Err(format!(

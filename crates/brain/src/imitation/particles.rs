@@ -107,7 +107,7 @@ impl ParticleParams {
 }
 
 /// How the robot's metric motion appears in the uncalibrated image. The camera is never
-/// calibrated; these two numbers are the only assumption about it (see DECISIONS.md).
+/// calibrated; these two numbers are the only assumption about it (see docs/reproduction.md, paper 002).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Camera {
     /// Assumed pixels per metre on the floor, one number for the whole image; the

@@ -15,10 +15,10 @@ pub struct RewardParams {
     /// The robot's state α: the neurons whose activity s^r is at least this fraction of
     /// the largest. Ours: 1, the robot's winner alone: with a larger α the sum of eq 8
     /// favours a neighbour linked to several neurons of α over the better-rewarded one,
-    /// and the robot circles (see DECISIONS.md).
+    /// and the robot circles (see docs/reproduction.md, paper 002).
     pub alpha_fraction: f32,
     /// β, the gain of the soft-max of eq 9, applied to b̃el_j / max b̃el (ours: eq 9
-    /// literally is not scale-invariant, see DECISIONS.md). Ours: 10.
+    /// literally is not scale-invariant, see docs/reproduction.md, paper 002). Ours: 10.
     pub belief_gain: f32,
     /// Links whose c_ij is below this carry no reward (ours: 0.3; 0 is the paper's
     /// spreading, blind to c_ij). A link the sonars have unlearned (eq 21) is a wall

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::particle_filter::Camera;
 
 /// Parameters of eqs 15–17. The paper gives the 36 neurons; the rest are ours, chosen
-/// (by simulation, see DECISIONS.md) so that an action code of peak above ~0.3 raises a
+/// (by simulation, see docs/reproduction.md, paper 002) so that an action code of peak above ~0.3 raises a
 /// bump of ~50–90° that decays when the code goes: an input-driven field that still
 /// smooths the robot's turning.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -189,7 +189,7 @@ impl RingField {
 
     /// Eqs 18–19: the desired orientation O^d (image angle in [0, 2π)), the direction of
     /// Σ_k [u_k]⁺ (cos φ_k, sin φ_k) with φ_k = 2πk/neurons. Ours: the positive part of
-    /// the potentials (see DECISIONS.md); `None` when no neuron is above 0 (no bump).
+    /// the potentials (see docs/reproduction.md, paper 002); `None` when no neuron is above 0 (no bump).
     pub fn desired_orientation(&self) -> Option<f32> {
         let n = self.params.neurons as f32;
         let (mut s, mut c) = (0.0_f32, 0.0_f32);
