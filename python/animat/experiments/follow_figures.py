@@ -166,7 +166,9 @@ def figures(
 
     # Fig. 5: the trial with the most reflex steps at the obstacle.
     if o_traces:
-        i = int(np.argmax([r["reflex_steps"] for r in o_results]))
+        # A successful trial with reflexes (the paper's Fig. 5), else the most reflexes.
+        score = [r["reflex_steps"] * (1 + 1000 * r["success"]) for r in o_results]
+        i = int(np.argmax(score))
         tr = o_traces[i]
         reflex = np.asarray(tr.channels["reflex"])[:, 0]
         on = np.flatnonzero(reflex)

@@ -73,26 +73,27 @@ def _mapping(
     return snaps, np.array(track), time.perf_counter() - t0
 
 
-def _free_points(world: World, rng: np.random.Generator, n: int) -> list[tuple[float, float]]:
-    """Points where the robot fits, away from the outer walls."""
-    w, h = world.arena.to_dict()["arena"]["size"]
+def _free_points(
+    world: World, rng: np.random.Generator, n: int, track: np.ndarray
+) -> list[tuple[float, float]]:
+    """Points of the person's mapping track (the explored area) where the robot fits."""
     pts: list[tuple[float, float]] = []
     while len(pts) < n:
-        x, y = rng.uniform(0.45, w - 0.45), rng.uniform(0.45, h - 0.45)
+        x, y = track[rng.integers(len(track))]
         if world.is_free(x, y):
             pts.append((float(x), float(y)))
     return pts
 
 
-def _trial_plan(world: World, rng: np.random.Generator, trials: int) -> list[dict[str, Any]]:
-    """Person spots and robot starts, each pair connected for the robot, apart."""
+def _trial_plan(
+    world: World, rng: np.random.Generator, trials: int, track: np.ndarray
+) -> list[dict[str, Any]]:
+    """Person spots and robot starts on the explored area, connected for the robot, apart."""
     plan: list[dict[str, Any]] = []
     while len(plan) < trials:
-        (px, py), (sx, sy) = _free_points(world, rng, 2)
+        (px, py), (sx, sy) = _free_points(world, rng, 2, track)
         geo = world.geodesic_distance((sx, sy), (px, py))
         if not np.isfinite(geo) or geo < MIN_SEPARATION:
-            continue
-        if not all(world.is_free(px + dx, py + dy) for dx, dy in ((0.3, 0), (-0.3, 0))):
             continue
         plan.append({"person": [px, py], "start": [sx, sy, float(rng.uniform(-np.pi, np.pi))]})
     return plan
@@ -104,6 +105,7 @@ def _trials(
     plan: list[dict[str, Any]],
     timeout_steps: int,
     rng: np.random.Generator,
+    track: np.ndarray,
 ) -> tuple[list[dict[str, Any]], list[Any]]:
     results, traces = [], []
     for p in plan:
@@ -115,7 +117,7 @@ def _trials(
                 break
             except AnimatError:
                 # No room for the person there (or blocked by the obstacle): a new pair.
-                p.update(_trial_plan(world, rng, 1)[0])
+                p.update(_trial_plan(world, rng, 1, track)[0])
         brain.reset()
         tr = simulate(world, brain, timeout_steps, stop_at=(px, py, REACH), progress=False)
         traces.append(tr)
@@ -163,7 +165,7 @@ def follow_person(
     arena: str | Path | Arena = "follow-person",
     mapping_s: float = 400.0,
     trials: int = 16,
-    timeout_s: float = 120.0,
+    timeout_s: float = 240.0,
     seed: int = 0,
     out: str | Path | None = None,
     dt: float = 0.05,
@@ -188,10 +190,10 @@ def follow_person(
     qe = brain.quantization_error([s for s in samples if s is not None])
 
     brain.set_mode("approach")
-    plan = _trial_plan(world, rng, trials)
+    plan = _trial_plan(world, rng, trials, track)
     timeout = int(round(timeout_s / dt))
     t1 = time.perf_counter()
-    results, traces = _trials(world, brain, plan, timeout, rng)
+    results, traces = _trials(world, brain, plan, timeout, rng, track)
     errors = np.concatenate(
         [heading_errors(world, tr, r["person"]) for tr, r in zip(traces, results, strict=True)]
     )
@@ -199,8 +201,11 @@ def follow_person(
     o_results: list[dict[str, Any]] = []
     o_traces: list[Any] = []
     if obstacle:
-        world.teleport(*plan[0]["start"])
-        world.set_person_stand(*plan[0]["person"])
+        # Both agents clear of where the box goes.
+        clear = [q for q in track if abs(q[0] - OBSTACLE["start"][0]) > 0.8 and world.is_free(*q)]
+        world.teleport(*clear[0], 0.0)
+        far = [q for q in clear if np.hypot(*(q - clear[0])) > 0.8]
+        world.set_person_stand(*far[0])
         world.add_obstacle(
             OBSTACLE["start"],
             OBSTACLE["end"],
@@ -209,7 +214,7 @@ def follow_person(
             color="#e0c020",
         )
         o_plan = [json.loads(json.dumps(p)) for p in plan]
-        o_results, o_traces = _trials(world, brain, o_plan, timeout, rng)
+        o_results, o_traces = _trials(world, brain, o_plan, timeout, rng, track)
     trial_wall = time.perf_counter() - t1
     trial_steps = sum(len(t) for t in traces + o_traces)
     summary: dict[str, Any] = {
