@@ -68,7 +68,7 @@ def test_mapping_grows_the_map_while_the_robot_stands():
     edges = brain.edges()
     assert edges.shape == (brain.edge_count, 3)
     assert np.all((edges[:, 2] >= 0) & (edges[:, 2] <= 1))
-    assert len(brain.field()) == 36
+    assert len(brain.field_activity()) == 36
     person, robot = brain.particles()
     assert person.shape[1] == 2 and robot.shape[1] == 2
     assert world.pose[:2] == pytest.approx(
@@ -141,13 +141,13 @@ def test_world_person_obstacle_and_ceiling_methods():
     world.step(0.0, 0.0)
     assert world.person_pose[:2] == pytest.approx((1.5, 1.0))
     assert not world.person_moving
-    world.set_person_target(2.5, 1.0)
+    world.set_person_target(2.2, 1.6)
     for _ in range(5):
         world.step(0.0, 0.0)
     assert world.person_moving
     world.set_person_walking()
     k = world.add_obstacle((3.0, 4.0), (3.0, 4.4), thickness=0.2, height=0.4)
-    assert k == 0
+    assert any(e["id"] == k for e in world.entities())
     assert not world.is_free(3.0, 4.2)
     # Arenas without a person or a ceiling camera.
     plain = animat.World(animat.Arena.preset("open-field"))

@@ -208,7 +208,7 @@ impl FollowPersonBrain {
     }
 
     /// The ring field's potentials (36).
-    fn field<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyArray1<f32>>> {
+    fn field_activity<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyArray1<f32>>> {
         Ok(PyArray1::from_slice(py, self.lock()?.field.potentials()))
     }
 

@@ -266,7 +266,7 @@ impl World {
     }
 
     /// Adds an obstacle (a wall from `start` to `end`, centre line, m) now; returns its
-    /// index among the added obstacles. `blocks` is "all" or "robot".
+    /// entity id (as in `entities()`). `blocks` is "all" or "robot".
     #[pyo3(signature = (start, end, *, thickness = 0.1, height = None, blocks = "all",
         color = "#c03030"))]
     fn add_obstacle(
