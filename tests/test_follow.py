@@ -34,6 +34,7 @@ def test_small_run_reaches_the_person_and_writes_the_folder(small_run):
         "config.toml",
         "trials.json",
         "brain.json",
+        "recording.rrd",
         "figures/gng_growth.png",
         "figures/navigation.png",
         "figures/obstacle.png",

@@ -172,6 +172,8 @@ def follow_person(
     progress: bool | None = None,
     brain_params: dict[str, Any] | None = None,
     obstacle: bool = True,
+    spawn: bool = False,
+    connect: str | None = None,
     **_ignored: Any,
 ) -> dict[str, Any]:
     """Run the experiment; write the run folder to `out` if given; return the summary."""
@@ -247,9 +249,24 @@ def follow_person(
                 else ""
             )
         )
+    if out is None and not spawn and connect is None:
+        return summary
+    from animat.experiments.follow_record import record_follow
+
+    ok = [i for i, r in enumerate(results) if r["success"]] or [0]
+    shown = max(ok, key=lambda k: results[k]["geodesic_m"])
     if out is None:
+        record_follow(traces[shown], arena, brain, spawn=spawn, connect=connect)
         return summary
     folder = RunFolder(out)
+    record_follow(
+        traces[shown],
+        arena,
+        brain,
+        path=folder.file("recording.rrd"),
+        spawn=spawn,
+        connect=connect,
+    )
     config = toml_table(
         "experiment",
         {
