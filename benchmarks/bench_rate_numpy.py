@@ -90,7 +90,7 @@ def cycle(areas, projections, n, period):
         post = vi + np.where(vi >= a["vdep"], vi * vd, 0)
         x = np.tanh(a["g"] * (post + a["omega"] * a["s"]))
         new.append(np.where(x < a["fire"], 0, x).astype(np.float32))
-    for a, s in zip(areas, new):
+    for a, s in zip(areas, new, strict=False):
         a["s"] = s
 
 
@@ -105,8 +105,9 @@ def main():
     for k in range(cycles):
         cycle(areas, projections, n0 + k, period)
     worst = 0.0
-    for a, b in zip(areas, data["after"]["areas"]):
-        worst = max(worst, float(np.max(np.abs(a["s"] - np.array(b["activity"], dtype=np.float32)))))
+    for a, b in zip(areas, data["after"]["areas"], strict=False):
+        diff = np.abs(a["s"] - np.array(b["activity"], dtype=np.float32))
+        worst = max(worst, float(np.max(diff)))
     print(f"max |numpy - rust| activity after {cycles} cycles: {worst:.2e}")
 
     def timed(reps):

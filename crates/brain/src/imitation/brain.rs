@@ -332,14 +332,14 @@ impl FollowPersonBrain {
         if gap < p.arrive {
             return Motor::default();
         }
-        let sonars = Self::sonars(senses);
-        if let (Some(sonars), Some((_, _, e))) = (sonars, self.followed) {
-            // Eq 21 on the followed link, over the sonars' whole range.
-            self.interaction.adapt(gng, e, sonars);
-        }
-        if let Some(sonars) = sonars.filter(|_| !near) {
+        if let Some(sonars) = Self::sonars(senses).filter(|_| !near) {
             let nearer = sonars.left.min(sonars.right);
             if nearer < p.reflex_below {
+                // Eq 21 on the followed link while the reflex runs ("meanwhile, the
+                // connection weights c_ij of the currently used connection decrease").
+                if let Some((_, _, e)) = self.followed {
+                    self.interaction.adapt(gng, e, sonars);
+                }
                 if let Some(mut m) = self.interaction.reflex(sonars) {
                     // The side is chosen at the reflex's onset and kept until it ends
                     // (ours: choosing it at every step dithered on equal readings).
