@@ -56,6 +56,7 @@ def test_same_seed_same_summary():
 def _mapped_brain(steps=1200):
     world = animat.World(animat.Arena.preset("follow-person"), seed=2)
     brain = animat.FollowPersonBrain(world.ceiling_image_size, seed=2)
+    world.set_person_walking()
     animat.simulate(world, brain, steps, progress=False)
     return world, brain
 
@@ -85,6 +86,7 @@ def test_save_load_identical_and_continues_identically(tmp_path):
     assert again == brain
     assert again.to_json() == brain.to_json()
     w2 = animat.World(animat.Arena.preset("follow-person"), seed=2)
+    w2.set_person_walking()
     animat.simulate(w2, animat.Commands([(0.0, 0.0)] * 600), 600, progress=False)
     t1 = animat.simulate(world, brain, 100, progress=False)
     t2 = animat.simulate(w2, again, 100, progress=False)
@@ -135,7 +137,7 @@ def test_world_person_obstacle_and_ceiling_methods():
     s = world.sense(camera=False, landmarks=False)
     assert s.ceiling_image_size == (640, 480)
     assert s.ceiling_person is None or len(s.ceiling_person) == 2
-    assert set(s.range) == {"sonar"}
+    assert set(s.range) == {"sonar", "ir"}
     u, v = world.ceiling_project(3.0, 2.5)
     assert 0 < u < 640 and 0 < v < 480
     world.set_person_stand(1.5, 1.0)

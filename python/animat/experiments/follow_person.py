@@ -186,6 +186,7 @@ def follow_person(
     if size is None or world.person_pose is None:
         raise AnimatError(f"{arena.name}: follow-person needs a [person] and a [ceiling_camera]")
     brain = FollowPersonBrain(size, seed=brain_seed, **(brain_params or {}))
+    world.set_person_walking()
     map_steps = int(round(mapping_s / dt))
     snaps, track, map_wall = _mapping(world, brain, map_steps, moments=5)
     samples = [world.ceiling_project(x, y) for x, y in track]
