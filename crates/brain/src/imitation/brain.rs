@@ -334,6 +334,15 @@ impl FollowPersonBrain {
         }
         if let Some(sonars) = Self::sonars(senses).filter(|_| !near) {
             let nearer = sonars.left.min(sonars.right);
+            if nearer >= p.reflex_below {
+                // Outside the reflex eq 21 may only restore c_ij (G ≈ 1 for far readings).
+                if let Some((_, _, e)) = self.followed {
+                    let c = gng.edges().get(e).map_or(1.0, |x| x.c());
+                    if self.interaction.g(sonars) > c {
+                        self.interaction.adapt(gng, e, sonars);
+                    }
+                }
+            }
             if nearer < p.reflex_below {
                 // Eq 21 on the followed link while the reflex runs ("meanwhile, the
                 // connection weights c_ij of the currently used connection decrease").
