@@ -13,13 +13,14 @@ use serde::{Deserialize, Serialize};
 use super::activity::{activities, winner};
 use super::growing_neural_gas::GrowingNeuralGas;
 use super::interaction::{Interaction, Sonars};
-use super::params::Paper002Params;
 use super::particle_filter::{PersonFilter, RobotFilter};
 use super::reward::{belief, spread_reward, Belief};
 use super::ring_field::{turn_command, RingField};
 use super::sigma_pi::{link_orientation, von_mises_bump, SigmaPi};
 use crate::brain::{Brain, BrainError, Exports};
 use crate::senses::{Motor, Needs, Senses};
+
+pub use super::follow_params::FollowParams;
 
 /// The two phases of the experiment.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -30,101 +31,6 @@ pub enum Mode {
     Mapping,
     /// The robot walks to the person on the map.
     Approach,
-}
-
-/// The brain's parameters: the kernels' plus the loop's own (all ours).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FollowParams {
-    /// Every kernel (Paper002Params).
-    pub kernels: Paper002Params,
-    /// Walking speed (m/s). Ours: 0.15 (a Nao walks at about 0.1).
-    pub forward: f64,
-    /// Seconds of straight walking at the start of an approach, which makes the robot
-    /// filter's orientation consistent before eq 20 uses it. Ours: 2 s.
-    pub settle: f64,
-    /// Below this estimated robot–person distance (px), with the robot's winner the
-    /// person's or within two links of it (each with c_ij ≥ `reward.min_c`), the last link is the straight
-    /// line to the person: the field is stimulated by a von Mises bump towards the
-    /// person's estimate and the reflex is off (the sonars see the person). Ours: 70 px
-    /// (1–1.5 m under home-lab's camera; the reflex sees the person from a centre
-    /// distance of `reflex_below` + 0.4 m = 0.75 m).
-    pub near_person: f32,
-    /// Peak of that bump. Ours: 1 (the Sigma-Pi's codes peak at 0.2–1.4).
-    pub direct_gain: f32,
-    /// The robot stops when the estimated distance falls below this (px). Ours: 15.
-    pub arrive: f32,
-    /// Whether the GNG keeps learning in the approach phase (while the person moves).
-    pub learn_in_approach: bool,
-    /// "Only update the network when the person's movement is detected": the person
-    /// moves when their estimate moved at least `motion_px` over the last
-    /// `motion_window` steps. Ours: 12 px over 10 steps (a walking person covers 25–35 px
-    /// in 0.5 s under home-lab's camera; a standing person's filter mean wanders at most
-    /// ~10 px, measured). The filter's frame-to-frame jitter (2–6 px) exceeds the GNG's
-    /// own `min_motion`, which alone let the GNG learn from a standing person.
-    pub motion_px: f32,
-    /// See `motion_px` (steps).
-    pub motion_window: usize,
-    /// The reflex starts when the nearer sonar reads below this (m) and ends when both
-    /// read at least this. Ours: 0.35 m. Eq 21 adapts c_ij over the sonars' whole range
-    /// (30–80 cm), but a reflex at every detection within 80 cm kept the robot turning
-    /// on the spot in home-lab's furnished passages (90–100 % of the steps of half the
-    /// trials).
-    pub reflex_below: f32,
-    /// After a reflex the robot walks this long (s) in the direction it turned to
-    /// before eq 20 steers again ("then the robot starts walking again in the new
-    /// direction", Sec. III.C). Ours: 1.5 s.
-    pub after_reflex: f64,
-}
-
-impl Default for FollowParams {
-    fn default() -> Self {
-        let mut kernels = Paper002Params::default();
-        // The brain decides when the person moves (`motion_px`); ours λ = 50 (a map
-        // over the room in a few minutes of walking).
-        kernels.gng.min_motion = 0.0;
-        kernels.gng.lambda = 50;
-        kernels.camera.pixels_per_metre = 55.0;
-        Self {
-            kernels,
-            forward: 0.15,
-            settle: 2.0,
-            near_person: 70.0,
-            direct_gain: 1.0,
-            arrive: 15.0,
-            learn_in_approach: true,
-            motion_px: 12.0,
-            motion_window: 10,
-            reflex_below: 0.35,
-            after_reflex: 1.5,
-        }
-    }
-}
-
-impl FollowParams {
-    /// Checks every part; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        self.kernels.validate()?;
-        let pos = |name: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(format!("{name}: must be finite and non-negative, got {v}"))
-            }
-        };
-        pos("forward", self.forward)?;
-        pos("settle", self.settle)?;
-        pos("near_person", self.near_person as f64)?;
-        pos("direct_gain", self.direct_gain as f64)?;
-        pos("arrive", self.arrive as f64)?;
-        pos("motion_px", self.motion_px as f64)?;
-        pos("reflex_below", self.reflex_below as f64)?;
-        pos("after_reflex", self.after_reflex)?;
-        if self.motion_window == 0 {
-            return Err("motion_window: must be at least 1".into());
-        }
-        Ok(())
-    }
 }
 
 /// Per-step working state, recomputed at every step (not saved, not compared).
@@ -502,99 +408,5 @@ impl Brain for FollowPersonBrain {
         };
         out.set("c_followed", &[c]);
         out.set("learned", &[self.learned as u8 as f32]);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::senses::{Ceiling, Range};
-
-    fn senses(t: f64, person: [f32; 2], robot: [f32; 2]) -> Senses {
-        Senses {
-            time: t,
-            dt: 0.05,
-            ceiling: Some(Ceiling {
-                person: Some(person),
-                robot: Some(robot),
-                image_size: [640, 480],
-            }),
-            range: vec![Range {
-                name: "sonar".into(),
-                angles: vec![0.4, -0.4],
-                values: vec![0.8, 0.8],
-                max_range: 0.8,
-            }],
-            ..Senses::default()
-        }
-    }
-
-    fn mapped(seed: u64) -> FollowPersonBrain {
-        let mut b = FollowPersonBrain::new(FollowParams::default(), [640.0, 480.0], seed).unwrap();
-        for k in 0..1500 {
-            // The person walks back and forth along a line, the robot stands.
-            let x = 100.0 + (k % 150) as f32 * 3.0;
-            let x = if (k / 150) % 2 == 0 { x } else { 650.0 - x };
-            assert_eq!(
-                b.step(&senses(k as f64 * 0.05, [x, 200.0], [320.0, 400.0]))
-                    .unwrap(),
-                Motor::default()
-            );
-        }
-        b
-    }
-
-    #[test]
-    fn mapping_grows_the_map_and_the_robot_stands() {
-        let b = mapped(1);
-        let g = b.gng.as_ref().unwrap();
-        assert!(g.len() >= 10, "{} neurons", g.len());
-        assert!(g.is_connected());
-        for n in g.nodes().iter().filter(|n| n.alive) {
-            assert!((n.position[1] - 200.0).abs() < 30.0, "{:?}", n.position);
-        }
-        let mut e = Exports::default();
-        b.export(&mut e);
-        assert_eq!(e.values["field"].len(), 36);
-        assert_eq!(e.values["gng_nodes"], vec![g.len() as f32]);
-    }
-
-    #[test]
-    fn approach_moves_and_save_load_is_identical() {
-        let mut b = mapped(2);
-        b.set_mode(Mode::Approach);
-        let json = serde_json::to_string(&b).unwrap();
-        let mut c: FollowPersonBrain = serde_json::from_str(&json).unwrap();
-        assert_eq!(serde_json::to_string(&c).unwrap(), json);
-        let mut moved = false;
-        for k in 0..100 {
-            let s = senses(k as f64 * 0.05, [500.0, 200.0], [120.0, 200.0]);
-            let (m, n) = (b.step(&s).unwrap(), c.step(&s).unwrap());
-            assert_eq!(m, n);
-            moved |= m.forward > 0.0;
-        }
-        assert!(moved);
-        assert!(b.desired().is_some());
-        // A sonar reading stops the robot (the reflex) and lowers the followed link.
-        let mut s = senses(5.0, [500.0, 200.0], [120.0, 200.0]);
-        s.range[0].values = vec![0.32, 0.5];
-        let m = b.step(&s).unwrap();
-        assert!(b.in_reflex());
-        assert_eq!(m.forward, 0.0);
-        assert!(m.turn < 0.0, "towards the right, the larger reading");
-    }
-
-    #[test]
-    fn bad_parameters_name_the_field() {
-        let mut p = FollowParams {
-            forward: -1.0,
-            ..FollowParams::default()
-        };
-        let e = FollowPersonBrain::new(p, [640.0, 480.0], 0).unwrap_err();
-        assert!(e.contains("forward"), "{e}");
-        p.forward = 0.1;
-        p.kernels.gng.lambda = 0;
-        let e = FollowPersonBrain::new(p, [640.0, 480.0], 0).unwrap_err();
-        assert!(e.contains("gng.lambda"), "{e}");
     }
 }

@@ -16,6 +16,7 @@
 
 pub mod activity;
 pub mod brain;
+pub mod follow_params;
 pub mod gng_params;
 pub mod gng_units;
 pub mod growing_neural_gas;
@@ -27,6 +28,8 @@ pub mod reward;
 pub mod ring_field;
 pub mod sigma_pi;
 
+#[cfg(test)]
+mod brain_tests;
 #[cfg(test)]
 mod growing_neural_gas_tests;
 #[cfg(test)]

@@ -1,0 +1,93 @@
+//! Tests of `FollowPersonBrain` on hand-made senses.
+
+use super::brain::*;
+use crate::brain::{Brain, Exports};
+use crate::senses::{Ceiling, Motor, Range, Senses};
+
+fn senses(t: f64, person: [f32; 2], robot: [f32; 2]) -> Senses {
+    Senses {
+        time: t,
+        dt: 0.05,
+        ceiling: Some(Ceiling {
+            person: Some(person),
+            robot: Some(robot),
+            image_size: [640, 480],
+        }),
+        range: vec![Range {
+            name: "sonar".into(),
+            angles: vec![0.4, -0.4],
+            values: vec![0.8, 0.8],
+            max_range: 0.8,
+        }],
+        ..Senses::default()
+    }
+}
+
+fn mapped(seed: u64) -> FollowPersonBrain {
+    let mut b = FollowPersonBrain::new(FollowParams::default(), [640.0, 480.0], seed).unwrap();
+    for k in 0..1500 {
+        // The person walks back and forth along a line, the robot stands.
+        let x = 100.0 + (k % 150) as f32 * 3.0;
+        let x = if (k / 150) % 2 == 0 { x } else { 650.0 - x };
+        assert_eq!(
+            b.step(&senses(k as f64 * 0.05, [x, 200.0], [320.0, 400.0]))
+                .unwrap(),
+            Motor::default()
+        );
+    }
+    b
+}
+
+#[test]
+fn mapping_grows_the_map_and_the_robot_stands() {
+    let b = mapped(1);
+    let g = b.gng.as_ref().unwrap();
+    assert!(g.len() >= 10, "{} neurons", g.len());
+    assert!(g.is_connected());
+    for n in g.nodes().iter().filter(|n| n.alive) {
+        assert!((n.position[1] - 200.0).abs() < 30.0, "{:?}", n.position);
+    }
+    let mut e = Exports::default();
+    b.export(&mut e);
+    assert_eq!(e.values["field"].len(), 36);
+    assert_eq!(e.values["gng_nodes"], vec![g.len() as f32]);
+}
+
+#[test]
+fn approach_moves_and_save_load_is_identical() {
+    let mut b = mapped(2);
+    b.set_mode(Mode::Approach);
+    let json = serde_json::to_string(&b).unwrap();
+    let mut c: FollowPersonBrain = serde_json::from_str(&json).unwrap();
+    assert_eq!(serde_json::to_string(&c).unwrap(), json);
+    let mut moved = false;
+    for k in 0..100 {
+        let s = senses(k as f64 * 0.05, [500.0, 200.0], [120.0, 200.0]);
+        let (m, n) = (b.step(&s).unwrap(), c.step(&s).unwrap());
+        assert_eq!(m, n);
+        moved |= m.forward > 0.0;
+    }
+    assert!(moved);
+    assert!(b.desired().is_some());
+    // A sonar reading stops the robot (the reflex) and lowers the followed link.
+    let mut s = senses(5.0, [500.0, 200.0], [120.0, 200.0]);
+    s.range[0].values = vec![0.32, 0.5];
+    let m = b.step(&s).unwrap();
+    assert!(b.in_reflex());
+    assert_eq!(m.forward, 0.0);
+    assert!(m.turn < 0.0, "towards the right, the larger reading");
+}
+
+#[test]
+fn bad_parameters_name_the_field() {
+    let mut p = FollowParams {
+        forward: -1.0,
+        ..FollowParams::default()
+    };
+    let e = FollowPersonBrain::new(p, [640.0, 480.0], 0).unwrap_err();
+    assert!(e.contains("forward"), "{e}");
+    p.forward = 0.1;
+    p.kernels.gng.lambda = 0;
+    let e = FollowPersonBrain::new(p, [640.0, 480.0], 0).unwrap_err();
+    assert!(e.contains("gng.lambda"), "{e}");
+}

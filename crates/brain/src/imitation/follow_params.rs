@@ -1,0 +1,101 @@
+//! `FollowParams`: the parameters of `FollowPersonBrain`, the kernels' and the loop's
+//! own (every loop parameter is ours; docs/reproduction.md, paper 002, says why).
+
+use serde::{Deserialize, Serialize};
+
+use super::params::Paper002Params;
+
+/// The brain's parameters: the kernels' plus the loop's own (all ours).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FollowParams {
+    /// Every kernel (Paper002Params).
+    pub kernels: Paper002Params,
+    /// Walking speed (m/s). Ours: 0.15 (a Nao walks at about 0.1).
+    pub forward: f64,
+    /// Seconds of straight walking at the start of an approach, which makes the robot
+    /// filter's orientation consistent before eq 20 uses it. Ours: 2 s.
+    pub settle: f64,
+    /// Below this estimated robot–person distance (px), with the robot's winner the
+    /// person's or within two links of it (each with c_ij ≥ `reward.min_c`), the last link is the straight
+    /// line to the person: the field is stimulated by a von Mises bump towards the
+    /// person's estimate and the reflex is off (the sonars see the person). Ours: 70 px
+    /// (1–1.5 m under home-lab's camera; the reflex sees the person from a centre
+    /// distance of `reflex_below` + 0.4 m = 0.75 m).
+    pub near_person: f32,
+    /// Peak of that bump. Ours: 1 (the Sigma-Pi's codes peak at 0.2–1.4).
+    pub direct_gain: f32,
+    /// The robot stops when the estimated distance falls below this (px). Ours: 15.
+    pub arrive: f32,
+    /// Whether the GNG keeps learning in the approach phase (while the person moves).
+    pub learn_in_approach: bool,
+    /// "Only update the network when the person's movement is detected": the person
+    /// moves when their estimate moved at least `motion_px` over the last
+    /// `motion_window` steps. Ours: 12 px over 10 steps (a walking person covers 25–35 px
+    /// in 0.5 s under home-lab's camera; a standing person's filter mean wanders at most
+    /// ~10 px, measured). The filter's frame-to-frame jitter (2–6 px) exceeds the GNG's
+    /// own `min_motion`, which alone let the GNG learn from a standing person.
+    pub motion_px: f32,
+    /// See `motion_px` (steps).
+    pub motion_window: usize,
+    /// The reflex starts when the nearer sonar reads below this (m) and ends when both
+    /// read at least this. Ours: 0.35 m. Eq 21 adapts c_ij over the sonars' whole range
+    /// (30–80 cm), but a reflex at every detection within 80 cm kept the robot turning
+    /// on the spot in home-lab's furnished passages (90–100 % of the steps of half the
+    /// trials).
+    pub reflex_below: f32,
+    /// After a reflex the robot walks this long (s) in the direction it turned to
+    /// before eq 20 steers again ("then the robot starts walking again in the new
+    /// direction", Sec. III.C). Ours: 1.5 s.
+    pub after_reflex: f64,
+}
+
+impl Default for FollowParams {
+    fn default() -> Self {
+        let mut kernels = Paper002Params::default();
+        // The brain decides when the person moves (`motion_px`); ours λ = 50 (a map
+        // over the room in a few minutes of walking).
+        kernels.gng.min_motion = 0.0;
+        kernels.gng.lambda = 50;
+        kernels.camera.pixels_per_metre = 55.0;
+        Self {
+            kernels,
+            forward: 0.15,
+            settle: 2.0,
+            near_person: 70.0,
+            direct_gain: 1.0,
+            arrive: 15.0,
+            learn_in_approach: true,
+            motion_px: 12.0,
+            motion_window: 10,
+            reflex_below: 0.35,
+            after_reflex: 1.5,
+        }
+    }
+}
+
+impl FollowParams {
+    /// Checks every part; the error names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        self.kernels.validate()?;
+        let pos = |name: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{name}: must be finite and non-negative, got {v}"))
+            }
+        };
+        pos("forward", self.forward)?;
+        pos("settle", self.settle)?;
+        pos("near_person", self.near_person as f64)?;
+        pos("direct_gain", self.direct_gain as f64)?;
+        pos("arrive", self.arrive as f64)?;
+        pos("motion_px", self.motion_px as f64)?;
+        pos("reflex_below", self.reflex_below as f64)?;
+        pos("after_reflex", self.after_reflex)?;
+        if self.motion_window == 0 {
+            return Err("motion_window: must be at least 1".into());
+        }
+        Ok(())
+    }
+}
