@@ -54,6 +54,7 @@ def _run(args: argparse.Namespace) -> int:
             "t-maze": "t-maze",
             "survival": "survival",
             "danger": "danger",
+            "follow-person": "follow-person",
             "plus-maze": "plus-maze-front",
         }.get(args.experiment, "open-field")
     stem = Path(str(args.arena)).stem
@@ -72,6 +73,8 @@ def _run(args: argparse.Namespace) -> int:
     elif args.experiment in ("survival", "danger", "t-maze"):
         hours = {} if args.hours is None else {"hours": args.hours}
         summary = run(**hours, **common)
+    elif args.experiment == "follow-person":
+        summary = run(trials=16 if args.trials is None else args.trials, **common)
     elif args.experiment in ("perac", "detour"):
         summary = run(trials=16 if args.trials is None else args.trials, **common)
     elif args.experiment == "plus-maze":
@@ -130,8 +133,8 @@ def parser() -> argparse.ArgumentParser:
         default=None,
         help=(
             "preset name or arena TOML file "
-            "(default: open-field; detour: two-rooms; t-maze, survival, danger: the preset of "
-            "that name; plus-maze: plus-maze-front)"
+            "(default: open-field; detour: two-rooms; t-maze, survival, danger, follow-person: "
+            "the preset of that name; plus-maze: plus-maze-front)"
         ),
     )
     r.add_argument(
@@ -153,7 +156,10 @@ def parser() -> argparse.ArgumentParser:
         "--trials",
         type=int,
         default=None,
-        help="homing, perac: start positions (default: 16); plus-maze: trials (default: 10)",
+        help=(
+            "homing, perac, detour, follow-person: start positions (default: 16); "
+            "plus-maze: trials (default: 10)"
+        ),
     )
     r.add_argument(
         "--switch-every",

@@ -8,6 +8,7 @@ mod brains;
 mod convert;
 mod errors;
 mod hippocampus;
+mod follow;
 mod map_brain;
 mod perac;
 mod persist;
@@ -34,6 +35,7 @@ fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<hippocampus::HippocampusBrain>()?;
     m.add_class::<hippocampus::RateNetwork>()?;
     m.add_function(wrap_pyfunction!(hippocampus::paper003_network, m)?)?;
+    m.add_class::<follow::FollowPersonBrain>()?;
     m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::run_batch, m)?)?;

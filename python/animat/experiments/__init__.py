@@ -3,6 +3,7 @@
 from animat.experiments.danger import danger
 from animat.experiments.detour import detour
 from animat.experiments.explore import explore
+from animat.experiments.follow_person import follow_person
 from animat.experiments.homing import homing
 from animat.experiments.perac import perac
 from animat.experiments.plusmaze import plusmaze
@@ -14,6 +15,7 @@ __all__ = [
     "danger",
     "detour",
     "explore",
+    "follow_person",
     "homing",
     "perac",
     "plusmaze",
@@ -26,6 +28,7 @@ EXPERIMENTS = {
     "danger": danger,
     "detour": detour,
     "explore": explore,
+    "follow-person": follow_person,
     "homing": homing,
     "perac": perac,
     "plus-maze": plusmaze,
