@@ -202,6 +202,15 @@ impl super::MapBrain {
                 .map(|(m, _)| self.motivation[m])
                 .fold(0.0_f32, f32::max);
             let is_goal = source > 0.0 && source >= here;
+            if is_goal && self.circling() {
+                // Held at a goal's edge (a goal place pointing into a wall): wander.
+                self.track.clear();
+                self.plan.release();
+                self.wandering = self.params.wander;
+                self.target = Some(self.random_heading());
+                self.mode = Mode::Wander;
+                return;
+            }
             if let (true, Some(direction)) = (is_goal, homing) {
                 // In a goal place with PerAc goal places learned (paper 001, Sections
                 // 4–5): the map has brought the robot to the goal's neighbourhood, the
