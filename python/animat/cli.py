@@ -187,7 +187,7 @@ def parser() -> argparse.ArgumentParser:
         "--hours",
         type=float,
         default=None,
-        help="survival, danger, t-maze: simulated hours of life (default: 2; t-maze 3)",
+        help="survival, danger, t-maze: simulated hours of life (default: 3; danger 2)",
     )
     r.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
     r.add_argument("--dt", type=float, default=0.05, help="time step in seconds (default: 0.05)")

@@ -33,7 +33,7 @@ __all__ = ["survival"]
 def survival(
     *,
     arena: str | Path | Arena = "survival",
-    hours: float = 2.0,
+    hours: float = 3.0,
     seed: int = 0,
     explore_s: float = 600.0,
     explore_max_s: float = 7200.0,
