@@ -80,9 +80,12 @@ def test_danger_runs_both_cases() -> None:
     s = danger(hours=0.25, lives=2, seed=0)
     assert 0.0 <= s["danger.occupancy_with"] <= 1.0
     assert 0.0 < s["danger.occupancy_without"] <= 1.0
-    assert s["danger.occupancy_ratio"] == pytest.approx(
-        s["danger.occupancy_with"] / s["danger.occupancy_without"]
-    )
+    # Two lives per case, pooled: the pooled occupancy lies within the lives' range.
+    for case in ("with", "without"):
+        per_life = s[f"danger.{case}.occupancy_per_life"]
+        assert len(per_life) == 2
+        assert min(per_life) - 1e-12 <= s[f"danger.occupancy_{case}"] <= max(per_life) + 1e-12
+        assert s[f"danger.{case}.time_alive_s"] > 0
 
 
 def test_negative_reward_weakens_the_links_made_in_danger() -> None:

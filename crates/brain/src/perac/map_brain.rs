@@ -86,9 +86,9 @@ pub struct MapBrain {
     /// reward while crossing a dangerous area, Section 6.1).
     #[serde(default)]
     pub reward: f32,
-    /// The most negative reward and the iterations since the last place change.
+    /// The most negative reward since the last place change.
     #[serde(default)]
-    transit: (f32, u32),
+    transit: f32,
     rng: ChaCha8Rng,
     place: Option<usize>,
     recognition: f32,
@@ -159,7 +159,7 @@ impl MapBrain {
             activity: Vec::new(),
             mode: Mode::Explore,
             reward: 0.0,
-            transit: (0.0, 0),
+            transit: 0.0,
             rng: ChaCha8Rng::seed_from_u64(seed),
             place: None,
             recognition: 0.0,

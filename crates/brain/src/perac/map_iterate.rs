@@ -130,15 +130,14 @@ impl super::MapBrain {
         // dR/dt over the transition: the most negative of the iterations since the
         // last place change, so that a dangerous area crossed within one place still
         // weakens the link made on leaving it (with `held`, this iteration's).
-        self.transit.0 = self.transit.0.min(self.reward);
-        self.transit.1 += 1;
+        self.transit = self.transit.min(self.reward);
         let reward = if self.params.map.held || !changed {
             self.reward
         } else {
-            self.transit.0
+            self.transit
         };
         if changed || previous.is_none() {
-            self.transit = (0.0, 0);
+            self.transit = 0.0;
         }
         if self.learning {
             self.map.step(winner, self.params.reward_rate + reward, 1.0);

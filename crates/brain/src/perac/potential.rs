@@ -146,9 +146,7 @@ impl MapBrain {
         )?;
         (there > here * (1.0 + 1e-3)).then_some(heading)
     }
-}
 
-impl MapBrain {
     /// The heading of the probe that most raises place `j`'s recognition, when one
     /// raises it.
     pub(crate) fn attraction(&self, senses: &Senses, j: usize) -> Option<f32> {
