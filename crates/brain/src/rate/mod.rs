@@ -71,3 +71,11 @@ mod wiring_tests;
 #[cfg(test)]
 #[path = "network_tests.rs"]
 mod network_tests;
+
+#[cfg(test)]
+#[path = "association_tests.rs"]
+mod association_tests;
+
+#[cfg(test)]
+#[path = "description_tests.rs"]
+mod description_tests;
