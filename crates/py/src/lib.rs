@@ -12,6 +12,7 @@ mod hippocampus;
 mod map_brain;
 mod perac;
 mod persist;
+mod rate_network;
 mod senses;
 mod simulate;
 mod survival;
@@ -33,8 +34,8 @@ fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<map_brain::MapBrain>()?;
     m.add_class::<survival::SurvivalBrain>()?;
     m.add_class::<hippocampus::HippocampusBrain>()?;
-    m.add_class::<hippocampus::RateNetwork>()?;
-    m.add_function(wrap_pyfunction!(hippocampus::paper003_network, m)?)?;
+    m.add_class::<rate_network::RateNetwork>()?;
+    m.add_function(wrap_pyfunction!(rate_network::paper003_network, m)?)?;
     m.add_class::<follow::FollowPersonBrain>()?;
     m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;

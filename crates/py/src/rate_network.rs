@@ -1,0 +1,143 @@
+//! `RateNetwork`: paper 003's rate-coded engine on any network description, for Python.
+
+use std::sync::{Mutex, MutexGuard};
+
+use animat_brain::rate::Network;
+use numpy::PyArray2;
+use pyo3::prelude::*;
+
+use crate::errors::{Error, Result};
+use crate::hippocampus::{activity, description, reward_of, weights};
+
+/// The rate-coded network engine of paper 003 on any description (areas, projections,
+/// BCM/TD rules, theta): drive its input areas, run cycles, learn, read activities.
+#[pyclass(frozen, module = "animat._animat")]
+pub struct RateNetwork {
+    inner: Mutex<Network>,
+}
+
+impl RateNetwork {
+    fn lock(&self) -> Result<MutexGuard<'_, Network>> {
+        self.inner
+            .try_lock()
+            .map_err(|_| Error::parameter("network", "this network is busy"))
+    }
+}
+
+#[pymethods]
+impl RateNetwork {
+    /// `network`: the description (None = the paper's; TOML text; or a path).
+    #[new]
+    #[pyo3(signature = (network = None, *, seed = None))]
+    fn new(network: Option<&Bound<'_, PyAny>>, seed: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let desc = description(network)?;
+        let seed = seed
+            .map(|s| crate::convert::seed(s, "seed"))
+            .transpose()?
+            .unwrap_or(0);
+        let net = Network::new(&desc, seed)
+            .map_err(|e| Error::parameter(format!("network.{}", e.field), e.message))?;
+        Ok(Self {
+            inner: Mutex::new(net),
+        })
+    }
+
+    /// Sets an input area's activity (values in its row-major order).
+    fn set_input(&self, area: &str, values: Vec<f32>) -> Result<()> {
+        self.lock()?
+            .set_input(area, &values)
+            .map_err(|e| Error::parameter("area", e.to_string()))
+    }
+
+    /// Runs `cycles` cycles (eqs 2–5); with `learn`, one learning step after each
+    /// with `reward` (None, "none", "positive", "negative").
+    #[pyo3(signature = (cycles = 1, *, learn = false, reward = None))]
+    fn run(&self, cycles: i64, learn: bool, reward: Option<&str>) -> Result<()> {
+        if cycles < 0 {
+            return Err(Error::parameter("cycles", "must be ≥ 0"));
+        }
+        let r = reward_of(reward)?;
+        let mut n = self.lock()?;
+        for _ in 0..cycles {
+            n.cycle();
+            if learn {
+                n.learn(r);
+            }
+        }
+        Ok(())
+    }
+
+    /// Silences every area (weights are kept).
+    fn reset_activity(&self) -> Result<()> {
+        self.lock()?.reset_activity();
+        Ok(())
+    }
+
+    /// The activity of an area, shaped (rows, columns).
+    fn activity<'py>(&self, py: Python<'py>, area: &str) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        activity(py, &*self.lock()?, area)
+    }
+
+    /// The weights `source` → `target` as a dense (post, pre) matrix.
+    fn weights<'py>(
+        &self,
+        py: Python<'py>,
+        source: &str,
+        target: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        weights(py, &*self.lock()?, source, target)
+    }
+
+    /// The area names, in the description's order.
+    #[getter]
+    fn area_names(&self) -> Result<Vec<String>> {
+        Ok(self
+            .lock()?
+            .areas()
+            .iter()
+            .map(|a| a.name.clone())
+            .collect())
+    }
+
+    /// Areas (including the input and theta areas).
+    #[getter]
+    fn area_count(&self) -> Result<usize> {
+        Ok(self.lock()?.area_count())
+    }
+
+    /// Units over all areas.
+    #[getter]
+    fn neuron_count(&self) -> Result<usize> {
+        Ok(self.lock()?.neuron_count())
+    }
+
+    /// Synapses over all projections.
+    #[getter]
+    fn synapse_count(&self) -> Result<usize> {
+        Ok(self.lock()?.synapse_count())
+    }
+
+    /// Cycles run so far.
+    #[getter]
+    fn cycle_count(&self) -> Result<u64> {
+        Ok(self.lock()?.cycle_count())
+    }
+
+    fn __repr__(&self) -> String {
+        match self.inner.try_lock() {
+            Ok(n) => format!(
+                "RateNetwork(areas={}, neurons={}, synapses={})",
+                n.area_count(),
+                n.neuron_count(),
+                n.synapse_count()
+            ),
+            Err(_) => "RateNetwork(<busy>)".into(),
+        }
+    }
+}
+
+/// The paper's default network description (Tables A1–A3, `paper003.toml`) as text.
+#[pyfunction]
+pub fn paper003_network() -> &'static str {
+    animat_brain::rate::PAPER003_TOML
+}
