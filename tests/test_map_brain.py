@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -36,6 +38,9 @@ def test_explores_links_saves_and_plans(tmp_path):
     assert brain.goal_place_count == 0
     assert brain.learn_goal_place(world, 0, (6.8, 1.2)) == 0
     assert brain.goal_place_count == 1 and brain.place_count == n
+    x, y, _ = world.pose
+    [(m, d)] = brain.goal_place_directions()
+    assert m == 0 and d == pytest.approx(math.atan2(1.2 - y, 6.8 - x), abs=1e-5)
     with pytest.raises(animat.ParameterError):
         brain.learn_goal_place(world, 5, (6.8, 1.2))
     brain.save(tmp_path / "b.json")

@@ -3,8 +3,7 @@
 use std::sync::{Mutex, MutexGuard};
 
 use animat_brain::perac::{MapBrain as Rust, MapBrainParams};
-use animat_brain::{Brain, Senses as RustSenses};
-use animat_world::SenseRequest;
+use animat_brain::Brain;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
@@ -139,11 +138,6 @@ pub(crate) fn params_from(
                 check(&key, v, (0.0..=1.0).contains(&v), "a probability in [0, 1]")?;
                 p.explore_turn = v as f32;
             }
-            "switch_margin" => {
-                let v = num(&value)?;
-                check(&key, v, (0.0..1.0).contains(&v), "in [0, 1)")?;
-                p.switch_margin = v as f32;
-            }
             "navigation" => {
                 let v: String = value
                     .extract()
@@ -190,19 +184,6 @@ pub(crate) fn params_from(
         }
     }
     Ok(p)
-}
-
-/// Senses `world` now as the brain would.
-fn sense_for(world: &World) -> Result<RustSenses> {
-    let mut w = world.lock()?;
-    let p = w.sense(SenseRequest {
-        camera: false,
-        landmarks: true,
-        range: true,
-    });
-    let mut s = RustSenses::default();
-    animat_sim::to_senses(&p, w.options().dt, &mut s);
-    Ok(s)
 }
 
 fn motivation_arg(b: &Rust, motivation: usize) -> Result<()> {
@@ -332,7 +313,7 @@ impl MapBrain {
         if !(goal.0.is_finite() && goal.1.is_finite()) {
             return Err(Error::parameter("goal", "must be two finite coordinates"));
         }
-        let s = sense_for(world)?;
+        let s = crate::world::landmark_senses(world)?;
         let [x, y, _] = s.position.unwrap_or([0.0; 3]);
         let dir = (goal.1 - y).atan2(goal.0 - x) as f32;
         b.learn_goal_place(motivation, dir, &s).ok_or_else(|| {
@@ -370,7 +351,7 @@ impl MapBrain {
     /// without learning.
     fn recognise(&self, world: &World) -> Result<(Option<usize>, f32)> {
         let mut b = self.lock()?;
-        let s = sense_for(world)?;
+        let s = crate::world::landmark_senses(world)?;
         Ok(b.recognise(&s))
     }
 

@@ -3,8 +3,7 @@
 use std::sync::{Mutex, MutexGuard};
 
 use animat_brain::perac::{PerAcBrain as Rust, PerAcBrainParams};
-use animat_brain::{Brain, Senses as RustSenses};
-use animat_world::SenseRequest;
+use animat_brain::Brain;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -116,20 +115,6 @@ fn params(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<PerAcBrainParams> {
     Ok(p)
 }
 
-/// Senses `world` now as the brain would, with the true pose.
-fn sense_for(world: &World) -> Result<RustSenses> {
-    let mut w = world.lock()?;
-    let p = w.sense(SenseRequest {
-        camera: false,
-        landmarks: true,
-        range: true,
-    });
-    let mut s = RustSenses::default();
-    animat_sim::to_senses(&p, w.options().dt, &mut s);
-    s.position = Some(w.pose());
-    Ok(s)
-}
-
 fn motivation_arg(b: &Rust, motivation: usize) -> Result<()> {
     if motivation >= b.motivation.len() {
         return Err(Error::parameter(
@@ -211,7 +196,7 @@ impl PerAcBrain {
         if !(goal.0.is_finite() && goal.1.is_finite()) {
             return Err(Error::parameter("goal", "must be two finite coordinates"));
         }
-        let s = sense_for(world)?;
+        let s = crate::world::landmark_senses(world)?;
         let [x, y, _] = s.position.unwrap_or([0.0; 3]);
         let dir = (goal.1 - y).atan2(goal.0 - x) as f32;
         b.learn_place(motivation, dir, &s).ok_or_else(|| {
@@ -226,7 +211,7 @@ impl PerAcBrain {
     /// current motivations, without learning or changing the episode.
     fn evaluate(&self, world: &World) -> Result<(f32, Option<usize>, Option<f32>)> {
         let mut b = self.lock()?;
-        let s = sense_for(world)?;
+        let s = crate::world::landmark_senses(world)?;
         let e = b.evaluate(&s);
         Ok((e.potential, e.winner, e.direction))
     }

@@ -356,3 +356,18 @@ impl World {
         }
     }
 }
+
+/// Senses `world` now with the landmarks and range fans (no camera) and the true pose,
+/// for the brains' teaching and probing methods (`learn_goal_place`, `recognise`, …).
+pub(crate) fn landmark_senses(world: &World) -> Result<animat_brain::Senses> {
+    let mut w = world.lock()?;
+    let p = w.sense(SenseRequest {
+        camera: false,
+        landmarks: true,
+        range: true,
+    });
+    let mut s = animat_brain::Senses::default();
+    animat_sim::to_senses(&p, w.options().dt, &mut s);
+    s.position = Some(w.pose());
+    Ok(s)
+}

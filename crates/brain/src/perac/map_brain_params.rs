@@ -68,10 +68,6 @@ pub struct MapBrainParams {
     /// survival brain uses 0.25, longer runs that reach the far rooms.
     #[serde(default = "one")]
     pub explore_turn: f32,
-    /// Hysteresis of the place competition: another place must beat the one recognised
-    /// by this much to win. Ours: 0 (plain winner-take-all).
-    #[serde(default)]
-    pub switch_margin: f32,
     /// Entering a goal zone recruits a place there (Section 6) unless a goal place of the
     /// zone's motivation reads at least this; 0 turns it off. Ours: 0 (the detour's goal
     /// is taught by PerAc places); the survival brain uses 0.97.
@@ -117,7 +113,6 @@ impl Default for MapBrainParams {
             wander: 6,
             both_ways: false,
             explore_turn: 1.0,
-            switch_margin: 0.0,
             source_rt: 0.0,
             homing_rt: 0.0,
             stall_radius: 0.0,

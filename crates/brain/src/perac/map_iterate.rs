@@ -102,19 +102,7 @@ impl super::MapBrain {
             }
         }
         self.avoided = false;
-        let mut winner = AzimuthPlaceCells::winner(&act);
-        // Hysteresis of the competition: the place recognised keeps winning unless
-        // another beats it by `switch_margin` (overlapping places would otherwise
-        // flicker, making spurious links and plans).
-        if let (Some(w), Some(p)) = (winner, self.place) {
-            if w != p
-                && act
-                    .get(p)
-                    .is_some_and(|&a| a + self.params.switch_margin > act[w])
-            {
-                winner = Some(p);
-            }
-        }
+        let winner = AzimuthPlaceCells::winner(&act);
         let recognition = winner.map_or(0.0, |w| act[w]);
         let homing = self
             .homing
