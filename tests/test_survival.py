@@ -40,6 +40,15 @@ def test_bad_parameters_name_the_field() -> None:
         SurvivalBrain(alpha=-1.0)
     assert e.value.field == "alpha"
     with pytest.raises(ParameterError) as e:
+        SurvivalBrain(home=2.0)
+    assert e.value.field == "home"
+    with pytest.raises(ParameterError) as e:
+        SurvivalBrain(stop_to_consume="yes")
+    assert e.value.field == "stop_to_consume"
+    with pytest.raises(ParameterError) as e:
+        SurvivalBrain(consume_while_seeking=3)
+    assert e.value.field == "consume_while_seeking"
+    with pytest.raises(ParameterError) as e:
         SurvivalBrain(nonsense=1.0)
     assert e.value.field == "nonsense"
 

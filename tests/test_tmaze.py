@@ -28,6 +28,11 @@ def test_both_arm_preferred_after_learning() -> None:
     assert s["tmaze.deaths"] == 0
     assert s["tmaze.choices"] >= 8
     assert s["tmaze.both_arm_fraction_last_quarter"] > 0.5
+    # The choices are motivated trips (a need on at the arm entry), and with water alone
+    # on, which either arm satisfies, the reinforced route to the arm with both wins.
+    assert s["tmaze.choices_with_need"] >= 0.8 * s["tmaze.choices"]
+    assert s["tmaze.water_only_choices"] >= 3
+    assert s["tmaze.water_only_both_arm_fraction"] > 0.5
     # Every kind of source was found during the life.
     assert all(v > 0 for v in s["tmaze.goals"].values())
 

@@ -290,6 +290,8 @@ class SurvivalBrain:
         nest: list[int] | None = None,
         danger: list[int] | None = None,
         danger_reward: float = -2.0,
+        home: float = 0.2,
+        stop_to_consume: bool | None = None,
         levels: tuple[float, float, float] | None = None,
         seed: int | None = None,
         **overrides: Any,

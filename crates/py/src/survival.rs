@@ -29,7 +29,8 @@ impl SurvivalBrain {
 }
 
 /// Eq 4's keywords: `alpha`, `beta`, `gamma` for food and water (rest: α and γ doubled),
-/// `mu`, `mu_prime`, `lt`, `ht`, `viability`. Removed from `kw` as they are read.
+/// `mu`, `mu_prime`, `lt`, `ht`, `viability`, `consume_while_seeking`. Removed from `kw`
+/// as they are read.
 fn essentials(kw: &Bound<'_, PyDict>) -> PyResult<EssentialParams> {
     let mut e = EssentialParams::default();
     let take = |k: &str| -> PyResult<Option<f64>> {
@@ -73,6 +74,12 @@ fn essentials(kw: &Bound<'_, PyDict>) -> PyResult<EssentialParams> {
     if let Some(x) = take("ht")? {
         e.ht = x;
     }
+    if let Some(v) = kw.get_item("consume_while_seeking")? {
+        kw.del_item("consume_while_seeking")?;
+        e.consume_while_seeking = v
+            .extract()
+            .map_err(|_| Error::parameter("consume_while_seeking", "must be True or False"))?;
+    }
     if let Some(v) = kw.get_item("viability")? {
         kw.del_item("viability")?;
         let (lo, hi): (f64, f64) = v
@@ -99,12 +106,14 @@ fn drive_name(d: Drive) -> &'static str {
 impl SurvivalBrain {
     /// `food`, `water`, `nest`, `danger`: the indices of the arena's zones of each kind.
     /// Any `MapBrain` parameter and eq 4's (`alpha`, `beta`, `gamma`, `mu`, `mu_prime`,
-    /// `lt`, `ht`, `viability`) as keywords; `danger_reward` is dR/dt in a dangerous
-    /// zone; `levels` the initial (food, water, rest) levels (default: all at the
-    /// maximum).
+    /// `lt`, `ht`, `viability`, `consume_while_seeking`) as keywords; `danger_reward` is
+    /// dR/dt in a dangerous zone; `home` rest's motivation while no need is on;
+    /// `stop_to_consume` whether the animat stands still while it consumes; `levels`
+    /// the initial (food, water, rest) levels (default: all at the maximum).
     #[new]
     #[pyo3(signature = (*, food = None, water = None, nest = None, danger = None,
-        danger_reward = -2.0, levels = None, seed = None, **overrides))]
+        danger_reward = -2.0, home = 0.2, stop_to_consume = None, levels = None,
+        seed = None, **overrides))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         food: Option<Vec<u32>>,
@@ -112,6 +121,8 @@ impl SurvivalBrain {
         nest: Option<Vec<u32>>,
         danger: Option<Vec<u32>>,
         danger_reward: f64,
+        home: f64,
+        stop_to_consume: Option<&Bound<'_, PyAny>>,
         levels: Option<(f64, f64, f64)>,
         seed: Option<&Bound<'_, PyAny>>,
         overrides: Option<&Bound<'_, PyDict>>,
@@ -128,6 +139,13 @@ impl SurvivalBrain {
         }
         check("danger_reward", danger_reward, true, "a finite number")?;
         p.danger_reward = danger_reward as f32;
+        check("home", home, (0.0..=1.0).contains(&home), "in [0, 1]")?;
+        p.home = home as f32;
+        if let Some(v) = stop_to_consume {
+            p.stop_to_consume = v
+                .extract()
+                .map_err(|_| Error::parameter("stop_to_consume", "must be True or False"))?;
+        }
         let z = SurvivalZones {
             food: zones(food),
             water: zones(water),

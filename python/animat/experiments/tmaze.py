@@ -104,6 +104,11 @@ def tmaze(
         for (k, a), end in zip(cross, ends, strict=True)
         if any(k <= s < end and va == a for s, va in visits)
     ]
+    # The choices made with a food or water need on (Sec. 6.2's motivated choices), and
+    # those with water alone on (both arms satisfy it: the route's reinforcement decides).
+    need_on = life.motivation[:alive, :2] > 0
+    motivated = [a for k, a in chosen if need_on[k].any()]
+    water_only = [a for k, a in chosen if need_on[k, 1] and not need_on[k, 0]]
     q = alive / 4
     quarters = [[a for k, a in chosen if i * q <= k < (i + 1) * q] for i in range(4)]
     every = [[a for k, a in cross if i * q <= k < (i + 1) * q] for i in range(4)]
@@ -118,6 +123,11 @@ def tmaze(
         "tmaze.both_arm_fraction_last_quarter": _fraction(quarters[3], both_arm),
         "tmaze.both_arm_fraction_quarters": [_fraction(x, both_arm) for x in quarters],
         "tmaze.choices": len(chosen),
+        "tmaze.choices_with_need": len(motivated),
+        "tmaze.choices_with_need_both_arm_fraction": _fraction(motivated, both_arm),
+        "tmaze.water_only_choices": len(water_only),
+        "tmaze.water_only_both_arm_fraction": _fraction(water_only, both_arm),
+        "tmaze.need_on_fraction": float(need_on.any(axis=1).mean()) if alive else 0.0,
         "tmaze.all_crossings_both_arm_fraction_quarters": [_fraction(x, both_arm) for x in every],
         "tmaze.crossings_left": sum(a == "left" for _, a in cross),
         "tmaze.crossings_right": sum(a == "right" for _, a in cross),

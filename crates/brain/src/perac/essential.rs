@@ -60,6 +60,17 @@ pub struct EssentialParams {
     pub ht: f64,
     /// The viability range [low, high]: outside it the animat dies. Ours: [10, 120].
     pub viability: [f64; 2],
+    /// Whether a resource is consumed only while its need is on (δ = 1 on the resource
+    /// and Seeking: from under LT until past HT). Ours, default true: "we imposed to
+    /// the system that the level of the essential variables are maintained between 2
+    /// thresholds" (Section 6.1). False: consumed whenever the animat is on it, so the
+    /// sources met while exploring keep every level high and the needs rarely come on.
+    #[serde(default = "yes")]
+    pub consume_while_seeking: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl Default for EssentialParams {
@@ -78,6 +89,7 @@ impl Default for EssentialParams {
             lt: 30.0,
             ht: 70.0,
             viability: [10.0, 120.0],
+            consume_while_seeking: true,
         }
     }
 }
@@ -183,11 +195,26 @@ impl Essentials {
         out
     }
 
+    /// The contacts that consume this step: all of them, or (with
+    /// `consume_while_seeking`) those whose need is on.
+    pub fn consuming(&self, contacts: Contacts) -> Contacts {
+        if !self.params.consume_while_seeking {
+            return contacts;
+        }
+        let on = |k: usize| self.drive[k] == Drive::Seeking;
+        Contacts {
+            food: contacts.food && on(0),
+            water: contacts.water && on(1),
+            nest: contacts.nest && on(2),
+        }
+    }
+
     /// One step of eq 4, then the motivations and the viability. With the contacts held
     /// over the step, each equation is linear in its own variable, dx/dt = A − k·x with
     /// A = β·x_max·δ + γ·x_min·(1 − δ) and k = α + β·δ + γ·(1 − δ) − μ·δ_other: it is
     /// integrated exactly, x(t+dt) = x·e^{−k·dt} + A·(1 − e^{−k·dt})/k.
     pub fn step(&mut self, contacts: Contacts, dt: f64) {
+        let contacts = self.consuming(contacts);
         for (k, &(delta, cross)) in self.coefficients(contacts).iter().enumerate() {
             let v = self.variable(k);
             let a = v.beta * v.max * delta + v.gamma * v.min * (1.0 - delta);
@@ -251,6 +278,14 @@ impl Essentials {
 mod tests {
     use super::*;
 
+    /// Eq 4 alone: every contact consumes.
+    fn eq4() -> EssentialParams {
+        EssentialParams {
+            consume_while_seeking: false,
+            ..EssentialParams::default()
+        }
+    }
+
     const NOTHING: Contacts = Contacts {
         food: false,
         water: false,
@@ -259,7 +294,7 @@ mod tests {
 
     #[test]
     fn decay_without_food_reaches_lt_at_the_closed_form_time() {
-        let p = EssentialParams::default();
+        let p = eq4();
         let mut e = Essentials::new(p);
         // Resting at the nest (rest stays full), never eating.
         let no_food = Contacts {
@@ -288,7 +323,7 @@ mod tests {
 
     #[test]
     fn with_a_non_zero_floor_the_decay_tends_to_gamma_n_min_over_alpha_plus_gamma() {
-        let mut p = EssentialParams::default();
+        let mut p = eq4();
         p.food.min = 20.0;
         p.viability[0] = 0.0;
         // n∞ = γ·n_min/(α + γ) = 0.006/0.0033 = 1.818…; n(t) = n∞ + (100 − n∞)e^{−kt}.
@@ -308,7 +343,7 @@ mod tests {
 
     #[test]
     fn eating_refills_towards_beta_n_max_over_alpha_plus_beta() {
-        let p = EssentialParams::default();
+        let p = eq4();
         let mut e = Essentials::with_levels(p, [30.0, 80.0, 80.0]);
         e.step(
             Contacts {
@@ -362,8 +397,47 @@ mod tests {
     }
 
     #[test]
-    fn eating_induces_thirst_and_drinking_reduces_hunger() {
+    fn a_resource_is_consumed_only_while_its_need_is_on() {
         let p = EssentialParams::default();
+        let everything = Contacts {
+            food: true,
+            water: true,
+            nest: true,
+        };
+        // n under LT (seeking), h in the comfort area (off), rest over HT (sated).
+        let mut e = Essentials::with_levels(p, [25.0, 50.0, 90.0]);
+        assert_eq!(
+            e.consuming(everything),
+            Contacts {
+                food: true,
+                ..NOTHING
+            }
+        );
+        let mut reference = Essentials::with_levels(eq4(), [25.0, 50.0, 90.0]);
+        e.step(everything, 1.0);
+        reference.step(
+            Contacts {
+                food: true,
+                ..NOTHING
+            },
+            1.0,
+        );
+        // Eating only: h falls by eating's thirst, rest decays as off the nest.
+        assert_eq!(e.level, reference.level);
+        assert!(e.level[0] > 25.0 && e.level[1] < 50.0 && e.level[2] < 90.0);
+        // Eating goes on past LT (hysteresis) and stops once n is over HT.
+        while e.drive[0] == Drive::Seeking {
+            e.step(everything, 1.0);
+        }
+        assert!(e.level[0] > 70.0);
+        let sated = e.level[0];
+        e.step(everything, 1.0);
+        assert!(e.level[0] < sated, "over HT the food is left alone");
+    }
+
+    #[test]
+    fn eating_induces_thirst_and_drinking_reduces_hunger() {
+        let p = eq4();
         let e = Essentials::with_levels(p, [50.0, 50.0, 50.0]);
         let base = e.derivative(NOTHING);
         let eating = e.derivative(Contacts {
@@ -404,7 +478,7 @@ mod tests {
 
     #[test]
     fn rest_need_grows_twice_as_fast() {
-        let p = EssentialParams::default();
+        let p = eq4();
         let mut e = Essentials::new(p);
         for _ in 0..100 {
             e.step(NOTHING, 1.0);
@@ -428,7 +502,7 @@ mod tests {
 
     #[test]
     fn death_outside_the_viability_range_is_final() {
-        let p = EssentialParams::default();
+        let p = eq4();
         let mut e = Essentials::with_levels(p, [11.0, 50.0, 50.0]);
         assert!(e.alive);
         e.step(NOTHING, 100.0);
@@ -447,7 +521,7 @@ mod tests {
 
     #[test]
     fn essentials_round_trip_through_serde() {
-        let e = Essentials::with_levels(EssentialParams::default(), [20.0, 50.0, 90.0]);
+        let e = Essentials::with_levels(eq4(), [20.0, 50.0, 90.0]);
         let json = serde_json::to_string(&e).unwrap();
         let back: Essentials = serde_json::from_str(&json).unwrap();
         assert_eq!(back, e);

@@ -6,7 +6,8 @@
 //! motivation attracts to its goal places, over HT they repel (appendix: exploration
 //! away from the known goals); a dangerous zone turns dR/dt negative, so the links made
 //! there are reinforced less (Section 6.1). The animat dies, and stops, when a level
-//! leaves the viability range.
+//! leaves the viability range. A need is consumed only while it is on, standing still;
+//! while no need is on the nest attracts (the go-and-return of Section 6.1).
 
 use serde::{Deserialize, Serialize};
 
@@ -41,6 +42,23 @@ pub struct SurvivalParams {
     /// where it left (by odometry), the animat learns a PerAc goal place associated with
     /// the direction back to the source. Ours: 0.35 m, the paper's "30 or 40 cm".
     pub look_back: f64,
+    /// Whether the animat stands still while it consumes (eats, drinks or rests with
+    /// the need on). Ours, default true: at 0.15 m/s the robot crosses a source in
+    /// about 3 s, less than the ≈ 6 s eq 4 needs from LT to HT, and a need left half
+    /// satisfied pulls weakly towards a nearby source against a stronger, farther one.
+    #[serde(default = "yes")]
+    pub stop_to_consume: bool,
+    /// Motiv of rest (the nest's attraction) while no need is on and none is sated.
+    /// Ours, default 0.2: "the animat mainly tries to go from the nest to the food
+    /// source, next it returns to the nest, latter it goes to the water place and so
+    /// on" (Section 6.1); 0 explores instead. Exploration remains while a need whose
+    /// goal is unknown is on (no known goal draws the animat), and away from sated goals.
+    #[serde(default = "home")]
+    pub home: f32,
+}
+
+fn home() -> f32 {
+    0.2
 }
 
 impl Default for SurvivalParams {
@@ -62,6 +80,8 @@ impl Default for SurvivalParams {
             danger_reward: -2.0,
             time_unit: 2.0,
             look_back: 0.35,
+            stop_to_consume: true,
+            home: home(),
         }
     }
 }
@@ -162,14 +182,17 @@ impl SurvivalBrain {
         self.motivate();
     }
 
-    /// The map's motivations from the needs: eq 4's signed motivations (0 while not
-    /// living).
+    /// The map's motivations from the needs: eq 4's signed motivations, rest's at
+    /// `home` while every need is off (0 while not living).
     fn motivate(&mut self) {
-        let m = if self.living {
+        let mut m = if self.living {
             self.essentials.motivations()
         } else {
             [0.0; 3]
         };
+        if self.living && m.iter().all(|&v| v == 0.0) {
+            m[Need::Rest as usize] = f64::from(self.params.home);
+        }
         for (k, &v) in m.iter().enumerate() {
             self.map.motivate(k, v as f32);
         }
@@ -265,6 +288,9 @@ fn validate(p: &SurvivalParams) -> Result<(), String> {
             p.time_unit
         ));
     }
+    if !(p.home.is_finite() && (0.0..=1.0).contains(&p.home)) {
+        return Err(format!("home: must be in [0, 1], got {}", p.home));
+    }
     if !p.danger_reward.is_finite() {
         return Err("danger_reward: must be finite".into());
     }
@@ -292,6 +318,10 @@ impl Brain for SurvivalBrain {
         self.look_back(contacts, senses);
         self.contacts = contacts;
         self.in_danger = danger;
+        let consuming = self.living && {
+            let c = self.essentials.consuming(contacts);
+            c.food || c.water || c.nest
+        };
         if self.living {
             self.essentials
                 .step(contacts, senses.dt / self.params.time_unit);
@@ -305,7 +335,13 @@ impl Brain for SurvivalBrain {
         if !self.essentials.alive {
             return Ok(Motor::default());
         }
-        self.map.step(senses)
+        // The map goes on learning and planning while the animat consumes.
+        let motor = self.map.step(senses)?;
+        Ok(if consuming && self.params.stop_to_consume {
+            Motor::default()
+        } else {
+            motor
+        })
     }
 
     fn reset(&mut self) {

@@ -177,3 +177,57 @@ fn turning_back_to_look_learns_the_way_back_to_the_source() {
     );
     assert_eq!(b.map.homing.motivation[0], 2, "a rest goal place");
 }
+
+#[test]
+fn while_no_need_is_on_the_nest_attracts() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    // Every level in the comfort area: rest's motivation is `home`.
+    b.set_levels([50.0, 50.0, 50.0]);
+    assert_eq!(b.map.motivation, vec![0.0, 0.0, 0.2]);
+    // A need on: only it attracts.
+    b.set_levels([25.0, 50.0, 50.0]);
+    assert!(b.map.motivation[0] > 0.0);
+    assert_eq!(&b.map.motivation[1..], &[0.0, 0.0]);
+    // A sated need repels and the animat explores away from it: no pull home.
+    b.set_levels([50.0, 90.0, 50.0]);
+    assert_eq!(b.map.motivation[2], 0.0);
+    assert!(b.map.motivation[1] < 0.0);
+    // home = 0: the comfort area explores.
+    let p = SurvivalParams {
+        home: 0.0,
+        ..SurvivalParams::default()
+    };
+    let mut b = SurvivalBrain::new(p, zones(), 0).unwrap();
+    b.set_levels([50.0, 50.0, 50.0]);
+    assert_eq!(b.map.motivation, vec![0.0; 3]);
+    let p = SurvivalParams {
+        home: 1.5,
+        ..SurvivalParams::default()
+    };
+    let e = SurvivalBrain::new(p, zones(), 0).unwrap_err();
+    assert!(e.starts_with("home"), "{e}");
+}
+
+#[test]
+fn the_animat_stands_still_while_it_consumes_and_only_then() {
+    let mut b = SurvivalBrain::new(SurvivalParams::default(), zones(), 0).unwrap();
+    // Hungry on the food: it eats, standing still.
+    b.set_levels([25.0, 50.0, 50.0]);
+    let m = b.step(&senses(0.0, &[0])).unwrap();
+    assert_eq!((m.forward, m.turn), (0.0, 0.0));
+    assert!(b.essentials.level[0] > 25.0);
+    // Not hungry on the food: it neither eats nor stops.
+    b.set_levels([50.0, 50.0, 50.0]);
+    let m = b.step(&senses(0.05, &[0])).unwrap();
+    assert!(m.forward > 0.0, "{m:?}");
+    assert!(b.essentials.level[0] < 50.0);
+    // Without stop_to_consume it eats on the move.
+    let p = SurvivalParams {
+        stop_to_consume: false,
+        ..SurvivalParams::default()
+    };
+    let mut b = SurvivalBrain::new(p, zones(), 0).unwrap();
+    b.set_levels([25.0, 50.0, 50.0]);
+    let m = b.step(&senses(0.0, &[0])).unwrap();
+    assert!(m.forward > 0.0 && b.essentials.level[0] > 25.0);
+}
