@@ -13,7 +13,6 @@ use serde::{Deserialize, Serialize};
 
 use super::essential::{Contacts, EssentialParams, Essentials, Need};
 use super::map_brain::{MapBrain, MapBrainParams, Navigation};
-use super::place_cells::PlaceCellParams;
 use crate::brain::{Brain, BrainError, Exports};
 use crate::senses::{Motor, Needs, Senses};
 
@@ -23,7 +22,9 @@ pub struct SurvivalParams {
     /// The cognitive map; its motivations are the three needs (0 food, 1 water, 2 rest).
     /// Ours for a life of hours in several rooms: links used both ways, exploration runs
     /// of four places, the potential's ascent (appendix), a place recruited at each
-    /// source (Section 6), PerAc goal places trusted only above RT, and a stall given up
+    /// source (Section 6), PerAc goal places trusted only from 0.95 (learned where the
+    /// robot happened to leave a source, a goal place on its far side still reads RT
+    /// a metre away on the near side, and points away), and a stall given up
     /// after 10 s for 10 s of wandering.
     pub map: MapBrainParams,
     /// Eq 4, LT, HT and the viability range.
@@ -70,7 +71,7 @@ impl Default for SurvivalParams {
                 explore_turn: 0.25,
                 navigation: Navigation::Potential,
                 source_rt: 0.97,
-                homing_rt: PlaceCellParams::default().rt,
+                homing_rt: 0.95,
                 patience: 20,
                 wander: 20,
                 stall_radius: 0.5,
