@@ -64,7 +64,35 @@ def test_homes_in_the_simulator_and_exports():
     assert tr.brain == "perac"
 
 
+def test_the_camera_route_homes_from_a_metre():
+    # Paper 000's visual system on the panorama instead of the landmark sensor: the same
+    # three places per goal, landmark neurons learned with them.
+    world = animat.World(animat.Arena.preset("open-field"), seed=1)
+    brain = animat.PerAcBrain(front_end="visual")
+    assert brain.front_end == "visual"
+    teach(world, brain, [A, B], 0.35, 3)
+    assert brain.place_count == 6
+    brain.motivate(1, 1.0)
+    brain.motivate(0, 0.3)
+    homed = tried = 0
+    for k in range(8):
+        a = 2 * np.pi * k / 8
+        x, y = B[0] + np.cos(a), B[1] + np.sin(a)
+        if not world.is_free(x, y):
+            continue
+        world.teleport(x, y, a + 1.0)
+        brain.reset()
+        tr = animat.simulate(world, brain, 1600, stop_at=(B[0], B[1], 0.3))
+        tried += 1
+        homed += len(tr) < 1600
+    assert tried >= 5 and homed >= tried - 2, (homed, tried)
+
+
 def test_parameters_are_validated_by_name():
+    with pytest.raises(animat.ParameterError, match="front_end"):
+        animat.PerAcBrain(front_end="sonar")
+    with pytest.raises(animat.ParameterError, match="front_end"):
+        animat.MapBrain(front_end="visual", navigation="potential")
     with pytest.raises(animat.ParameterError, match="radius"):
         animat.PerAcBrain(radius=-1.0)
     with pytest.raises(animat.ParameterError, match="nonsense"):
@@ -107,6 +135,17 @@ def test_small_perac_run(tmp_path):
         assert (tmp_path / "run" / name).is_file()
     for name in ("potential_open_A", "potential_open_B", "trajectories_open"):
         assert (tmp_path / "run" / "figures" / f"{name}.png").is_file()
+
+
+def test_cli_front_end(tmp_path):
+    from animat.cli import main
+
+    out = tmp_path / "v"
+    assert main(["run", "perac", "--front-end", "ideal", "--out", str(out), "--quiet"]) == 2
+    args = ["run", "perac", "--front-end", "visual", "--trials", "2", "--out", str(out)]
+    assert main([*args, "--quiet"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["front_end"] == "visual" and s["place_cells"] == 6
 
 
 def test_goals_too_close_are_refused():

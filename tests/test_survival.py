@@ -140,6 +140,8 @@ def test_cli_survival(tmp_path) -> None:
     assert s["experiment"] == "survival" and "survival.deaths" in s
     # Only danger has lives: elsewhere the option is an error, not silently ignored.
     assert main(["run", "survival", "--lives", "2", "--out", str(out), "--quiet"]) == 2
+    # Nor has it a front end (homing, perac and detour do).
+    assert main(["run", "survival", "--front-end", "visual", "--out", str(out), "--quiet"]) == 2
 
 
 def test_cli_danger_lives(tmp_path) -> None:

@@ -57,6 +57,10 @@ def _run(args: argparse.Namespace) -> int:
             "follow-person": "follow-person",
             "plus-maze": "plus-maze-front",
         }.get(args.experiment, "open-field")
+    if args.front_end is not None and args.experiment not in ("homing", "perac", "detour"):
+        raise ParameterError(
+            f"front_end: only homing, perac and detour have one, not {args.experiment}"
+        )
     stem = Path(str(args.arena)).stem
     out = Path(args.out or f"runs/{args.experiment}-{stem}-seed{args.seed}")
     common = dict(
@@ -80,7 +84,14 @@ def _run(args: argparse.Namespace) -> int:
     elif args.experiment == "follow-person":
         summary = run(trials=16 if args.trials is None else args.trials, **common)
     elif args.experiment in ("perac", "detour"):
-        summary = run(trials=16 if args.trials is None else args.trials, **common)
+        front_end = args.front_end or "landmarks"
+        if front_end not in ("landmarks", "visual"):
+            raise ParameterError(
+                f"front_end: {args.experiment} reads 'landmarks' or 'visual', got {front_end!r}"
+            )
+        summary = run(
+            trials=16 if args.trials is None else args.trials, front_end=front_end, **common
+        )
     elif args.experiment == "plus-maze":
         summary = run(
             trials=10 if args.trials is None else args.trials,
@@ -90,7 +101,7 @@ def _run(args: argparse.Namespace) -> int:
         )
     else:
         summary = run(
-            front_end=args.front_end,
+            front_end=args.front_end or "visual",
             iterations=args.iterations,
             trials=16 if args.trials is None else args.trials,
             goal=args.goal,
@@ -146,9 +157,12 @@ def parser() -> argparse.ArgumentParser:
     )
     r.add_argument(
         "--front-end",
-        default="visual",
+        default=None,
         choices=["visual", "landmarks", "ideal"],
-        help="homing: the place code (default: visual)",
+        help=(
+            "homing: the place code (default: visual); perac, detour: where the azimuths "
+            "come from, landmarks or visual (default: landmarks)"
+        ),
     )
     r.add_argument(
         "--iterations",

@@ -2,7 +2,7 @@
 
 use std::sync::{Mutex, MutexGuard};
 
-use animat_brain::perac::{MapBrain as Rust, MapBrainParams};
+use animat_brain::perac::{AzimuthInput, MapBrain as Rust, MapBrainParams};
 use animat_brain::Brain;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
@@ -33,6 +33,28 @@ pub(crate) fn check(field: &str, v: f64, ok: bool, what: &str) -> Result<()> {
         Ok(())
     } else {
         Err(Error::parameter(field, format!("must be {what}, got {v}")))
+    }
+}
+
+/// Paper 001's azimuth input by name: "landmarks" (the landmark sensor) or "visual"
+/// (paper 000's visual system on the panoramic camera).
+pub(crate) fn azimuth_input(name: &str) -> Result<AzimuthInput> {
+    match name {
+        "landmarks" => Ok(AzimuthInput::Landmarks),
+        "visual" => Ok(AzimuthInput::visual()),
+        other => Err(Error::parameter(
+            "front_end",
+            format!("must be 'landmarks' or 'visual', got {other:?}"),
+        )),
+    }
+}
+
+/// The name of an azimuth input.
+pub(crate) fn azimuth_input_name(input: &AzimuthInput) -> &'static str {
+    if input.is_visual() {
+        "visual"
+    } else {
+        "landmarks"
     }
 }
 
@@ -199,11 +221,14 @@ fn motivation_arg(b: &Rust, motivation: usize) -> Result<()> {
 #[pymethods]
 impl MapBrain {
     /// Any parameter as a keyword (see `params`); `seed` for the exploration's random
-    /// headings.
+    /// headings; `front_end` where eq 1's azimuths come from: "landmarks" (the landmark
+    /// sensor) or "visual" (paper 000's visual system on the panorama; not with
+    /// `navigation="potential"`).
     #[new]
-    #[pyo3(signature = (*, seed = None, **overrides))]
+    #[pyo3(signature = (*, seed = None, front_end = "landmarks", **overrides))]
     fn new(
         seed: Option<&Bound<'_, PyAny>>,
+        front_end: &str,
         overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let seed = seed
@@ -211,9 +236,18 @@ impl MapBrain {
             .transpose()?
             .unwrap_or(0);
         let p = params(overrides)?;
+        let b = Rust::new(p, seed)
+            .with_input(azimuth_input(front_end)?)
+            .map_err(|m| Error::parameter("front_end", m.trim_start_matches("front_end: ")))?;
         Ok(Self {
-            inner: Mutex::new(Rust::new(p, seed)),
+            inner: Mutex::new(b),
         })
+    }
+
+    /// Where eq 1's azimuths come from: "landmarks" or "visual".
+    #[getter]
+    fn front_end(&self) -> Result<&'static str> {
+        Ok(azimuth_input_name(&self.lock()?.input))
     }
 
     /// Every parameter, as a dict.
@@ -313,7 +347,7 @@ impl MapBrain {
         if !(goal.0.is_finite() && goal.1.is_finite()) {
             return Err(Error::parameter("goal", "must be two finite coordinates"));
         }
-        let s = crate::world::landmark_senses(world)?;
+        let s = crate::world::landmark_senses(world, b.input.is_visual())?;
         let [x, y, _] = s.position.unwrap_or([0.0; 3]);
         let dir = (goal.1 - y).atan2(goal.0 - x) as f32;
         b.learn_goal_place(motivation, dir, &s).ok_or_else(|| {
@@ -351,7 +385,7 @@ impl MapBrain {
     /// without learning.
     fn recognise(&self, world: &World) -> Result<(Option<usize>, f32)> {
         let mut b = self.lock()?;
-        let s = crate::world::landmark_senses(world)?;
+        let s = crate::world::landmark_senses(world, b.input.is_visual())?;
         Ok(b.recognise(&s))
     }
 

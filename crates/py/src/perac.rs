@@ -127,14 +127,23 @@ fn motivation_arg(b: &Rust, motivation: usize) -> Result<()> {
 
 #[pymethods]
 impl PerAcBrain {
-    /// Any parameter as a keyword (see `params`).
+    /// Any parameter as a keyword (see `params`); `front_end` where eq 1's azimuths come
+    /// from: "landmarks" (the landmark sensor) or "visual" (paper 000's visual system on
+    /// the panorama).
     #[new]
-    #[pyo3(signature = (**overrides))]
-    fn new(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    #[pyo3(signature = (*, front_end = "landmarks", **overrides))]
+    fn new(front_end: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let p = params(overrides)?;
+        let input = crate::map_brain::azimuth_input(front_end)?;
         Ok(Self {
-            inner: Mutex::new(Rust::new(p)),
+            inner: Mutex::new(Rust::new(p).with_input(input)),
         })
+    }
+
+    /// Where eq 1's azimuths come from: "landmarks" or "visual".
+    #[getter]
+    fn front_end(&self) -> Result<&'static str> {
+        Ok(crate::map_brain::azimuth_input_name(&self.lock()?.input))
     }
 
     /// Every parameter, as a dict.
@@ -196,7 +205,7 @@ impl PerAcBrain {
         if !(goal.0.is_finite() && goal.1.is_finite()) {
             return Err(Error::parameter("goal", "must be two finite coordinates"));
         }
-        let s = crate::world::landmark_senses(world)?;
+        let s = crate::world::landmark_senses(world, b.input.is_visual())?;
         let [x, y, _] = s.position.unwrap_or([0.0; 3]);
         let dir = (goal.1 - y).atan2(goal.0 - x) as f32;
         b.learn_place(motivation, dir, &s).ok_or_else(|| {
@@ -211,7 +220,7 @@ impl PerAcBrain {
     /// current motivations, without learning or changing the episode.
     fn evaluate(&self, world: &World) -> Result<(f32, Option<usize>, Option<f32>)> {
         let mut b = self.lock()?;
-        let s = crate::world::landmark_senses(world)?;
+        let s = crate::world::landmark_senses(world, b.input.is_visual())?;
         let e = b.evaluate(&s);
         Ok((e.potential, e.winner, e.direction))
     }

@@ -357,17 +357,19 @@ impl World {
     }
 }
 
-/// Senses `world` now with the landmarks and range fans (no camera) and the true pose,
-/// for the brains' teaching and probing methods (`learn_goal_place`, `recognise`, …).
-pub(crate) fn landmark_senses(world: &World) -> Result<animat_brain::Senses> {
+/// Senses `world` now with the landmarks, the range fans and the true pose (and the
+/// panorama when `camera`), for the brains' teaching and probing methods
+/// (`learn_goal_place`, `recognise`, …).
+pub(crate) fn landmark_senses(world: &World, camera: bool) -> Result<animat_brain::Senses> {
     let mut w = world.lock()?;
     let p = w.sense(SenseRequest {
-        camera: false,
+        camera,
         landmarks: true,
         range: true,
     });
     let mut s = animat_brain::Senses::default();
     animat_sim::to_senses(&p, w.options().dt, &mut s);
     s.position = Some(w.pose());
+    s.camera_fov = w.camera().config().fov.to_radians() as f32;
     Ok(s)
 }

@@ -122,12 +122,14 @@ def detour(
     dt: float = 0.05,
     progress: bool | None = None,
     brain_params: dict[str, Any] | None = None,
+    front_end: str = "landmarks",
     **_ignored: Any,
 ) -> dict[str, Any]:
     """Run the experiment; write the run folder to `out` if given; return the summary.
 
     `explore_iterations` is the length of the map's exploration in brain iterations (0.5 s
-    each); `timeout` the longest homing trial in simulated seconds.
+    each); `timeout` the longest homing trial in simulated seconds; `front_end` where
+    eq 1's azimuths come from for both brains ("landmarks" or "visual").
     """
     if not isinstance(trials, int) or trials <= 0:
         raise ParameterError(f"trials: must be a positive integer, got {trials!r}")
@@ -145,14 +147,14 @@ def detour(
     if not world.is_free(*g):
         raise ParameterError(f"goal: {g} is not free space for the robot")
     starts = _starts(world, arena.size[1], trials, rng)
-    perac_brain = PerAcBrain(motivations=1, places=places, radius=radius)
+    perac_brain = PerAcBrain(motivations=1, places=places, radius=radius, front_end=front_end)
     learned_at = teach(world, perac_brain, [g], radius, places)
     perac_brain.motivate(0, 1.0)
     p_results, p_traces = _trials(world, perac_brain, g, starts, timeout_steps)
 
     # (b) The cognitive map: explore, set the goal, home.
     mworld = World(arena, seed=world_seed, dt=dt)
-    brain = MapBrain(seed=brain_seed, motivations=1, **(brain_params or {}))
+    brain = MapBrain(seed=brain_seed, motivations=1, front_end=front_end, **(brain_params or {}))
     period = float(brain.params["period"])
     explore_steps = int(round(explore_iterations * period / dt))
     exploration = simulate(mworld, brain, explore_steps, progress=False)
@@ -188,6 +190,7 @@ def detour(
         "seed": seed,
         "goal": list(g),
         "detour.trials": trials,
+        "detour.front_end": front_end,
         "detour.perac_success_rate": p_success,
         "detour.perac_path_ratio_median": p_ratio,
         "detour.map_success_rate": m_success,
@@ -225,6 +228,7 @@ def detour(
             "explore_iterations": explore_iterations,
             "radius": radius,
             "places": places,
+            "front_end": front_end,
         },
     )
     config += "\n" + toml_table("brain", {"kind": "map", **flat_table(brain.params)})

@@ -158,12 +158,15 @@ def perac(
     connect: str | None = None,
     progress: bool | None = None,
     brain_params: dict[str, Any] | None = None,
+    front_end: str = "landmarks",
     **_ignored: Any,
 ) -> dict[str, Any]:
     """Run the experiment; write the run folder to `out` if given; return the summary.
 
     `timeout` is the longest trial in simulated seconds; `other_level` the motivation of
-    the inactive goal during a trial.
+    the inactive goal during a trial; `front_end` where eq 1's azimuths come from
+    ("landmarks": the landmark sensor; "visual": paper 000's visual system on the
+    panoramic camera).
     """
     if not isinstance(trials, int) or trials <= 0:
         raise ParameterError(f"trials: must be a positive integer, got {trials!r}")
@@ -184,7 +187,13 @@ def perac(
     world_seed, _, protocol_seed = split_seed(seed)
     rng = np.random.default_rng(protocol_seed)
     timeout_steps = int(round(timeout / dt))
-    params = {"motivations": 2, "places": places, "radius": radius, **(brain_params or {})}
+    params = {
+        "motivations": 2,
+        "places": places,
+        "radius": radius,
+        "front_end": front_end,
+        **(brain_params or {}),
+    }
 
     t0 = time.perf_counter()
     world = World(arena, seed=world_seed, dt=dt)
@@ -197,6 +206,7 @@ def perac(
         "experiment": "perac",
         "arena": arena.name,
         "seed": seed,
+        "front_end": front_end,
         "goals": [list(g) for g in goals],
         "place_cells": brain.place_count,
         "perac.trials": len(results),
@@ -246,6 +256,7 @@ def perac(
                 "places": places,
                 "other_level": other_level,
                 "obstacle": obstacle,
+                "front_end": front_end,
             },
         )
         config += "\n" + toml_table("brain", {"kind": "perac", **flat_table(brain.params)})

@@ -15,6 +15,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::attraction::Attraction;
+use super::azimuth_input::AzimuthInput;
 use super::perac::{PerAc, PerAcParams};
 use super::place_cells::{AzimuthPlaceCells, PlaceCellParams, Sighting};
 use crate::brain::{Brain, BrainError, Exports};
@@ -83,6 +84,9 @@ pub struct PerAcBrain {
     pub attraction: Attraction,
     /// Motiv_j.
     pub motivation: Vec<f32>,
+    /// Where eq 1's azimuths come from (the landmark sensor or the camera).
+    #[serde(default)]
+    pub input: AzimuthInput,
     target: Option<f32>,
     last: Option<Evaluation>,
     next_time: f64,
@@ -96,6 +100,7 @@ pub struct PerAcBrain {
 #[derive(Clone, Debug, Default)]
 struct Buffers {
     seen: Vec<Sighting>,
+    raw: Vec<crate::vision::Sighting>,
     act: Vec<f32>,
     scores: Vec<f32>,
 }
@@ -106,18 +111,6 @@ impl PartialEq for Buffers {
     }
 }
 
-/// The landmarks of `senses` as (id, absolute azimuth): the compass plus the azimuth
-/// relative to the heading ("relative to an absolute direction given by a compass").
-pub fn sightings(senses: &Senses, out: &mut Vec<Sighting>) {
-    out.clear();
-    out.extend(senses.landmarks.iter().map(|l| {
-        (
-            l.id,
-            (senses.compass as f32 + l.azimuth).rem_euclid(std::f32::consts::TAU),
-        )
-    }));
-}
-
 impl PerAcBrain {
     /// A brain that has learned nothing, every motivation off.
     pub fn new(params: PerAcBrainParams) -> Self {
@@ -126,6 +119,7 @@ impl PerAcBrain {
             perac: PerAc::new(params.perac),
             attraction: Attraction::new(params.motivations),
             motivation: vec![0.0; params.motivations],
+            input: AzimuthInput::Landmarks,
             target: None,
             last: None,
             next_time: 0.0,
@@ -137,9 +131,25 @@ impl PerAcBrain {
         }
     }
 
+    /// The same brain reading its azimuths from `input`.
+    pub fn with_input(mut self, input: AzimuthInput) -> Self {
+        self.input = input;
+        self
+    }
+
     /// Number of place cells.
     pub fn places(&self) -> usize {
         self.cells.len()
+    }
+
+    /// The sightings of `senses` into the scratch buffer (learning visual landmarks
+    /// with `learn`).
+    fn read(&mut self, senses: &Senses, learn: bool) -> Vec<Sighting> {
+        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let mut raw = std::mem::take(&mut self.scratch.raw);
+        self.input.read(senses, learn, &mut raw, &mut seen);
+        self.scratch.raw = raw;
+        seen
     }
 
     /// The last iteration's evaluation.
@@ -168,9 +178,8 @@ impl PerAcBrain {
         if motivation >= self.params.motivations {
             return None;
         }
-        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let seen = self.read(senses, true);
         let mut act = std::mem::take(&mut self.scratch.act);
-        sightings(senses, &mut seen);
         self.cells.activities(&seen, &mut act);
         let cell = self.cells.force_learn(&seen, &mut act);
         self.scratch.seen = seen;
@@ -185,10 +194,9 @@ impl PerAcBrain {
     /// The potential, the winner and the chosen direction for `senses`, without learning
     /// and without changing the episode.
     pub fn evaluate(&mut self, senses: &Senses) -> Evaluation {
-        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let seen = self.read(senses, false);
         let mut act = std::mem::take(&mut self.scratch.act);
         let mut scores = std::mem::take(&mut self.scratch.scores);
-        sightings(senses, &mut seen);
         self.cells.activities(&seen, &mut act);
         let (potential, _) = self.attraction.potential(&act, &self.motivation);
         self.attraction.scores(&act, &self.motivation, &mut scores);
@@ -210,8 +218,10 @@ impl Brain for PerAcBrain {
     }
 
     fn needs(&self) -> Needs {
+        let input = self.input.needs();
         Needs {
-            landmarks: self.pending,
+            landmarks: self.pending && input.landmarks,
+            camera: self.pending && input.camera,
             range: true,
             ..Needs::default()
         }
@@ -443,5 +453,23 @@ mod tests {
             assert_eq!(b2.step(&s).unwrap(), c2.step(&s).unwrap());
         }
         assert_eq!(b2, c2);
+    }
+
+    #[test]
+    fn the_camera_route_asks_for_the_panorama_instead_of_the_landmarks() {
+        let b = PerAcBrain::new(PerAcBrainParams::default()).with_input(AzimuthInput::visual());
+        let n = b.needs();
+        assert!(n.camera && !n.landmarks && n.range);
+        let n = taught().needs();
+        assert!(n.landmarks && !n.camera);
+        // Without a panorama nothing is seen: no place can be learned.
+        let mut b = b;
+        assert_eq!(
+            b.learn_place(0, 0.0, &senses_at([2.0, 2.0], 0.0, 0.0)),
+            None
+        );
+        let text = serde_json::to_string(&b).unwrap();
+        let c: PerAcBrain = serde_json::from_str(&text).unwrap();
+        assert!(c.input.is_visual());
     }
 }

@@ -20,7 +20,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use super::brain::sightings;
+use super::azimuth_input::AzimuthInput;
 pub use super::goal_places::GoalPlaces;
 pub use super::map_brain_params::{MapBrainParams, Navigation};
 use super::place_cells::{AzimuthPlaceCells, Sighting};
@@ -77,6 +77,9 @@ pub struct MapBrain {
     /// that takes over from the plan near the goal.
     #[serde(default)]
     pub homing: GoalPlaces,
+    /// Where eq 1's azimuths come from (the landmark sensor or the camera).
+    #[serde(default)]
+    pub input: AzimuthInput,
     /// What set the heading at the last iteration.
     #[serde(default)]
     pub mode: Mode,
@@ -128,6 +131,7 @@ pub struct MapBrain {
 #[derive(Clone, Debug, Default)]
 struct Buffers {
     seen: Vec<Sighting>,
+    raw: Vec<crate::vision::Sighting>,
     act: Vec<f32>,
     sources: Vec<f32>,
     /// The links both ways, rebuilt each planning iteration (`MapBrainParams::both_ways`).
@@ -156,6 +160,7 @@ impl MapBrain {
                 cells: AzimuthPlaceCells::new(params.place_cells),
                 ..GoalPlaces::default()
             },
+            input: AzimuthInput::Landmarks,
             activity: Vec::new(),
             mode: Mode::Explore,
             reward: 0.0,
@@ -180,6 +185,31 @@ impl MapBrain {
             scratch: Buffers::default(),
             params,
         }
+    }
+
+    /// The same brain reading its azimuths from `input`. Fails with the camera and the
+    /// potential's ascent, which predicts azimuths from the landmarks' distances.
+    pub fn with_input(mut self, input: AzimuthInput) -> Result<Self, String> {
+        if input.is_visual() && self.params.navigation == Navigation::Potential {
+            return Err(
+                "front_end: the potential's ascent predicts the landmarks' azimuths \
+                        from their distances, which the camera does not give; use the \
+                        landmark sensor or another navigation"
+                    .into(),
+            );
+        }
+        self.input = input;
+        Ok(self)
+    }
+
+    /// The sightings of `senses` (learning visual landmarks with `learn`), in the
+    /// scratch buffer's allocation.
+    pub(crate) fn read(&mut self, senses: &Senses, learn: bool) -> Vec<Sighting> {
+        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let mut raw = std::mem::take(&mut self.scratch.raw);
+        self.input.read(senses, learn, &mut raw, &mut seen);
+        self.scratch.raw = raw;
+        seen
     }
 
     /// Number of places.
@@ -250,9 +280,8 @@ impl MapBrain {
         if motivation >= self.motivation.len() {
             return None;
         }
-        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let seen = self.read(senses, self.learning);
         let mut act = std::mem::take(&mut self.scratch.act);
-        sightings(senses, &mut seen);
         self.homing.cells.activities(&seen, &mut act);
         let cell = self.homing.cells.force_learn(&seen, &mut act);
         self.scratch.seen = seen;
@@ -271,9 +300,8 @@ impl MapBrain {
 
     /// The most recognised place for `senses` and its activity, without learning.
     pub fn recognise(&mut self, senses: &Senses) -> (Option<usize>, f32) {
-        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let seen = self.read(senses, false);
         let mut act = std::mem::take(&mut self.scratch.act);
-        sightings(senses, &mut seen);
         self.cells.activities(&seen, &mut act);
         let w = AzimuthPlaceCells::winner(&act);
         let a = w.map_or(0.0, |w| act[w]);
@@ -326,8 +354,10 @@ impl Brain for MapBrain {
     }
 
     fn needs(&self) -> Needs {
+        let input = self.input.needs();
         Needs {
-            landmarks: self.pending,
+            landmarks: self.pending && input.landmarks,
+            camera: self.pending && input.camera,
             range: true,
             ..Needs::default()
         }

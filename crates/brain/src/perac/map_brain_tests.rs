@@ -43,7 +43,7 @@ fn hand_built(points: &[[f32; 2]]) -> MapBrain {
     for &p in points {
         let s = senses_at(p, 0.0, 0.0);
         let mut seen = Vec::new();
-        sightings(&s, &mut seen);
+        AzimuthInput::Landmarks.read(&s, false, &mut Vec::new(), &mut seen);
         b.cells.activities(&seen, &mut act);
         b.cells.force_learn(&seen, &mut act).unwrap();
     }

@@ -7,7 +7,6 @@ use std::f32::consts::PI;
 use rand::Rng;
 
 use super::{Mode, Navigation};
-use crate::perac::brain::sightings;
 use crate::perac::place_cells::AzimuthPlaceCells;
 use crate::senses::Senses;
 
@@ -77,9 +76,8 @@ impl super::MapBrain {
 
     /// One iteration of the network.
     pub(super) fn iterate(&mut self, senses: &Senses) {
-        let mut seen = std::mem::take(&mut self.scratch.seen);
+        let mut seen = self.read(senses, false);
         let mut act = std::mem::take(&mut self.scratch.act);
-        sightings(senses, &mut seen);
         self.cells.activities(&seen, &mut act);
         if self.learning {
             let max = act.iter().copied().fold(0.0_f32, f32::max);
@@ -95,7 +93,16 @@ impl super::MapBrain {
                                 .is_some_and(|&a| a >= self.params.source_rt)
                         })
                 });
-            if source || self.avoided && max < self.params.avoidance_rt {
+            let force = source || self.avoided && max < self.params.avoidance_rt;
+            if self.input.is_visual() && (force || max < self.params.place_cells.rt) {
+                // Visual landmarks are learned with the place that needs them: learned
+                // at every view, new neurons would take over the features of the
+                // places already learned, whose landmarks would then go unseen.
+                self.scratch.seen = seen;
+                seen = self.read(senses, true);
+                self.cells.activities(&seen, &mut act);
+            }
+            if force {
                 self.cells.force_learn(&seen, &mut act);
             } else {
                 self.cells.learn(&seen, &mut act);

@@ -11,6 +11,7 @@
 pub mod perac;
 
 pub mod attraction;
+pub mod azimuth_input;
 pub mod brain;
 pub mod essential;
 pub mod goal_places;
@@ -25,6 +26,7 @@ pub mod survival_brain;
 use serde::{Deserialize, Serialize};
 
 pub use attraction::Attraction;
+pub use azimuth_input::AzimuthInput;
 pub use brain::{Evaluation, PerAcBrain, PerAcBrainParams};
 pub use essential::{Contacts, Drive, EssentialParams, Essentials, Need, VariableParams};
 pub use map_brain::{GoalPlaces, MapBrain, MapBrainParams, Navigation};
