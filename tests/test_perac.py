@@ -86,6 +86,9 @@ def test_the_camera_route_homes_from_a_metre():
         tried += 1
         homed += len(tr) < 1600
     assert tried >= 5 and homed >= tried - 2, (homed, tried)
+    # The landmark neurons are part of the learned state.
+    back = animat.PerAcBrain.from_json(brain.to_json())
+    assert back == brain and back.front_end == "visual"
 
 
 def test_parameters_are_validated_by_name():
