@@ -84,13 +84,10 @@ def _run(args: argparse.Namespace) -> int:
     elif args.experiment == "follow-person":
         summary = run(trials=16 if args.trials is None else args.trials, **common)
     elif args.experiment in ("perac", "detour"):
-        front_end = args.front_end or "landmarks"
-        if front_end not in ("landmarks", "visual"):
-            raise ParameterError(
-                f"front_end: {args.experiment} reads 'landmarks' or 'visual', got {front_end!r}"
-            )
         summary = run(
-            trials=16 if args.trials is None else args.trials, front_end=front_end, **common
+            trials=16 if args.trials is None else args.trials,
+            front_end=args.front_end or "landmarks",
+            **common,
         )
     elif args.experiment == "plus-maze":
         summary = run(

@@ -117,6 +117,13 @@ pub struct Contacts {
     pub nest: bool,
 }
 
+impl Contacts {
+    /// Whether any of the three holds.
+    pub fn any(self) -> bool {
+        self.food || self.water || self.nest
+    }
+}
+
 /// The state of a motivation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Drive {
@@ -212,8 +219,9 @@ impl Essentials {
     /// One step of eq 4, then the motivations and the viability. With the contacts held
     /// over the step, each equation is linear in its own variable, dx/dt = A − k·x with
     /// A = β·x_max·δ + γ·x_min·(1 − δ) and k = α + β·δ + γ·(1 − δ) − μ·δ_other: it is
-    /// integrated exactly, x(t+dt) = x·e^{−k·dt} + A·(1 − e^{−k·dt})/k.
-    pub fn step(&mut self, contacts: Contacts, dt: f64) {
+    /// integrated exactly, x(t+dt) = x·e^{−k·dt} + A·(1 − e^{−k·dt})/k. Returns the
+    /// contacts that consumed ([`Self::consuming`]).
+    pub fn step(&mut self, contacts: Contacts, dt: f64) -> Contacts {
         let contacts = self.consuming(contacts);
         for (k, &(delta, cross)) in self.coefficients(contacts).iter().enumerate() {
             let v = self.variable(k);
@@ -229,6 +237,7 @@ impl Essentials {
         }
         self.update_drives();
         self.check_viability();
+        contacts
     }
 
     fn update_drives(&mut self) {

@@ -138,7 +138,13 @@ fn a_resource_is_consumed_only_while_its_need_is_on() {
         }
     );
     let mut reference = Essentials::with_levels(eq4(), [25.0, 50.0, 90.0]);
-    e.step(everything, 1.0);
+    assert_eq!(
+        e.step(everything, 1.0),
+        Contacts {
+            food: true,
+            ..NOTHING
+        }
+    );
     reference.step(
         Contacts {
             food: true,

@@ -319,14 +319,11 @@ impl Brain for SurvivalBrain {
         self.look_back(contacts, senses);
         self.contacts = contacts;
         self.in_danger = danger;
-        let consuming = self.living && {
-            let c = self.essentials.consuming(contacts);
-            c.food || c.water || c.nest
-        };
-        if self.living {
-            self.essentials
-                .step(contacts, senses.dt / self.params.time_unit);
-        }
+        let consuming = self.living
+            && self
+                .essentials
+                .step(contacts, senses.dt / self.params.time_unit)
+                .any();
         self.motivate();
         self.map.reward = if danger {
             self.params.danger_reward
