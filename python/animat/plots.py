@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from animat._cell_plots import save_population_vector, save_rate_maps
+from animat.arenas.outline import outer_ring
 
 __all__ = [
     "arena_figure",
@@ -51,7 +52,8 @@ def _figure(size: tuple[float, float]):
 
 
 def draw_arena(ax: Any, arena: Any) -> None:
-    """Draws the arena from above on a matplotlib axes: the outer wall and the floor,
+    """Draws the arena from above on a matplotlib axes: the outer wall (its rectangle or
+    its polygon outline) and the floor,
     the zones (labelled with their names or kinds), the walls and the landmarks (numbered
     by their index), in metres with equal aspect.
 
@@ -65,9 +67,10 @@ def draw_arena(ax: Any, arena: Any) -> None:
     room = d["arena"]
     w, h = room["size"]
     t = room.get("wall_thickness", 0.1)
-    ax.add_patch(Rectangle((-t, -t), w + 2 * t, h + 2 * t, color=room["wall_color"], zorder=0))
-    ax.add_patch(Rectangle((0, 0), w, h, color=room["floor_color"], alpha=0.35, zorder=1))
-    ax.add_patch(Rectangle((0, 0), w, h, fill=False, color="black", lw=0.8, zorder=1))
+    faces = outer_ring(room)
+    ax.add_patch(Polygon(outer_ring(room, t), closed=True, color=room["wall_color"], zorder=0))
+    ax.add_patch(Polygon(faces, closed=True, color=room["floor_color"], alpha=0.35, zorder=1))
+    ax.add_patch(Polygon(faces, closed=True, fill=False, color="black", lw=0.8, zorder=1))
     for z in d.get("zones", []):
         c = ZONE_COLORS.get(z["kind"], "#888888")
         if z.get("radius") is not None:

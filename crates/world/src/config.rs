@@ -67,6 +67,11 @@ pub struct RoomConfig {
     /// Sky (ceiling) colour seen by the cameras.
     #[serde(default = "default_sky")]
     pub sky_color: Rgb,
+    /// A simple polygon `[[x, y], ...]` (m, inside `size`, either winding) that the outer
+    /// wall follows instead of the rectangle: an L-shaped or irregular room. `size`
+    /// stays the frame of grids and figures. See `crate::outline`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outline: Option<Vec<[f64; 2]>>,
 }
 
 /// Surface patterns painted on walls, pillars and cards.

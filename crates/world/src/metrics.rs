@@ -8,13 +8,15 @@ use crate::world::World;
 pub const DEFAULT_RESOLUTION: f64 = 0.05;
 
 impl World {
-    /// The free-space grid of this arena for the robot's radius, at `resolution` m
-    /// (the person, who moves, is not an obstacle in it).
+    /// The free-space grid of this arena for the robot's radius, at `resolution` m:
+    /// the cells where it fits that are reachable from its start (the person, who
+    /// moves, is not an obstacle in it).
     pub fn free_grid(&self, resolution: f64) -> Result<FreeGrid> {
         let size = self.config().arena.size;
         crate::bounds::resolution(size, resolution)?;
+        let reach = self.reach();
         Ok(FreeGrid::new(size, resolution, |x, y| {
-            self.robot_fits(x, y, false, 0.0)
+            self.robot_fits(x, y, false, 0.0) && reach.contains(x, y)
         }))
     }
 

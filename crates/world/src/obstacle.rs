@@ -141,6 +141,8 @@ impl World {
         let dimension = crate::substep::wall_dimension(&wall).max(crate::limits::MIN_FEATURE);
         self.thinnest = self.thinnest.min(dimension);
         self.added.push(wall);
+        // The reachable free space is filled again on its next use.
+        self.reach = std::sync::OnceLock::new();
         // Rapier refreshes its query structure only in a step: refresh it now, without
         // moving anything, so that the very next ray cast sees the obstacle.
         self.physics.detect_collisions(&(), &());

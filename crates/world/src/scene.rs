@@ -1,8 +1,8 @@
 //! Turning an arena description into rapier colliders and the surfaces cameras see.
 //!
 //! Every visible thing is an *entity* with an id: landmarks first (their id is their
-//! index in `landmarks`), then the interior walls, then the four outer walls, then the
-//! robot. A collider's `user_data` holds its entity id.
+//! index in `landmarks`), then the interior walls, then the four outer walls (or the
+//! edges of the outline's wall, if the arena has one), then the robot. A collider's `user_data` holds its entity id.
 
 use rapier2d::prelude::*;
 
@@ -155,7 +155,9 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
     let (w, h) = (a.size[0] as f32, a.size[1] as f32);
     let wall_h = a.wall_height as f32;
     let nl = cfg.landmarks.len();
-    let mut entities: Vec<Entity> = Vec::with_capacity(nl + cfg.walls.len() + 5);
+    let mut entities: Vec<Entity> = Vec::with_capacity(
+        nl + cfg.walls.len() + 5 + cfg.arena.outline.as_ref().map_or(0, Vec::len),
+    );
     let ground = physics.insert_body(RigidBodyBuilder::fixed());
     let add_collider = |physics: &mut PhysicsWorld, builder: ColliderBuilder, id: usize| {
         let c = builder.friction(0.0).restitution(0.0).user_data(id as u128);
@@ -267,7 +269,13 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
             h / 2.0 + t,
         ),
     ];
-    for (label, from, dir, length, centre, hx, hy) in sides {
+    // With an outline its wall replaces the rectangle's (their faces would coincide).
+    let sides = if a.outline.is_some() {
+        &sides[..0]
+    } else {
+        &sides[..]
+    };
+    for &(label, from, dir, length, centre, hx, hy) in sides {
         let id = entities.len();
         add_collider(
             physics,
@@ -283,6 +291,32 @@ pub fn build(cfg: &ArenaConfig, physics: &mut PhysicsWorld) -> Scene {
             cards: Vec::new(),
             robot_only: false,
         });
+    }
+
+    // The outline's wall, edge by edge, like a side of the outer wall.
+    if let Some(outline) = &a.outline {
+        for (i, e) in crate::outline::edges(outline, a.wall_thickness)
+            .into_iter()
+            .enumerate()
+        {
+            let id = entities.len();
+            let b = ColliderBuilder::cuboid(e.half[0] as f32, e.half[1] as f32)
+                .position(Pose::new(v(e.centre), e.angle as f32));
+            add_collider(physics, b, id);
+            entities.push(Entity {
+                kind: EntityKind::OuterWall,
+                label: format!("arena.outline[{i}]"),
+                material: outer_mat,
+                height: wall_h,
+                shape: SurfaceShape::Segment {
+                    from: v(e.from),
+                    dir: v(e.dir),
+                    length: e.length as f32,
+                },
+                cards: Vec::new(),
+                robot_only: false,
+            });
+        }
     }
 
     // Cards: attach each to the wall face nearest to its `at`.

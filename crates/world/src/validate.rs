@@ -130,8 +130,11 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
         ));
     }
 
-    // (segment, half thickness) of every wall, for the overlap checks below.
-    let mut segments: Vec<Segment> = Vec::new();
+    crate::outline::validate_outline(cfg)?;
+
+    // (segment, half thickness) of every wall, for the overlap checks below; the
+    // outline's edges are the inner faces of its wall.
+    let mut segments: Vec<Segment> = outline_faces(cfg);
     for (i, w) in cfg.walls.iter().enumerate() {
         let f = format!("walls[{i}]");
         let from = point(&format!("{f}.from"), w.from)?;
@@ -169,6 +172,7 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
                 check(&format!("{f}.width"), l.width, &LENGTH)?;
                 let r = check(&format!("{f}.radius"), l.radius, &bounds::PILLAR_RADIUS)?;
                 inside(&format!("{f}.at"), at, size, r)?;
+                crate::outline::check_inside(cfg, &format!("{f}.at"), at)?;
                 for (name, p, q, half) in &segments {
                     if point_segment_distance(at, *p, *q) < r + half {
                         return Err(Error::arena(
@@ -226,6 +230,7 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
         let f = format!("zones[{i}]");
         let at = point(&format!("{f}.at"), z.at)?;
         inside(&format!("{f}.at"), at, size, 0.0)?;
+        crate::outline::check_inside(cfg, &format!("{f}.at"), at)?;
         match (z.radius, z.size) {
             (Some(r), None) => {
                 check(&format!("{f}.radius"), r, &LENGTH)?;
@@ -250,7 +255,27 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
     }
 
     crate::robot_config::validate_robot(&cfg.robot, size, &segments, &pillars)?;
+    match cfg.robot.start {
+        Some(s) => crate::outline::check_inside(cfg, "robot.start", [s[0], s[1]])?,
+        None if cfg.arena.outline.is_some() => {
+            let centre = [size[0] / 2.0, size[1] / 2.0];
+            crate::outline::check_inside(cfg, "robot.start", centre).map_err(|_| {
+                Error::arena(
+                    "robot.start",
+                    "the arena's centre (the default start) lies outside arena.outline: \
+                     give a start",
+                )
+            })?;
+        }
+        None => {}
+    }
     crate::person_config::validate_person(cfg)?;
+    if let Some(p) = &cfg.person {
+        crate::outline::check_inside(cfg, "person.start", p.start)?;
+        for (i, q) in p.points.iter().enumerate() {
+            crate::outline::check_inside(cfg, &format!("person.points[{i}]"), *q)?;
+        }
+    }
     if let Some(c) = &cfg.ceiling_camera {
         crate::ceiling::validate_ceiling(c, size)?;
     }
@@ -290,14 +315,28 @@ pub(crate) fn check_free(
 /// The wall segments and pillars of an arena, in the form `check_free` takes.
 pub(crate) type Obstacles = (Vec<Segment>, Vec<Disc>);
 
+/// The outline's edges as zero-thickness segments (its wall lies outside the room).
+fn outline_faces(cfg: &ArenaConfig) -> Vec<Segment> {
+    let Some(o) = &cfg.arena.outline else {
+        return Vec::new();
+    };
+    (0..o.len())
+        .map(|i| {
+            let name = format!("the outline's edge {i} (arena.outline)");
+            (name, o[i], o[(i + 1) % o.len()], 0.0)
+        })
+        .collect()
+}
+
 /// Collects the obstacles of an already validated arena.
 pub(crate) fn obstacles(cfg: &ArenaConfig) -> Obstacles {
-    let segs = cfg
-        .walls
-        .iter()
-        .enumerate()
-        .map(|(i, w)| (format!("walls[{i}]"), w.from, w.to, w.thickness / 2.0))
-        .collect();
+    let mut segs = outline_faces(cfg);
+    segs.extend(
+        cfg.walls
+            .iter()
+            .enumerate()
+            .map(|(i, w)| (format!("walls[{i}]"), w.from, w.to, w.thickness / 2.0)),
+    );
     let pillars = cfg
         .landmarks
         .iter()

@@ -100,6 +100,10 @@ pub struct World {
     /// The smaller of the robot's radius and the thinnest obstacle (m): what one
     /// physics sub-step may move the robot by a fraction of.
     pub(crate) thinnest: f64,
+    /// Where the robot started (m): the free space is what is reachable from there.
+    start: [f64; 2],
+    /// The reachable free space, filled on first use and emptied when obstacles change.
+    pub(crate) reach: std::sync::OnceLock<crate::reach::Reach>,
 }
 
 impl World {
@@ -199,6 +203,8 @@ impl World {
             ceiling: None,
             added: Vec::new(),
             thinnest: 0.0,
+            start: [start[0], start[1]],
+            reach: std::sync::OnceLock::new(),
         };
         world.thinnest = crate::substep::thinnest(&world.config);
         world.odometry = Odometry::at(world.pose());
@@ -313,10 +319,21 @@ impl World {
     }
 
     /// Whether a disc of the robot's radius at (x, y) lies in the free space (clear of
-    /// the obstacles and of the person), forgiving [`CONTACT_TOLERANCE`]: the robot's
-    /// own pose, even pushed against a wall, is always free.
+    /// the obstacles and of the person, and reachable from the robot's start: a sealed
+    /// room is never free), forgiving [`CONTACT_TOLERANCE`]: the robot's own pose, even
+    /// pushed against a wall, is free.
     pub fn is_free(&self, x: f64, y: f64) -> bool {
-        self.robot_fits(x, y, true, CONTACT_TOLERANCE)
+        self.robot_fits(x, y, true, CONTACT_TOLERANCE) && self.reach().contains(x, y)
+    }
+
+    /// The free space reachable from the robot's start (the person is no obstacle in
+    /// it), computed on first use.
+    pub(crate) fn reach(&self) -> &crate::reach::Reach {
+        self.reach.get_or_init(|| {
+            crate::reach::Reach::new(self.config.arena.size, self.start, |x, y| {
+                self.robot_fits(x, y, false, CONTACT_TOLERANCE)
+            })
+        })
     }
 
     /// Whether a disc of the robot's radius less `slack` at (x, y) is clear of the

@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 import rerun as rr
 
+from animat.arenas.outline import outer_ring
 from animat.recording._common import _Z_LANDMARKS, _Z_WALLS, _Z_ZONES
 from animat.recording._inputs import _rgb, _Scene
 
@@ -25,16 +26,20 @@ _ZONE_LINE_ALPHA = 200
 _CARD_RADIUS = 0.04  # half the drawn thickness of a card (m)
 
 
+def _room(scene: _Scene) -> dict[str, Any]:
+    """The `[arena]` table's geometry, as `outer_ring` reads it."""
+    return {"size": [scene.width, scene.height], "outline": scene.outline}
+
+
 def _nearest_face(scene: _Scene, at: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The wall face nearest to ``at``: (foot point on the face, direction along, normal out)."""
-    w, h = scene.width, scene.height
-    # Outer wall: inner faces, with the normal pointing into the room.
-    faces: list[tuple[np.ndarray, np.ndarray, np.ndarray, float]] = [
-        (np.array([0.0, 0.0]), np.array([w, 0.0]), np.array([0.0, 1.0]), 0.0),
-        (np.array([0.0, h]), np.array([w, h]), np.array([0.0, -1.0]), 0.0),
-        (np.array([0.0, 0.0]), np.array([0.0, h]), np.array([1.0, 0.0]), 0.0),
-        (np.array([w, 0.0]), np.array([w, h]), np.array([-1.0, 0.0]), 0.0),
-    ]
+    # Outer wall (rectangle or outline, counter-clockwise): inner faces, with the normal
+    # pointing into the room (on the left of each face).
+    ring = outer_ring(_room(scene))
+    faces: list[tuple[np.ndarray, np.ndarray, np.ndarray, float]] = []
+    for a, b in zip(ring, np.roll(ring, -1, axis=0), strict=True):
+        d = (b - a) / np.hypot(*(b - a))
+        faces.append((a, b, np.array([-d[1], d[0]]), 0.0))
     for wall in scene.walls:
         try:
             a = np.asarray(wall["from"], dtype=np.float64)
@@ -61,12 +66,12 @@ def _nearest_face(scene: _Scene, at: np.ndarray) -> tuple[np.ndarray, np.ndarray
         dist = float(np.hypot(*(at - foot)))
         if best is None or dist < best[0]:
             best = (dist, foot, d, normal)
-    assert best is not None  # the outer wall always gives four faces
+    assert best is not None  # the outer wall always gives three faces or more
     return best[1], best[2], best[3]
 
 
 def _log_arena(rec: rr.RecordingStream, scene: _Scene) -> None:
-    w, h, t = scene.width, scene.height, scene.wall_thickness
+    h, t = scene.height, scene.wall_thickness
     # Display only: the 2-D view draws y down, so the view maps y -> h - y (north up); every
     # entity below keeps the arena's own coordinates.
     rec.log(
@@ -74,9 +79,9 @@ def _log_arena(rec: rr.RecordingStream, scene: _Scene) -> None:
         rr.Transform3D(translation=[0.0, h, 0.0], mat3x3=[[1, 0, 0], [0, -1, 0], [0, 0, 1]]),
         static=True,
     )
-    # Outer wall: a closed rectangle through the middle of the wall, outside the inner faces.
-    o = t / 2.0
-    strips = [scene.points([[-o, -o], [w + o, -o], [w + o, h + o], [-o, h + o], [-o, -o]])]
+    # Outer wall: a closed ring through the middle of the wall, outside the inner faces.
+    ring = outer_ring(_room(scene), t / 2.0)
+    strips = [scene.points(np.vstack([ring, ring[:1]]))]
     radii = [t / 2.0]
     colors = [scene.wall_color]
     for wall in scene.walls:

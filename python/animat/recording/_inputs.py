@@ -56,6 +56,7 @@ class _Scene:
     wall_color: tuple[int, int, int]
     floor_color: tuple[int, int, int]
     walls: list[dict[str, Any]] = field(default_factory=list)
+    outline: list[list[float]] | None = None
     landmarks: list[dict[str, Any]] = field(default_factory=list)
     zones: list[dict[str, Any]] = field(default_factory=list)
     robot_radius: float = 0.15
@@ -241,6 +242,7 @@ def _read_arena(arena: Any) -> _Scene:
         wall_color=_rgb(room.get("wall_color"), (200, 200, 200)),
         floor_color=_rgb(room.get("floor_color"), (110, 96, 80)),
         walls=[dict(x) for x in d.get("walls") or []],
+        outline=[list(map(float, p)) for p in room["outline"]] if room.get("outline") else None,
         landmarks=[dict(x) for x in d.get("landmarks") or []],
         zones=[dict(x) for x in d.get("zones") or []],
         robot_radius=float(robot.get("radius", 0.15)),

@@ -239,20 +239,8 @@ impl Avoidance {
     pub fn step(&mut self, p: &AvoidParams, senses: &Senses, wanted: Motor) -> Motor {
         let t = senses.time;
         let [x, y, _] = senses.odometry_pose;
-        if let Some(m) = self.escaping(p, senses) {
-            self.free = false;
+        if let Some(m) = self.escape_first(p, senses) {
             return m;
-        }
-        if p.escape && self.stalled(p, t, x, y) {
-            self.escape = Some(Escape::Back {
-                until: t + p.back_time,
-            });
-            self.escapes += 1;
-            self.recent.clear();
-            if let Some(m) = self.escaping(p, senses) {
-                self.free = false;
-                return m;
-            }
         }
         let r = senses.body_radius;
         let ahead = way(&senses.range, r, p.distance, p.margin);
@@ -285,6 +273,41 @@ impl Avoidance {
         self.free = m == wanted;
         self.recent.push_back((t, x, y, m.forward > 0.0));
         m
+    }
+
+    /// The stall escape alone over another obstacle behaviour's command `m` (a paper's
+    /// reflex): an escape under way or starting now, else `m`, whose forward part the
+    /// stall detector watches.
+    pub fn guard(&mut self, p: &AvoidParams, senses: &Senses, m: Motor) -> Motor {
+        if let Some(e) = self.escape_first(p, senses) {
+            return e;
+        }
+        let [x, y, _] = senses.odometry_pose;
+        self.free = true;
+        self.recent.push_back((senses.time, x, y, m.forward > 0.0));
+        m
+    }
+
+    /// The escape's command if one is under way or a stall starts one now.
+    fn escape_first(&mut self, p: &AvoidParams, senses: &Senses) -> Option<Motor> {
+        let t = senses.time;
+        let [x, y, _] = senses.odometry_pose;
+        if let Some(m) = self.escaping(p, senses) {
+            self.free = false;
+            return Some(m);
+        }
+        if p.escape && self.stalled(p, t, x, y) {
+            self.escape = Some(Escape::Back {
+                until: t + p.back_time,
+            });
+            self.escapes += 1;
+            self.recent.clear();
+            if let Some(m) = self.escaping(p, senses) {
+                self.free = false;
+                return Some(m);
+            }
+        }
+        None
     }
 
     /// Whether the last command was the brain's own (no avoidance, no escape).

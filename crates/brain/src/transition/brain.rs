@@ -19,7 +19,7 @@ use super::transition_cells::TransitionCells;
 use crate::brain::{ArenaInfo, Brain, BrainError, Exports};
 use crate::check::{index, non_negative, Checked, FieldError};
 use crate::senses::{Motor, Needs, Senses};
-use crate::steering::{self, Avoidance};
+use crate::steering::{self, Avoidance, Obstacle};
 
 /// The learned state and the episode's state of paper 000's brain.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -342,11 +342,21 @@ impl Brain for TransitionBrain {
         let target = self.target.unwrap_or(senses.compass as f32) as f64;
         let wanted = steering::heading(target, senses.compass, p.heading_gain, p.speed);
         let before = self.avoidance.escapes();
-        let m = self.avoidance.step(&p.avoid, senses, wanted);
+        let (m, overriding) = match p.obstacle {
+            Obstacle::Avoidance => {
+                let m = self.avoidance.step(&p.avoid, senses, wanted);
+                (m, self.avoidance.is_avoiding())
+            }
+            Obstacle::Reflex => {
+                let r = steering::reflex(&senses.range, p.avoid.distance, p.speed, p.avoid.turn);
+                let m = self.avoidance.guard(&p.avoid, senses, r.unwrap_or(wanted));
+                (m, r.is_some() || self.avoidance.is_escaping())
+            }
+        };
         self.escaped = self.avoidance.escapes() > before;
         // Turning away or escaping overrides the network; a nudge away from a wall
         // alongside does not (the held heading stays the network's).
-        if self.avoidance.is_avoiding() || self.escaped {
+        if overriding || self.escaped {
             self.steered = true;
             return Ok(m);
         }

@@ -122,3 +122,29 @@ fn a_pinned_robot_escapes_unless_the_escape_is_off() {
         assert_eq!(b.avoidance.escapes() > 0, escape);
     }
 }
+
+#[test]
+fn the_reflex_turns_away_from_the_nearer_side_and_a_pinned_one_escapes() {
+    let mut p = TransitionParams::for_front_end(FrontEndKind::Ideal);
+    p.obstacle = Obstacle::Reflex;
+    let mut b = TransitionBrain::new(p, 1);
+    // A ray 45° to the left reads 0.05 m (under avoid.distance, 0.2 m): the reflex
+    // turns right at avoid.turn and halves the slowed speed: 0.15·(1 − w)·0.5 with
+    // w = (1 − 0.05/0.2)·cos 45° the strength of the nearest ray.
+    let mut s = senses_at(1.0, 1.0, 0.0);
+    s.range[0].angles = vec![std::f32::consts::FRAC_PI_4];
+    s.range[0].values = vec![0.05];
+    let m = b.step(&s).unwrap();
+    assert_eq!(m.turn, -p.avoid.turn);
+    let w = 0.75 * std::f64::consts::FRAC_1_SQRT_2;
+    assert!((m.forward - 0.15 * (1.0 - w) * 0.5).abs() < 1e-6, "{m:?}");
+    // Pinned (told forward, never moving): the stall escape backs it off.
+    let backed = (1..200).any(|k| {
+        let s = Senses {
+            odometry_pose: [1.0, 1.0, 0.3],
+            ..senses_at(1.0, 1.0, k as f64 * 0.05)
+        };
+        b.step(&s).unwrap().forward < 0.0
+    });
+    assert!(backed && b.avoidance.escapes() > 0);
+}

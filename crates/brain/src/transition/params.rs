@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::cognitive_map::MapParams;
 use super::place_cells::ProductSpace;
 use crate::check::{above_up_to, count, inside, nested, positive, Checked, Validate};
-use crate::steering::AvoidParams;
+use crate::steering::{AvoidParams, Obstacle};
 
 /// The most place cells: a place with its transitions and their synapses of the
 /// cognitive map costs about a kilobyte, and the goal gradient visits every transition.
@@ -95,17 +95,26 @@ pub struct TransitionParams {
     pub speed: f64,
     /// Gain of the heading controller (1/s).
     pub heading_gain: f64,
-    /// The obstacle behaviour (ours: the paper prescribes none), which has priority over
-    /// the network at every world step: avoidance when something lies in the path
-    /// nearer than `avoid.distance` (m), turning at up to `avoid.turn` (rad/s) to the
-    /// side chosen at its onset until the way is clear, and (`avoid.escape`) the stall
-    /// escape out of pockets narrower than the body.
+    /// The obstacle behaviour, which has priority over the network at every world step:
+    /// `"avoidance"` (the default, ours: the shared behaviour that turns to the side
+    /// chosen at its onset until the way is clear) or `"reflex"` (the first reflex:
+    /// turn away from the nearer side while a ray in front reads under
+    /// `avoid.distance` m, at `avoid.turn` rad/s; it rarely finds a door). With either,
+    /// `avoid.escape` adds the stall escape (ours) out of pockets narrower than the body.
+    #[serde(default = "avoidance")]
+    pub obstacle: Obstacle,
+    /// Parameters of the obstacle behaviour and of its stall escape.
     pub avoid: AvoidParams,
     /// Homing iterations without progress up the goal gradient before exploring, in
     /// 1..=[`MAX_ITERATIONS`].
     pub patience: u32,
     /// Iterations of exploration after a stall, in 0..=[`MAX_ITERATIONS`].
     pub wander: u32,
+}
+
+/// What a saved brain without the choice had.
+fn avoidance() -> Obstacle {
+    Obstacle::Avoidance
 }
 
 impl Validate for TransitionParams {
@@ -155,6 +164,7 @@ impl TransitionParams {
             motor_rate: 0.1,
             speed: 0.15,
             heading_gain: 2.0,
+            obstacle: Obstacle::Avoidance,
             avoid: AvoidParams {
                 distance: 0.2,
                 turn: 2.0,

@@ -1,0 +1,96 @@
+//! The free space reachable from the robot's start: a flood fill of a fine grid, so
+//! that a region sealed off by walls or outside a polygon outline is never "free"
+//! (`World::is_free`, `World::free_grid`, hence coverage and geodesic distances).
+
+use crate::geodesic::FreeGrid;
+use crate::limits::MAX_GRID_CELLS;
+
+/// The finest cell side of the reachability grid (m); coarser in an arena so large that
+/// this would exceed a sixteenth of [`MAX_GRID_CELLS`].
+pub const REACH_RESOLUTION: f64 = 0.05;
+
+/// Cells of a grid over the arena that the robot's centre can reach from its start.
+#[derive(Clone, Debug)]
+pub struct Reach {
+    grid: FreeGrid,
+    reached: Vec<bool>,
+}
+
+impl Reach {
+    /// Flood-fills the cells of an arena of `size` (m) where `fits(x, y)` from the free
+    /// cell nearest to `start` (none reached if no free cell lies within two cells).
+    pub fn new(size: [f64; 2], start: [f64; 2], fits: impl Fn(f64, f64) -> bool) -> Self {
+        let most = (MAX_GRID_CELLS / 16) as f64;
+        let resolution = REACH_RESOLUTION.max((size[0] * size[1] / most).sqrt());
+        let grid = FreeGrid::new(size, resolution, fits);
+        let reached = match grid.nearest_free(start[0], start[1]) {
+            Some(c) => grid.reachable(c),
+            None => vec![false; grid.free.len()],
+        };
+        Self { grid, reached }
+    }
+
+    /// Whether (x, y) lies in a reached cell or next to one (a point where the robot
+    /// fits may lie in a cell whose centre it does not fit).
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        let r = self.grid.resolution;
+        let Some(c) = self.grid.cell(
+            x.clamp(0.0, r * self.grid.nx as f64 - 1e-9),
+            y.clamp(0.0, r * self.grid.ny as f64 - 1e-9),
+        ) else {
+            return false;
+        };
+        let (ix, iy) = ((c % self.grid.nx) as i64, (c / self.grid.nx) as i64);
+        (-1..=1).any(|dy| {
+            (-1..=1).any(|dx| {
+                let (jx, jy) = (ix + dx, iy + dy);
+                jx >= 0
+                    && jy >= 0
+                    && (jx as usize) < self.grid.nx
+                    && (jy as usize) < self.grid.ny
+                    && self.reached[jy as usize * self.grid.nx + jx as usize]
+            })
+        })
+    }
+
+    /// The number of reached cells and the cell side (m).
+    pub fn cells(&self) -> (usize, f64) {
+        (
+            self.reached.iter().filter(|&&r| r).count(),
+            self.grid.resolution,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sealed_box_is_not_reached() {
+        // A 4 × 2 m room with a closed 1 × 1 m box (walls 0.1 m) at x in 2.5..3.5.
+        let fits = |x: f64, y: f64| {
+            let in_box_wall = (2.4..=3.6).contains(&x)
+                && (0.4..=1.6).contains(&y)
+                && !((2.6..=3.4).contains(&x) && (0.6..=1.4).contains(&y));
+            !in_box_wall
+        };
+        let r = Reach::new([4.0, 2.0], [1.0, 1.0], fits);
+        assert!(r.contains(1.0, 1.0));
+        assert!(r.contains(3.9, 1.9));
+        assert!(!r.contains(3.0, 1.0));
+        // 8 m² less the box's 1.44 m² outer square, at 0.05 m cells.
+        let (n, res) = r.cells();
+        assert_eq!(res, REACH_RESOLUTION);
+        let area = n as f64 * res * res;
+        assert!((area - (8.0 - 1.44)).abs() < 0.05, "{area}");
+    }
+
+    #[test]
+    fn a_huge_arena_gets_coarser_cells() {
+        let r = Reach::new([1000.0, 1000.0], [1.0, 1.0], |_, _| true);
+        let (n, res) = r.cells();
+        assert!(res > REACH_RESOLUTION);
+        assert!(n <= MAX_GRID_CELLS / 16 + 2000);
+    }
+}
