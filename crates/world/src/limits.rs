@@ -114,6 +114,10 @@ pub const PERSON_HEIGHT: [f64; 2] = [0.01, 100.0];
 /// Slowest and fastest mean walking speed of the person (m/s).
 pub const PERSON_SPEED: [f64; 2] = [0.01, 10.0];
 
+/// Cell side (m) of the person's planning grid: with [`MAX_GRID_CELLS`] it bounds the
+/// area of an arena with a person.
+pub const PERSON_GRID_RESOLUTION: f64 = 0.05;
+
 /// Longest pause of the person (s).
 pub const MAX_PAUSE: f64 = 3600.0;
 

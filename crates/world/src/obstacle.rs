@@ -7,6 +7,7 @@ use crate::bounds::LENGTH;
 use crate::config::{Blocks, Pattern, WallConfig};
 use crate::error::{finite, Error, ErrorKind, Result};
 use crate::geometry::point_rectangle_distance;
+use crate::person_body;
 use crate::scene::{material, v, Entity, EntityKind, SurfaceShape};
 use crate::world::World;
 
@@ -146,7 +147,8 @@ impl World {
         self.physics.detect_collisions(&(), &());
         if blocks_person {
             if let Some(radius) = self.person().map(|w| w.config().radius) {
-                let grid = self.person_grid(radius);
+                let size = self.config.arena.size;
+                let grid = person_body::person_grid(&self.physics, &self.scene, size, radius);
                 if let Some(p) = &mut self.person {
                     p.walker.set_grid(grid);
                 }

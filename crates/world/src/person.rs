@@ -16,8 +16,9 @@ use crate::rng::normal;
 /// diagonal of a cell, so that following the grid's free segments never touches a wall.
 pub const CLEARANCE: f64 = 0.05;
 
-/// Cell side (m) of the person's planning grid.
-pub const GRID_RESOLUTION: f64 = 0.05;
+/// Cell side (m) of the person's planning grid (a bound of the arena file, so it lives
+/// with the others in `limits.rs`).
+pub use crate::limits::PERSON_GRID_RESOLUTION as GRID_RESOLUTION;
 
 /// Every this long (s) blocked by the robot, the person plans a detour around it.
 const DETOUR_SECONDS: f64 = 0.5;

@@ -1,6 +1,7 @@
 //! The robot's physics step, in sub-steps bounded by the smallest body or obstacle it
 //! could pass through (or whose far half it could reach) in one, and the projection that
-//! keeps it out of obstacles.
+//! keeps it out of obstacles: functions of the physics and the robot's body, which
+//! [`crate::World::step`] calls.
 
 use rapier2d::prelude::*;
 
@@ -9,82 +10,79 @@ use crate::geometry::wrap_angle;
 use crate::limits::{
     CONTACT_TOLERANCE, MAX_SUBSTEP_LENGTH, MAX_SUBSTEP_TURN, MIN_FEATURE, SUBSTEP_FRACTION,
 };
-use crate::world::World;
+use crate::robot_body::pose;
 
-impl World {
-    /// How many physics sub-steps a step with the (clamped) command `v` (m/s), `w`
-    /// (rad/s) takes: enough that none moves the robot more than [`SUBSTEP_FRACTION`]
-    /// of the smaller of its radius and the thinnest obstacle, nor more than
-    /// [`MAX_SUBSTEP_LENGTH`], nor turns it more than [`MAX_SUBSTEP_TURN`]. One at the
-    /// presets' settings; at most [`crate::limits::MAX_SUBSTEPS`].
-    pub fn substeps(&self, v: f64, w: f64) -> usize {
-        let dt = self.options().dt;
-        let length = (SUBSTEP_FRACTION * self.thinnest).min(MAX_SUBSTEP_LENGTH);
-        let along = (v.abs() * dt / length).ceil();
-        let round = (w.abs() * dt / MAX_SUBSTEP_TURN).ceil();
-        along.max(round).max(1.0) as usize
+/// How many physics sub-steps a step of `dt` s with the (clamped) command `v` (m/s), `w`
+/// (rad/s) takes when the smaller of the robot's radius and the thinnest obstacle is
+/// `thinnest` m: enough that none moves the robot more than [`SUBSTEP_FRACTION`] of it,
+/// nor more than [`MAX_SUBSTEP_LENGTH`], nor turns it more than [`MAX_SUBSTEP_TURN`].
+pub(crate) fn substeps(dt: f64, thinnest: f64, v: f64, w: f64) -> usize {
+    let length = (SUBSTEP_FRACTION * thinnest).min(MAX_SUBSTEP_LENGTH);
+    let along = (v.abs() * dt / length).ceil();
+    let round = (w.abs() * dt / MAX_SUBSTEP_TURN).ceil();
+    along.max(round).max(1.0) as usize
+}
+
+/// Runs `n` > 1 physics sub-steps of `dt / n` from the pose `before` of the robot (of
+/// `radius` m); returns the pose after them and the angle turned (which may exceed half
+/// a turn).
+pub(crate) fn substep(
+    physics: &mut PhysicsWorld,
+    robot: RigidBodyHandle,
+    radius: f64,
+    dt: f64,
+    n: usize,
+    before: [f64; 3],
+) -> ([f64; 3], f64) {
+    let params = physics.integration_parameters;
+    physics.integration_parameters.dt = (dt / n as f64) as f32;
+    // Recycled contacts may be 5 cm stale: short sub-steps would sink into a wall
+    // before its contact is refreshed.
+    physics.integration_parameters.contact_recycling = false;
+    let (mut last, mut turned) = (before, 0.0);
+    for _ in 0..n {
+        physics.step();
+        depenetrate(physics, robot, radius);
+        let now = pose(physics, robot);
+        // Each sub-step turns less than half a turn: its wrapped rotation is exact.
+        turned += wrap_angle(now[2] - last[2]);
+        last = now;
     }
+    physics.integration_parameters = params;
+    (last, turned)
+}
 
-    /// Sets the robot's velocities to the command, along its current heading.
-    pub(crate) fn drive(&mut self, v: f64, w: f64) {
-        let body = &mut self.physics.bodies[self.robot];
-        let th = body.rotation().angle();
-        body.set_linvel(Vector::new(th.cos(), th.sin()) * v as f32, true);
-        body.set_angvel(w as f32, true);
-    }
-
-    /// Runs `n` > 1 physics sub-steps of `dt / n` from the pose `before`; returns the
-    /// pose after them and the angle turned (which may exceed half a turn).
-    pub(crate) fn substep(&mut self, n: usize, before: [f64; 3]) -> ([f64; 3], f64) {
-        let params = self.physics.integration_parameters;
-        self.physics.integration_parameters.dt = (self.options().dt / n as f64) as f32;
-        // Recycled contacts may be 5 cm stale: short sub-steps would sink into a wall
-        // before its contact is refreshed.
-        self.physics.integration_parameters.contact_recycling = false;
-        let (mut last, mut turned) = (before, 0.0);
-        for _ in 0..n {
-            self.physics.step();
-            self.depenetrate();
-            let now = self.pose();
-            // Each sub-step turns less than half a turn: its wrapped rotation is exact.
-            turned += wrap_angle(now[2] - last[2]);
-            last = now;
-        }
-        self.physics.integration_parameters = params;
-        (last, turned)
-    }
-
-    /// Puts the robot back on the surface of any obstacle (or the person) it lies more
-    /// than [`CONTACT_TOLERANCE`] inside; a few passes for corners. Only the colliders
-    /// whose boxes overlap the robot's are looked at: next to nothing at rest.
-    pub(crate) fn depenetrate(&mut self) {
-        let radius = self.config.robot.radius as f32;
-        let start = self.physics.bodies[self.robot].translation();
-        let mut at = start;
-        for _ in 0..4 {
-            let qp = self.query();
-            let aabb = Aabb::from_half_extents(at, Vector::splat(radius));
-            // The deepest overlap: (depth, from the obstacle's surface to the centre).
-            let mut deepest: Option<(f32, Vector)> = None;
-            for (_, c) in qp.intersect_aabb_conservative(aabb) {
-                let proj = c.shape().project_point(c.position(), at, true);
-                let out = at - proj.point;
-                let depth = radius - out.length();
-                // A centre inside an obstacle has no outward direction to trust (the
-                // sub-steps keep it from getting there).
-                if proj.is_inside || out.length() == 0.0 {
-                    continue;
-                }
-                if depth as f64 > CONTACT_TOLERANCE && deepest.is_none_or(|d| depth > d.0) {
-                    deepest = Some((depth, out));
-                }
+/// Puts the robot (of `radius` m) back on the surface of any obstacle (or the person) it
+/// lies more than [`CONTACT_TOLERANCE`] inside; a few passes for corners. Only the
+/// colliders whose boxes overlap the robot's are looked at: next to nothing at rest.
+pub(crate) fn depenetrate(physics: &mut PhysicsWorld, robot: RigidBodyHandle, radius: f64) {
+    let radius = radius as f32;
+    let start = physics.bodies[robot].translation();
+    let mut at = start;
+    for _ in 0..4 {
+        let qp =
+            physics.query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(robot));
+        let aabb = Aabb::from_half_extents(at, Vector::splat(radius));
+        // The deepest overlap: (depth, from the obstacle's surface to the centre).
+        let mut deepest: Option<(f32, Vector)> = None;
+        for (_, c) in qp.intersect_aabb_conservative(aabb) {
+            let proj = c.shape().project_point(c.position(), at, true);
+            let out = at - proj.point;
+            let depth = radius - out.length();
+            // A centre inside an obstacle has no outward direction to trust (the
+            // sub-steps keep it from getting there).
+            if proj.is_inside || out.length() == 0.0 {
+                continue;
             }
-            let Some((depth, out)) = deepest else { break };
-            at += out * (depth / out.length());
+            if depth as f64 > CONTACT_TOLERANCE && deepest.is_none_or(|d| depth > d.0) {
+                deepest = Some((depth, out));
+            }
         }
-        if at != start {
-            self.physics.bodies[self.robot].set_translation(at, true);
-        }
+        let Some((depth, out)) = deepest else { break };
+        at += out * (depth / out.length());
+    }
+    if at != start {
+        physics.bodies[robot].set_translation(at, true);
     }
 }
 

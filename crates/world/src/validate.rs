@@ -6,26 +6,10 @@ use crate::error::{Error, Result};
 use crate::geometry::point_segment_distance;
 use crate::glyph::Glyph;
 use crate::limits::MIN_FEATURE;
-
-/// A wall as the checks see it: its name, its centre line and its half thickness.
-pub(crate) type Segment = (String, [f64; 2], [f64; 2], f64);
-
-/// A pillar as the checks see it: its name, its centre and its radius.
-pub(crate) type Disc = (String, [f64; 2], f64);
+use crate::placement::{inside, point, Disc, Segment};
 
 /// How far (m) a card's `at` may lie from a wall face.
 pub const CARD_TOLERANCE: f64 = 0.05;
-
-pub(crate) fn finite(field: &str, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Error::arena(
-            field,
-            format!("must be a finite number, got {v}"),
-        ))
-    }
-}
 
 /// Checks the length of a wall or an obstacle (`what`) between its end points.
 pub(crate) fn wall_length(field: &str, len: f64, what: &str) -> Result<()> {
@@ -47,39 +31,6 @@ pub(crate) fn wall_length(field: &str, len: f64, what: &str) -> Result<()> {
         ));
     }
     Ok(())
-}
-
-pub(crate) fn point(field: &str, p: [f64; 2]) -> Result<[f64; 2]> {
-    finite(&format!("{field}[0]"), p[0])?;
-    finite(&format!("{field}[1]"), p[1])?;
-    Ok(p)
-}
-
-fn inside(field: &str, p: [f64; 2], size: [f64; 2], margin: f64) -> Result<()> {
-    let ok = p[0] >= margin - 1e-9
-        && p[0] <= size[0] - margin + 1e-9
-        && p[1] >= margin - 1e-9
-        && p[1] <= size[1] - margin + 1e-9;
-    if ok {
-        Ok(())
-    } else if margin > 0.0 {
-        Err(Error::arena(
-            field,
-            format!(
-                "({}, {}) is outside the arena or closer than {margin} m to its outer wall \
-                 (the arena spans [0, {}] × [0, {}])",
-                p[0], p[1], size[0], size[1]
-            ),
-        ))
-    } else {
-        Err(Error::arena(
-            field,
-            format!(
-                "({}, {}) is outside the arena, which spans [0, {}] × [0, {}]",
-                p[0], p[1], size[0], size[1]
-            ),
-        ))
-    }
 }
 
 pub(crate) fn surface(
@@ -249,40 +200,10 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
         }
     }
 
-    crate::robot_config::validate_robot(&cfg.robot, size, &segments, &pillars)?;
-    crate::person_config::validate_person(cfg)?;
+    crate::robot_check::validate_robot(&cfg.robot, size, &segments, &pillars)?;
+    crate::person_check::validate_person(cfg)?;
     if let Some(c) = &cfg.ceiling_camera {
         crate::ceiling::validate_ceiling(c, size)?;
-    }
-    Ok(())
-}
-
-/// Checks that a disc of `radius` at `at` lies in the free space.
-pub(crate) fn check_free(
-    field: &str,
-    at: [f64; 2],
-    radius: f64,
-    size: [f64; 2],
-    segments: &[Segment],
-    pillars: &[Disc],
-) -> Result<()> {
-    inside(field, at, size, radius)?;
-    for (name, p, q, half) in segments {
-        if point_segment_distance(at, *p, *q) < radius + half {
-            return Err(Error::arena(
-                field,
-                format!("a disc of radius {radius} m here overlaps {name}"),
-            ));
-        }
-    }
-    for (name, c, r) in pillars {
-        let d = ((at[0] - c[0]).powi(2) + (at[1] - c[1]).powi(2)).sqrt();
-        if d < radius + r {
-            return Err(Error::arena(
-                field,
-                format!("a disc of radius {radius} m here overlaps {name}"),
-            ));
-        }
     }
     Ok(())
 }

@@ -1,5 +1,7 @@
 //! The world: an arena in rapier2d with one differential-drive robot and its senses,
-//! optionally a walking person and a ceiling camera (see `world_person.rs`).
+//! optionally a walking person (`person_body.rs`, its controls in `world_person.rs`) and
+//! a ceiling camera. The robot's body is in `robot_body.rs`, its sub-steps in
+//! `substep.rs`.
 
 use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
@@ -10,12 +12,13 @@ use crate::config::{ArenaConfig, WallConfig};
 use crate::error::{finite, Error, Result};
 use crate::geometry::{degrees_to_radians, reduce_angle, wrap_angle};
 use crate::limits::{CONTACT_TOLERANCE, MAX_DT, MIN_DT};
-use crate::material::Material;
 use crate::odometry::Odometry;
+use crate::person_body::{self, PersonBody};
 use crate::rng::{normal, stream, Stream};
-use crate::scene::{build, Entity, EntityKind, Scene, SurfaceShape};
+use crate::robot_body;
+use crate::scene::{build, Scene};
 use crate::sensors::{self, LandmarkSighting, RangeReading};
-use crate::world_person::PersonBody;
+use crate::substep;
 
 /// Which senses to compute on a `sense` call (the camera is by far the dearest).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -118,7 +121,7 @@ impl World {
                 .unwrap_or([config.arena.size[0] / 2.0, config.arena.size[1] / 2.0, 0.0]);
         if r.start.is_none() {
             let (segs, pillars) = crate::validate::obstacles(&config);
-            crate::validate::check_free(
+            crate::placement::check_free(
                 "robot.start",
                 [start[0], start[1]],
                 r.radius,
@@ -127,37 +130,12 @@ impl World {
                 &pillars,
             )?;
         }
-        let robot_id = scene.entities.len();
-        let body = RigidBodyBuilder::dynamic()
-            .translation(Vector::new(start[0] as f32, start[1] as f32))
-            .rotation(degrees_to_radians(start[2]) as f32)
-            .ccd_enabled(true)
-            .can_sleep(false)
-            .build();
-        let robot = physics.insert_body(body);
-        let collider = ColliderBuilder::ball(r.radius as f32)
-            .density(1.0)
-            .friction(0.0)
-            .restitution(0.0)
-            .user_data(robot_id as u128);
-        physics.insert_collider(collider, Some(robot));
-        scene.entities.push(Entity {
-            kind: EntityKind::Robot,
-            label: "robot".into(),
-            material: Material::solid(r.color),
-            height: r.height as f32,
-            shape: SurfaceShape::Disc {
-                centre: Vector::ZERO,
-                radius: r.radius as f32,
-            },
-            cards: Vec::new(),
-            robot_only: false,
-        });
-        let person_body = config
+        let robot = robot_body::insert_robot(r, start, &mut physics, &mut scene);
+        let handles = config
             .person
             .as_ref()
             .map(|p| {
-                crate::world_person::insert_person(
+                person_body::insert_person(
                     p,
                     [start[0], start[1]],
                     r.radius,
@@ -168,6 +146,19 @@ impl World {
             .transpose()?;
         // One step with no motion fills the query BVH; later steps keep it current.
         physics.step();
+        // The walker plans on the filled BVH.
+        let size = config.arena.size;
+        let person = match (&config.person, handles) {
+            (Some(p), Some(h)) => Some(person_body::spawn_walker(
+                p,
+                h,
+                &physics,
+                &scene,
+                size,
+                options.seed,
+            )?),
+            _ => None,
+        };
         let range_template = r
             .range
             .iter()
@@ -195,16 +186,13 @@ impl World {
             physics,
             scene,
             robot,
-            person: None,
+            person,
             ceiling: None,
             added: Vec::new(),
             thinnest: 0.0,
         };
-        world.thinnest = crate::substep::thinnest(&world.config);
+        world.thinnest = substep::thinnest(&world.config);
         world.odometry = Odometry::at(world.pose());
-        if let Some(handles) = person_body {
-            world.person = Some(world.spawn_walker(handles)?);
-        }
         if let Some(c) = world.config.ceiling_camera {
             let cam = CeilingCamera::new(c, world.config.arena.size);
             world.ceiling = Some((cam, stream(options.seed, Stream::Ceiling)));
@@ -249,13 +237,7 @@ impl World {
 
     /// The true pose: x, y (m), heading (rad, in (−π, π]).
     pub fn pose(&self) -> [f64; 3] {
-        let b = &self.physics.bodies[self.robot];
-        let t = b.translation();
-        [
-            t.x as f64,
-            t.y as f64,
-            wrap_angle(b.rotation().angle() as f64),
-        ]
+        robot_body::pose(&self.physics, self.robot)
     }
 
     /// The odometry state.
@@ -287,7 +269,7 @@ impl World {
         let radius = r.radius;
         let before = self.pose();
         let n = self.substeps(v, w);
-        self.drive(v, w);
+        robot_body::drive(&mut self.physics, self.robot, v, w);
         if let Some(p) = &mut self.person {
             p.walker
                 .step(self.options.dt, ([before[0], before[1]], radius));
@@ -297,12 +279,14 @@ impl World {
         let noise = self.config.robot.noise;
         if n == 1 {
             self.physics.step();
-            self.depenetrate();
+            substep::depenetrate(&mut self.physics, self.robot, radius);
             let after = self.pose();
             self.odometry
                 .integrate(before, after, &noise, &mut self.rng);
         } else {
-            let (after, turned) = self.substep(n, before);
+            let dt = self.options.dt;
+            let (after, turned) =
+                substep::substep(&mut self.physics, self.robot, radius, dt, n, before);
             self.odometry
                 .integrate_turned(before, after, turned, &noise, &mut self.rng);
         }
@@ -310,6 +294,16 @@ impl World {
         self.steps += 1;
         self.time = self.steps as f64 * self.options.dt;
         Ok(())
+    }
+
+    /// How many physics sub-steps a step with the (clamped) command `v` (m/s), `w`
+    /// (rad/s) takes: enough that none moves the robot more than
+    /// [`crate::limits::SUBSTEP_FRACTION`] of the smaller of its radius and the thinnest
+    /// obstacle, nor more than [`crate::limits::MAX_SUBSTEP_LENGTH`], nor turns it more
+    /// than [`crate::limits::MAX_SUBSTEP_TURN`]. One at the presets' settings; at most
+    /// [`crate::limits::MAX_SUBSTEPS`].
+    pub fn substeps(&self, v: f64, w: f64) -> usize {
+        substep::substeps(self.options.dt, self.thinnest, v, w)
     }
 
     /// Whether a disc of the robot's radius at (x, y) lies in the free space (clear of
