@@ -21,6 +21,14 @@ impl fmt::Display for BrainError {
 
 impl std::error::Error for BrainError {}
 
+/// A parameter or state out of its domain fails the step with its message (`map.lambda:
+/// must be positive, got -1`).
+impl From<FieldError> for BrainError {
+    fn from(e: FieldError) -> Self {
+        BrainError(e.to_string())
+    }
+}
+
 /// Per-step values a brain exports to the trace: named vectors of fixed width, and events.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Exports {

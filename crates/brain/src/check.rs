@@ -9,8 +9,6 @@
 
 use std::fmt;
 
-use crate::brain::BrainError;
-
 /// A value out of its domain, with the dotted path of its field.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FieldError {
@@ -62,12 +60,6 @@ impl fmt::Display for FieldError {
 }
 
 impl std::error::Error for FieldError {}
-
-impl From<FieldError> for BrainError {
-    fn from(e: FieldError) -> Self {
-        BrainError(e.to_string())
-    }
-}
 
 /// The result of a check.
 pub type Checked<T = ()> = Result<T, FieldError>;
