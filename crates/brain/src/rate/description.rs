@@ -11,6 +11,9 @@ use super::wiring::Shape;
 use crate::check::{count, finite, in_range, nested, non_negative, positive};
 use crate::check::{Checked, FieldError, Validate};
 
+/// A projection's receptive field, as its `topology` key gives it.
+pub use super::topology::Topology;
+
 /// The paper's default description: Tables A1–A3 of paper 003 (see docs/reproduction.md, paper 003).
 pub const PAPER003_TOML: &str = include_str!("paper003.toml");
 
@@ -85,28 +88,6 @@ pub struct AreaDescription {
     /// What drives the area.
     #[serde(default)]
     pub role: AreaRole,
-}
-
-/// The receptive field of a projection (Fig. 3), in units of the presynaptic grid.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
-pub enum Topology {
-    /// "[] h × w": a block of round(h) × round(w) presynaptic units (at least 1 × 1).
-    Rectangular {
-        /// Height h.
-        h: f32,
-        /// Width w.
-        w: f32,
-    },
-    /// "Θ r1 × r2": presynaptic units at a distance d with r1 ≤ d ≤ r2.
-    Doughnut {
-        /// Inner radius r1.
-        r1: f32,
-        /// Outer radius r2.
-        r2: f32,
-    },
-    /// "nontopo": every presynaptic unit is a candidate.
-    Nontopo,
 }
 
 /// Which learning rule changes a projection's weights.

@@ -53,18 +53,20 @@ pub mod network;
 pub mod plasticity;
 pub mod readout;
 pub mod theta;
+pub mod topology;
 pub mod wiring;
 
 pub use description::{
     AreaDescription, AreaRole, DescriptionError, NetworkDescription, Plasticity,
-    ProjectionDescription, Topology, MAX_AREAS, MAX_AREA_UNITS, MAX_CANDIDATES,
-    MAX_CYCLES_PER_INPUT, MAX_PROJECTIONS, PAPER003_TOML,
+    ProjectionDescription, MAX_AREAS, MAX_AREA_UNITS, MAX_CANDIDATES, MAX_CYCLES_PER_INPUT,
+    MAX_PROJECTIONS, PAPER003_TOML,
 };
 pub use head_direction::HeadDirectionCells;
 pub use network::{Area, AreaParams, Network, NetworkError, Projection, MAX_RUN_CYCLES};
 pub use plasticity::{td_signal, BcmParams, Reward, TdParams};
 pub use readout::{PopulationReadout, ReadoutParams, MAX_ITERATIONS, MAX_READOUT_UNITS};
 pub use theta::theta_rhythm;
+pub use topology::Topology;
 pub use wiring::{receptive_field, Csr, Shape};
 
 #[cfg(test)]
