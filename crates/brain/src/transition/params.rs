@@ -9,9 +9,9 @@ use super::place_cells::ProductSpace;
 use crate::check::{above_up_to, count, inside, nested, positive, Checked, Validate};
 use crate::steering::AvoidParams;
 
-/// The most place cells: a place with its transitions and their synapses of the
-/// cognitive map costs about a kilobyte, and the goal gradient visits every transition.
-pub const MAX_PLACES: usize = 100_000;
+/// The most place cells (a bound of the place cells, kept here with the other bounds of
+/// the parameters).
+pub use super::place_cells::MAX_PLACES;
 
 /// The most drives (motivations) of the cognitive map.
 pub const MAX_DRIVES: usize = 64;

@@ -3,10 +3,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::params::MAX_PLACES;
 use crate::check::{
     above_up_to, all_finite, count, inside, length, positive, Checked, FieldError, Validate,
 };
+
+/// The most place cells: a place with its transitions and their synapses of the
+/// cognitive map costs about a kilobyte, and the goal gradient visits every transition.
+pub const MAX_PLACES: usize = 100_000;
 
 /// The most azimuth bins of the product space: a tenth of a degree each.
 pub const MAX_BINS: u32 = 3600;
