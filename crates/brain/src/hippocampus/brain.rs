@@ -6,9 +6,10 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use super::algorithm::{Events, Trial};
+use super::decision::Decision;
 use super::drive::DriveParams;
-use super::recording::Log;
+use super::log::Log;
+use super::trial::{Events, Trial};
 use crate::check::{count, finite, nested, Checked, FieldError, Validate};
 use crate::hmax::{Hmax, HmaxParams};
 use crate::rate::{
@@ -83,21 +84,6 @@ impl Default for HippocampusParams {
             drive: DriveParams::default(),
         }
     }
-}
-
-/// What [`HippocampusBrain::decide`] chose.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Decision {
-    /// The readout's direction of the summed Mhdg (degrees in [0, 360)), if any
-    /// activity.
-    pub decoded: Option<f32>,
-    /// Index of the chosen view (of those given to `view` since the last decision).
-    pub choice: usize,
-    /// The chosen view's compass heading (degrees).
-    pub heading: f32,
-    /// The summed Mhdg.
-    pub mhdg: Vec<f32>,
 }
 
 /// Paper 003's nervous system (see the module documentation).

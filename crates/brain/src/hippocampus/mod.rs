@@ -21,13 +21,17 @@
 
 mod algorithm;
 mod brain;
+mod decision;
 mod drive;
+mod log;
 mod recording;
+mod trial;
 
-pub use algorithm::{Phase, Trial, WallTime};
-pub use brain::{Decision, HippocampusBrain, HippocampusParams, MAX_PROTOTYPES, REQUIRED_AREAS};
+pub use brain::{HippocampusBrain, HippocampusParams, MAX_PROTOTYPES, REQUIRED_AREAS};
+pub use decision::Decision;
 pub use drive::{DriveParams, IR};
-pub use recording::Look;
+pub use log::Look;
+pub use trial::{Phase, Trial, WallTime};
 
 #[cfg(test)]
 mod state_tests;
