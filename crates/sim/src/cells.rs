@@ -4,7 +4,8 @@
 use animat_cells::{Population, Scratch};
 use animat_world::World;
 
-use crate::run::{RunError, RunOptions};
+use crate::run_error::RunError;
+use crate::run_options::RunOptions;
 use crate::trace::Trace;
 
 /// The populations of a run, their channel names and the buffers they are evaluated in.

@@ -3,7 +3,8 @@
 
 use animat_world::World;
 
-use crate::run::{RunError, RunOptions};
+use crate::run_error::RunError;
+use crate::run_options::RunOptions;
 use crate::trace::Trace;
 
 /// Rows the trace grows by when full.

@@ -1,8 +1,6 @@
 //! The closed loop: sense, decide, act, N steps without returning to Python.
 
-use animat_brain::{
-    ArenaInfo, Brain, BrainError, Ceiling, Exports, FieldError, Image, Landmark, Range, Senses,
-};
+use animat_brain::{ArenaInfo, Brain, Ceiling, Exports, Image, Landmark, Range, Senses};
 use animat_world::{Percept, SenseRequest, World};
 
 use animat_cells::Population;
@@ -11,67 +9,9 @@ use crate::cells::Attached;
 use crate::memory::{check_budget, GROW_ROWS};
 use crate::trace::{Event, RangeTrace, Trace};
 
-/// What to record besides poses and commands.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RunOptions {
-    /// Record a row (pose, command, range, exports) every this many steps; 0 records
-    /// nothing at all, so a run of any length holds no memory for its trace. Events (zone
-    /// entries, the brain's own) are recorded at every step unless this is 0.
-    pub record_every: usize,
-    /// Record a camera frame every this many steps (0: never). The camera is rendered on
-    /// those steps even if the brain does not need it.
-    pub camera_every: usize,
-    /// Sense and record the range fans every step even if the brain does not need them.
-    pub record_range: bool,
-    /// Stop early once the robot's centre is within the radius of this point:
-    /// (x, y, radius) in metres. The step that arrives is the last one recorded.
-    pub stop_at: Option<[f64; 3]>,
-}
-
-impl Default for RunOptions {
-    fn default() -> Self {
-        Self {
-            record_every: 1,
-            camera_every: 0,
-            record_range: true,
-            stop_at: None,
-        }
-    }
-}
-
-/// Why a run stopped early.
-#[derive(Clone, Debug, PartialEq)]
-pub enum RunError {
-    /// The brain failed (its message).
-    Brain(BrainError),
-    /// The world refused a command (e.g. a non-finite speed).
-    World(animat_world::Error),
-    /// The brain refers to something the arena lacks (a zone index, a range fan).
-    Arena(FieldError),
-    /// The trace would not fit in memory; the message says how much it needs.
-    Memory(String),
-    /// An attached cell population does not fit this world (its field's path).
-    Cells(FieldError),
-    /// A bug: the run panicked (the panic's message).
-    Panic(String),
-}
-
-impl std::fmt::Display for RunError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            RunError::Brain(e) => write!(f, "the brain failed: {e}"),
-            RunError::World(e) => write!(f, "{e}"),
-            RunError::Arena(e) => write!(f, "the brain does not fit this arena: {e}"),
-            RunError::Cells(e) => write!(f, "{e}"),
-            RunError::Memory(m) => write!(f, "steps: {m}"),
-            RunError::Panic(m) => {
-                write!(f, "internal error: {m} (a bug of animat; please report it)")
-            }
-        }
-    }
-}
-
-impl std::error::Error for RunError {}
+// The run's options and error, at their old paths too (`run::RunOptions`).
+pub use crate::run_error::RunError;
+pub use crate::run_options::RunOptions;
 
 /// Copies a world percept into a brain's senses, reusing `out`'s buffers.
 pub fn to_senses(p: &Percept, dt: f64, out: &mut Senses) {
