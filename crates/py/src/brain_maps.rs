@@ -90,7 +90,7 @@ pub fn brain_rate_map<'py>(
     resolution: f64,
     heading: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    if !crate::simulate::is_native(brain) {
+    if !crate::native::is_native(brain) {
         return Err(Error::parameter(
             "brain",
             "must be a native brain with place-like units (TransitionBrain, PerAcBrain, \
@@ -98,7 +98,7 @@ pub fn brain_rate_map<'py>(
         )
         .into());
     }
-    let mut guard = crate::simulate::lock_native(brain)?;
+    let mut guard = crate::native::lock_native(brain)?;
     let mut w = world.lock()?;
     let b = guard.brain();
     let wr: &mut RustWorld = &mut w;

@@ -362,13 +362,12 @@ pub fn cells_of<'a>(obj: &'a Bound<'_, PyAny>) -> Option<&'a Cells> {
     None
 }
 
-/// Registers the classes.
+/// Registers the cell classes.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PlaceCells>()?;
     m.add_class::<GridCells>()?;
     m.add_class::<BoundaryVectorCells>()?;
     m.add_class::<HeadDirectionCells>()?;
     m.add_class::<ObjectVectorCells>()?;
-    m.add_function(wrap_pyfunction!(crate::brain_maps::brain_rate_map, m)?)?;
     Ok(())
 }

@@ -12,6 +12,7 @@ mod errors;
 mod follow;
 mod hippocampus;
 mod map_brain;
+mod native;
 mod params;
 mod perac;
 mod persist;
@@ -44,6 +45,7 @@ fn _animat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rate_network::paper003_network, m)?)?;
     m.add_class::<follow::FollowPersonBrain>()?;
     cells::register(m)?;
+    m.add_function(wrap_pyfunction!(brain_maps::brain_rate_map, m)?)?;
     m.add_function(wrap_pyfunction!(arena::presets, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::run_batch, m)?)?;

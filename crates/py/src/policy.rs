@@ -6,7 +6,7 @@ use animat_world::Percept;
 use pyo3::prelude::*;
 
 use crate::errors::Error;
-use crate::simulate::{brain_arg, lock_native, BrainArg};
+use crate::native::{brain_arg, lock_native, BrainArg};
 use crate::world::World;
 
 /// Senses `world` as `brain` needs (its `needs`: camera, landmarks, range, position) and
