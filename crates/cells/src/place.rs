@@ -16,6 +16,9 @@ use crate::math::exp;
 use crate::population::{check_name, Population, Scratch, Surroundings};
 use crate::shapes::P2;
 
+/// Where the centres are put (defined with the placement that reads it).
+pub use crate::placement::Centres;
+
 /// The tuning curve of the distance d to the centre, for width w (RatInABox's
 /// `description`); each gives 0 to 1, then scaled to `[min_fr, max_fr]`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -46,22 +49,6 @@ pub enum WallGeometry {
     LineOfSight,
     /// The straight distance, through walls.
     Euclidean,
-}
-
-/// Where the centres are put (RatInABox's `place_cell_centres` names).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Centres {
-    /// On a square grid over the reachable free space, each jittered by up to 0.45 of
-    /// the grid step.
-    #[default]
-    UniformJitter,
-    /// On a square grid over the reachable free space.
-    Uniform,
-    /// Drawn uniformly over the reachable free space.
-    Random,
-    /// Given one by one ([`PlaceCells::with_centres`]).
-    Given,
 }
 
 /// Place-cell parameters; defaults are RatInABox's.

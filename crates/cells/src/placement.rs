@@ -4,11 +4,27 @@
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
 
 use crate::error::CellError;
-use crate::place::Centres;
 use crate::population::Surroundings;
 use crate::shapes::P2;
+
+/// Where the centres are put (RatInABox's `place_cell_centres` names).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Centres {
+    /// On a square grid over the reachable free space, each jittered by up to 0.45 of
+    /// the grid step.
+    #[default]
+    UniformJitter,
+    /// On a square grid over the reachable free space.
+    Uniform,
+    /// Drawn uniformly over the reachable free space.
+    Random,
+    /// Given one by one ([`crate::PlaceCells::with_centres`]).
+    Given,
+}
 
 /// `n` centres placed by `how` in the region of the free space that holds `from`.
 pub fn place(
