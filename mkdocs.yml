@@ -79,6 +79,9 @@ nav:
       - Experiments and their configuration: tutorials/configuration.md
       - Sweeps, locally and on a Ray cluster: tutorials/sweeps.md
       - Coming from RatInABox: tutorials/ratinabox.md
+      - Cell populations and rate maps: tutorials/cells.md
+      - "Reinforcement learning: the Gymnasium env": tutorials/gym.md
+  - "Head to head: animat compare": comparison.md
   - Papers:
       - papers/index.md
       - "000: transition cells": papers/paper000.md
@@ -96,6 +99,9 @@ nav:
       - "API: animat.recording": reference/api/recording.md
       - "API: animat.config": reference/api/config.md
       - "API: animat.sweep": reference/api/sweep.md
+      - "API: animat.cells": reference/api/cells.md
+      - "API: animat.gym": reference/api/gym.md
+      - "API: animat.compare": reference/api/compare.md
   - Project:
       - Reproduction notes: reproduction.md
       - Performance: performance.md
