@@ -11,8 +11,8 @@ brain implements, from
 - `reset`: forgets its trial state (not its map) between trials,
 
 and `unable(task)` says why a task cannot run the brain at all (the cell then reads
-"n/a" with that reason). One adapter per brain class; `register` adds one (the PPO
-baseline's, once the Gymnasium env is merged; a user's own native-like brain).
+"n/a" with that reason). One adapter per brain class; `register` adds one (a user's
+brain that must be driven otherwise; the PPO baseline's, which is left to do).
 A user's Python class without an adapter gets `PythonAdapter`: it walks with its own
 `step` and, when it has them, is given the goal by `set_goal((x, y))` and reset by
 `reset()`.

@@ -3,9 +3,10 @@
 free path to the goal.
 
 The reinforcement-learning baseline (PPO from stable-baselines3, trained through the
-Gymnasium env) joins as an entrant once that env is merged: it registers an adapter with
-`animat.compare.adapters.register` (its class name, the interface it implements, and its
-training budget in env steps as its learning time). Until then the table has no RL row.
+Gymnasium env `animat.gym`, as `examples/ppo_navigate.py` does) is not an entrant yet: it
+would register an adapter with `animat.compare.adapters.register` (its class name, the
+interface it implements, and its training budget in env steps as its learning time).
+Until then the table has no RL row.
 """
 
 from __future__ import annotations

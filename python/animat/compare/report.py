@@ -129,7 +129,9 @@ def _bars(out: Path, cells: list[dict[str, Any]], tasks: list[str], metric: str,
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, len(tasks), figsize=(4.6 * len(tasks), 3.8), squeeze=False)
+    # At least 8 in wide, so that the title fits over a single task.
+    width = max(8.0, 4.6 * len(tasks))
+    fig, axes = plt.subplots(1, len(tasks), figsize=(width, 3.8), squeeze=False)
     for ax, task in zip(axes[0], tasks, strict=True):
         mine = [c for c in cells if c["task"] == task]
         xs = np.arange(len(mine))
