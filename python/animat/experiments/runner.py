@@ -207,8 +207,9 @@ class Run:
             plt.close(fig)
             return None
         path = self.folder.file(f"figures/{name}.{rec.figures}")
-        with contextlib.suppress(Exception):
-            fig.tight_layout()
+        if fig.get_layout_engine() is None:  # a figure laid out otherwise keeps its layout
+            with contextlib.suppress(Exception):
+                fig.tight_layout()
         atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=rec.dpi, format=rec.figures))
         plt.close(fig)
         return path

@@ -133,7 +133,9 @@ def _plt() -> Any:
 def gng_growth(world: World, snaps: list[dict[str, Any]]) -> Any:
     """Fig. 3: the map growing while the person walks; grey level = reward."""
     plt = _plt()
-    fig, axes = plt.subplots(1, len(snaps), figsize=(3.2 * len(snaps) + 1, 2.9))
+    fig, axes = plt.subplots(
+        1, len(snaps), figsize=(3.2 * len(snaps) + 1, 2.9), layout="constrained"
+    )
     dots = None
     for ax, s in zip(np.atleast_1d(axes), snaps, strict=True):
         _room(ax, world)

@@ -84,7 +84,7 @@ def auto_association() -> tuple[Any, dict[str, float]]:
             net.run(13, learn=True)
     rng = np.random.default_rng(0)
     plt = _plt()
-    fig, axes = plt.subplots(2, 7, figsize=(10, 3.4))
+    fig, axes = plt.subplots(2, 7, figsize=(10, 3.4), layout="constrained")
     scores = {}
     for row, (name, img) in enumerate(letters.items()):
         cue = img.ravel().copy()
@@ -112,7 +112,9 @@ def ca1_patterns(close: dict[str, np.ndarray], inter: dict[str, np.ndarray]) -> 
     """Figs. 6–7: CA1 at the end of each arm (close view) and at the intersection."""
     plt = _plt()
     arms = list(close)
-    fig, axes = plt.subplots(2, len(arms), figsize=(2.4 * len(arms) + 1, 5), squeeze=False)
+    fig, axes = plt.subplots(
+        2, len(arms), figsize=(2.4 * len(arms) + 1, 5), squeeze=False, layout="constrained"
+    )
     for k, arm in enumerate(arms):
         for row, (what, d) in enumerate((("arm end", close), ("intersection", inter))):
             ax = axes[row, k]
