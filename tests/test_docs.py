@@ -56,6 +56,10 @@ def test_the_pages_have_code_to_run():
         "docs/tutorials/own-brain.md",
         "docs/tutorials/sweeps.md",
         "docs/tutorials/ratinabox.md",
+        "docs/tutorials/cells.md",
+        "docs/tutorials/gym.md",
+        "docs/comparison.md",
+        *(f"docs/papers/paper00{k}.md" for k in range(4)),
     } <= names
 
 
@@ -135,7 +139,8 @@ def test_site_builds_strictly_and_every_link_inside_resolves(tmp_path: Path, out
     )
     assert done.returncode == 0, done.stdout + done.stderr
     assert (site / "tutorials" / "figures" / "walk.png").is_file()
-    assert (site / "reference" / "api" / "native" / "index.html").is_file()
+    for page in ("native", "cells", "gym", "compare"):
+        assert (site / "reference" / "api" / page / "index.html").is_file(), page
     assert docs_links.broken_links(site) == []
 
 
