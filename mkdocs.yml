@@ -99,6 +99,7 @@ nav:
       - "API: animat.recording": reference/api/recording.md
       - "API: animat.config": reference/api/config.md
       - "API: animat.sweep": reference/api/sweep.md
+      - "API: animat.experiments": reference/api/experiments.md
       - "API: animat.cells": reference/api/cells.md
       - "API: animat.gym": reference/api/gym.md
       - "API: animat.compare": reference/api/compare.md

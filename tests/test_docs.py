@@ -139,7 +139,7 @@ def test_site_builds_strictly_and_every_link_inside_resolves(tmp_path: Path, out
     )
     assert done.returncode == 0, done.stdout + done.stderr
     assert (site / "tutorials" / "figures" / "walk.png").is_file()
-    for page in ("native", "cells", "gym", "compare"):
+    for page in ("native", "experiments", "cells", "gym", "compare"):
         assert (site / "reference" / "api" / page / "index.html").is_file(), page
     assert docs_links.broken_links(site) == []
 

@@ -138,15 +138,24 @@ class Run:
         connect: str | None,
     ) -> None:
         self.config = config
+        """The whole configuration, every default filled in."""
         self.experiment = _experiment(config.experiment)
+        """The experiment being run."""
         self.protocol = config.protocol
+        """The configuration's protocol section (the experiment's own model)."""
         self.arena: Arena = resolve_arena(config.arena)
+        """The configured arena."""
         self.world_seed, self.brain_seed, protocol_seed = split_seed(config.seed)
         self.rng = np.random.default_rng(protocol_seed)
+        """The protocol's generator (starts, goals), from its own stream of the run seed."""
         self.progress = Progress(progress)
+        """The progress bars (`phase(name, total)`)."""
         self.spawn = spawn
+        """Whether the recording is also streamed to a new Rerun viewer."""
         self.connect = connect
+        """The gRPC URL of a running Rerun viewer to stream to, or None."""
         self.folder = RunFolder(out) if out is not None else None
+        """The run folder being written, or None (no `out`)."""
 
     @property
     def recording(self) -> bool:
