@@ -35,11 +35,11 @@ start = [1.0, 1.0, 0.0]
 
 @pytest.fixture
 def l_room():
-    return animat.Arena.from_toml(L_ROOM)
+    return animat.Arena.parse(L_ROOM)
 
 
 def test_an_outline_round_trips(l_room):
-    again = animat.Arena.from_toml(l_room.to_toml())
+    again = animat.Arena.parse(l_room.to_toml())
     assert again.to_dict()["arena"]["outline"] == l_room.to_dict()["arena"]["outline"]
     assert len(l_room.to_dict()["arena"]["outline"]) == 6
 
@@ -88,7 +88,7 @@ to = [3.0, 3.0]
 [robot]
 start = [1.0, 1.0, 0.0]
 """
-    world = animat.World(animat.Arena.from_toml(text), seed=0)
+    world = animat.World(animat.Arena.parse(text), seed=0)
     assert world.is_free(1.5, 1.5) and not world.is_free(4.5, 1.5)
     assert world.geodesic_distance((1.0, 1.0), (4.5, 1.5)) == math.inf
     assert world.free_space(resolution=0.1)[:, 31:].sum() == 0
@@ -108,14 +108,14 @@ def test_bad_outlines_are_refused_naming_the_vertex(outline, message):
         "[[0.0, 0.0], [6.0, 0.0], [6.0, 3.0], [3.0, 3.0], [3.0, 6.0], [0.0, 6.0]]", outline
     )
     with pytest.raises(animat.ArenaError, match=message):
-        animat.Arena.from_toml(text)
+        animat.Arena.parse(text)
 
 
 def test_a_start_or_a_zone_outside_the_outline_is_refused():
     with pytest.raises(animat.ArenaError, match=r"robot\.start.*outside arena\.outline"):
-        animat.Arena.from_toml(L_ROOM.replace("start = [1.0, 1.0, 0.0]", "start = [5, 5, 0]"))
+        animat.Arena.parse(L_ROOM.replace("start = [1.0, 1.0, 0.0]", "start = [5, 5, 0]"))
     with pytest.raises(animat.ArenaError, match=r"zones\[0\]\.at"):
-        animat.Arena.from_toml(L_ROOM.replace("at = [5.0, 1.0]", "at = [5.0, 5.0]"))
+        animat.Arena.parse(L_ROOM.replace("at = [5.0, 1.0]", "at = [5.0, 5.0]"))
 
 
 def test_the_outer_ring_is_counter_clockwise_and_offset_outwards(l_room):
