@@ -5,9 +5,11 @@
 use crate::geodesic::FreeGrid;
 use crate::limits::MAX_GRID_CELLS;
 
-/// The finest cell side of the reachability grid (m); coarser in an arena so large that
-/// this would exceed a sixteenth of [`MAX_GRID_CELLS`].
-pub const REACH_RESOLUTION: f64 = 0.05;
+/// The finest cell side of the reachability grid (m): with a quarter of the robot's
+/// radius below it, a passage the robot fits through with that much to spare is open on
+/// the grid (as in the cells' free space). Coarser in an arena so large that this would
+/// exceed a sixteenth of [`MAX_GRID_CELLS`].
+pub const REACH_RESOLUTION: f64 = 0.025;
 
 /// Cells of a grid over the arena that the robot's centre can reach from its start.
 #[derive(Clone, Debug)]
@@ -17,11 +19,19 @@ pub struct Reach {
 }
 
 impl Reach {
-    /// Flood-fills the cells of an arena of `size` (m) where `fits(x, y)` from the free
-    /// cell nearest to `start` (none reached if no free cell lies within two cells).
-    pub fn new(size: [f64; 2], start: [f64; 2], fits: impl Fn(f64, f64) -> bool) -> Self {
+    /// Flood-fills the cells of an arena of `size` (m) where a robot of `radius` fits
+    /// (`fits(x, y)`) from the free cell nearest to `start` (none reached if no free cell
+    /// lies within two cells).
+    pub fn new(
+        size: [f64; 2],
+        radius: f64,
+        start: [f64; 2],
+        fits: impl Fn(f64, f64) -> bool,
+    ) -> Self {
         let most = (MAX_GRID_CELLS / 16) as f64;
-        let resolution = REACH_RESOLUTION.max((size[0] * size[1] / most).sqrt());
+        let resolution = (radius / 4.0)
+            .min(REACH_RESOLUTION)
+            .max((size[0] * size[1] / most).sqrt());
         let grid = FreeGrid::new(size, resolution, fits);
         let reached = match grid.nearest_free(start[0], start[1]) {
             Some(c) => grid.reachable(c),
@@ -75,11 +85,11 @@ mod tests {
                 && !((2.6..=3.4).contains(&x) && (0.6..=1.4).contains(&y));
             !in_box_wall
         };
-        let r = Reach::new([4.0, 2.0], [1.0, 1.0], fits);
+        let r = Reach::new([4.0, 2.0], 0.15, [1.0, 1.0], fits);
         assert!(r.contains(1.0, 1.0));
         assert!(r.contains(3.9, 1.9));
         assert!(!r.contains(3.0, 1.0));
-        // 8 m² less the box's 1.44 m² outer square, at 0.05 m cells.
+        // 8 m² less the box's 1.44 m² outer square, at 0.025 m cells.
         let (n, res) = r.cells();
         assert_eq!(res, REACH_RESOLUTION);
         let area = n as f64 * res * res;
@@ -88,7 +98,7 @@ mod tests {
 
     #[test]
     fn a_huge_arena_gets_coarser_cells() {
-        let r = Reach::new([1000.0, 1000.0], [1.0, 1.0], |_, _| true);
+        let r = Reach::new([1000.0, 1000.0], 0.15, [1.0, 1.0], |_, _| true);
         let (n, res) = r.cells();
         assert!(res > REACH_RESOLUTION);
         assert!(n <= MAX_GRID_CELLS / 16 + 2000);

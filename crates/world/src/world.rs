@@ -324,7 +324,8 @@ impl World {
     /// it), computed on first use.
     pub(crate) fn reach(&self) -> &crate::reach::Reach {
         self.reach.get_or_init(|| {
-            crate::reach::Reach::new(self.config.arena.size, self.start, |x, y| {
+            let (size, radius) = (self.config.arena.size, self.config.robot.radius);
+            crate::reach::Reach::new(size, radius, self.start, |x, y| {
                 self.robot_fits(x, y, false, CONTACT_TOLERANCE)
             })
         })
