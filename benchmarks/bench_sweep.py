@@ -1,10 +1,11 @@
 """Sweep throughput: a 16-run sweep of a short experiment on 1 and 2 local workers and on a
 local Ray instance, and the overhead per run (process start, configuration, run folder).
 
-    .venv/bin/python benchmarks/bench_sweep.py [--steps 6000] [--runs 16] [--no-ray]
+    .venv/bin/python benchmarks/bench_sweep.py [--steps 300000] [--runs 16] [--no-ray]
 
 The short experiment is `explore` (a random walk in open-field, nothing recorded, no
-figures) over a grid of two values × `runs / 2` seeds. The overhead per run is measured on
+figures; 300,000 steps, about 2 s) over a grid of two values × `runs / 2` seeds. The
+overhead per run is measured on
 the same sweep with a walk of 10 steps: its wall time × workers / runs.
 """
 
@@ -43,7 +44,7 @@ def timed_sweep(out: Path, *, steps: int, runs: int, workers: int, backend: str)
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--steps", type=int, default=6000, help="steps of each run's walk")
+    ap.add_argument("--steps", type=int, default=300_000, help="steps of each run's walk")
     ap.add_argument("--runs", type=int, default=16)
     ap.add_argument("--no-ray", action="store_true", help="skip the Ray backend")
     args = ap.parse_args()

@@ -272,7 +272,13 @@ def _run_local(tasks: list[dict[str, Any]], workers: int, report: Any) -> list[d
             rows.append(run_one(t))
             report(rows[-1])
         return rows
-    ctx = multiprocessing.get_context("spawn")
+    # A fork server imports animat once and forks each worker from it (spawn would
+    # import it again in every worker); spawn where there is no fork server (Windows).
+    if "forkserver" in multiprocessing.get_all_start_methods():
+        ctx = multiprocessing.get_context("forkserver")
+        ctx.set_forkserver_preload(["animat.sweep", "animat.experiments.runner"])
+    else:
+        ctx = multiprocessing.get_context("spawn")
     rows = []
     with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
         futures = [pool.submit(run_one, t) for t in tasks]

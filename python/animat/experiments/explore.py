@@ -58,10 +58,12 @@ def explore(run: Any) -> dict[str, Any]:
         "timing.wall_s": wall,
         "timing.steps_per_s": p.steps / wall if wall > 0 else float("inf"),
     }
-    run.figure(trajectory_figure(run.arena, trace), "trajectory")
-    frames = trace.frames
-    image = frames[0] if len(frames) else world.render()
-    run.figure(panorama_figure(image, title=f"{run.arena.name}: panorama at the start"), "panorama")
+    if run.figures_on:
+        run.figure(trajectory_figure(run.arena, trace), "trajectory")
+        frames = trace.frames
+        image = frames[0] if len(frames) else world.render()
+        title = f"{run.arena.name}: panorama at the start"
+        run.figure(panorama_figure(image, title=title), "panorama")
     if run.recording:
         record(trace, run.arena, path=run.recording_path, spawn=run.spawn, connect=run.connect)
     return summary

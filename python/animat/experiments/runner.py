@@ -205,6 +205,12 @@ class Run:
         with self.progress.phase(phase, steps) as update:
             return _animat.simulate(world, brain, steps, progress=update, chunk=chunk, **options)
 
+    @property
+    def figures_on(self) -> bool:
+        """Whether figures are saved (a run folder, and `record.figures` not `none`):
+        protocols skip drawing them otherwise."""
+        return self.folder is not None and self.config.record.figures != "none"
+
     def figure(self, fig: Any, name: str) -> Path | None:
         """Saves a matplotlib figure as `figures/NAME.<format>` (atomically, at the
         configured dpi) and closes it; nothing when figures are off or there is no

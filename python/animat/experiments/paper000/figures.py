@@ -212,6 +212,8 @@ def save_all(
 ) -> None:
     """The experiment's figures, through `run.figure`. Those of the learned graph need a
     brain that exports it (`transition_pairs`, `gradient`, `place_activities`)."""
+    if not run.figures_on:
+        return
     arena = run.arena
     radius = run.protocol.goal_radius
     run.figure(homing_figure(arena, outcomes, trials, goal, radius), "homing")
@@ -226,5 +228,4 @@ def save_all(
     run.figure(transitions_figure(arena, places, pairs), "transitions")
     g = np.asarray(brain.gradient())
     run.figure(best_transitions_figure(arena, places, pairs, g, goal), "best_transitions")
-    if run.config.record.figures != "none":
-        run.figure(place_fields_figure(run, world, brain, places), "place_fields")
+    run.figure(place_fields_figure(run, world, brain, places), "place_fields")
