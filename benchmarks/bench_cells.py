@@ -106,7 +106,9 @@ def ratinabox_numbers(quick: bool) -> dict[str, float] | None:
         from ratinabox.Neurons import PlaceCells as RiabPlaceCells
     except ImportError:
         return None
-    env = Environment(params={"scale": 7.0, "aspect": 1.0})
+    # Its rate maps are evaluated on the environment's grid: 5 cm, as animat's below (the
+    # default 1 cm grid with four walls' line of sight needs more than 24 GiB).
+    env = Environment(params={"scale": 7.0, "aspect": 1.0, "dx": 0.05})
     for a, b in WALLS:
         env.add_wall(np.array([a, b]))
     agent = Agent(env)

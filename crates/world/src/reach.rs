@@ -16,6 +16,8 @@ pub const REACH_RESOLUTION: f64 = 0.025;
 pub struct Reach {
     grid: FreeGrid,
     reached: Vec<bool>,
+    /// What it was made for: the arena's size, the robot's radius and start.
+    made_for: ([f64; 2], f64, [f64; 2]),
 }
 
 impl Reach {
@@ -37,7 +39,16 @@ impl Reach {
             Some(c) => grid.reachable(c),
             None => vec![false; grid.free.len()],
         };
-        Self { grid, reached }
+        Self {
+            grid,
+            reached,
+            made_for: (size, radius, start),
+        }
+    }
+
+    /// Whether it was made for this arena size, robot radius and start.
+    pub fn made_for(&self, size: [f64; 2], radius: f64, start: [f64; 2]) -> bool {
+        self.made_for == (size, radius, start)
     }
 
     /// Whether (x, y) lies in a reached cell or next to one (a point where the robot

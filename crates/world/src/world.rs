@@ -106,7 +106,7 @@ pub struct World {
     /// Where the robot started (m): the free space is what is reachable from there.
     start: [f64; 2],
     /// The reachable free space, filled on first use and emptied when obstacles change.
-    pub(crate) reach: std::sync::OnceLock<crate::reach::Reach>,
+    pub(crate) reach: std::sync::OnceLock<std::sync::Arc<crate::reach::Reach>>,
 }
 
 impl World {
@@ -321,14 +321,29 @@ impl World {
     }
 
     /// The free space reachable from the robot's start (the person is no obstacle in
-    /// it), computed on first use.
-    pub(crate) fn reach(&self) -> &crate::reach::Reach {
+    /// it), computed on first use and shared by clones of the handle.
+    pub fn reach(&self) -> &std::sync::Arc<crate::reach::Reach> {
         self.reach.get_or_init(|| {
             let (size, radius) = (self.config.arena.size, self.config.robot.radius);
-            crate::reach::Reach::new(size, radius, self.start, |x, y| {
-                self.robot_fits(x, y, false, CONTACT_TOLERANCE)
-            })
+            std::sync::Arc::new(crate::reach::Reach::new(
+                size,
+                radius,
+                self.start,
+                |x, y| self.robot_fits(x, y, false, CONTACT_TOLERANCE),
+            ))
         })
+    }
+
+    /// Takes the reachable free space another world of the same arena made (a task that
+    /// builds a world per episode computes it once); `false`, and nothing taken, when
+    /// this world already has one, has obstacles added, or `reach` was made for another
+    /// size, radius or start. The caller vouches that the arenas are the same.
+    pub fn share_reach(&self, reach: std::sync::Arc<crate::reach::Reach>) -> bool {
+        let (size, radius) = (self.config.arena.size, self.config.robot.radius);
+        if !self.added.is_empty() || !reach.made_for(size, radius, self.start) {
+            return false;
+        }
+        self.reach.set(reach).is_ok()
     }
 
     /// Whether a disc of the robot's radius less `slack` at (x, y) is clear of the

@@ -5,6 +5,7 @@
 use std::sync::Arc;
 
 use animat_brain::check::Validate;
+use animat_world::reach::Reach;
 use animat_world::sensors::in_zone;
 use animat_world::{ArenaConfig, FreeGrid, Moves, World, WorldOptions, ZoneConfig, ZoneKind};
 
@@ -43,6 +44,9 @@ pub struct Task {
     /// For drawn goals: a cell known to have starts far enough from it (an end of the
     /// free space's longest geodesic found), used when random draws keep failing.
     pub(crate) fallback_goal: usize,
+    /// The reachable free space of the arena, made once and shared by every episode's
+    /// world (a teleport checks it).
+    pub(crate) reach: Arc<Reach>,
 }
 
 /// The most a cell's lookup reaches out for a finite distance (cells).
@@ -61,6 +65,7 @@ impl Task {
             },
         )?;
         let grid = probe.free_grid(params.resolution)?;
+        let reach = probe.reach().clone();
         let moves = grid.moves();
         let layout = Layout::new(&config, &params.observations)?;
         let mut task = Self {
@@ -72,6 +77,7 @@ impl Task {
             reachable: Vec::new(),
             fixed: None,
             fallback_goal: 0,
+            reach,
         };
         match task.params.goal.clone() {
             Goal::Random => task.random_goals(probe.pose())?,
@@ -100,7 +106,9 @@ impl Task {
             seed,
             dt: self.params.dt,
         };
-        Ok(World::new(self.config.clone(), options)?)
+        let world = World::new(self.config.clone(), options)?;
+        world.share_reach(self.reach.clone());
+        Ok(world)
     }
 
     /// Geodesic distance (m) from `p` to the goal of `field`: the least, over the cells
