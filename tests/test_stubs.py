@@ -237,3 +237,22 @@ def test_every_public_stub_item_is_documented():
                 if public and not ast.get_docstring(fn):
                     missing.append(f"{node.name}.{fn.name}")
     assert missing == []
+
+
+def test_native_classes_document_their_arguments_as_their_stubs_do():
+    """`help(animat.World)` shows the class's own docstring (pyo3 takes it from the
+    struct's doc comment): it must be the stub's, arguments and all."""
+    tree = ast.parse(STUB.read_text())
+    checked = 0
+    for node in tree.body:
+        if not isinstance(node, ast.ClassDef) or not hasattr(_animat, node.name):
+            continue
+        cls = getattr(_animat, node.name)
+        if not isinstance(cls, type) or issubclass(cls, BaseException):
+            continue
+        stub_doc = ast.get_docstring(node, clean=True)
+        if stub_doc is None or node.name == "PythonBrain":
+            continue
+        assert inspect.cleandoc(cls.__doc__ or "") == stub_doc, node.name
+        checked += 1
+    assert checked >= 15

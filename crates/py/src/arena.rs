@@ -114,7 +114,12 @@ fn plain(v: &Bound<'_, PyAny>, path: &str, depth: usize) -> PyResult<()> {
     Err(arena_error(path, message).into())
 }
 
-/// An arena: room, walls, landmarks, zones and robot (see the README's arena format).
+/// An arena: the room, its walls, landmarks and zones, and the robot's description.
+///
+/// Built from the TOML format (`parse`, `load`), a preset (`preset`), a dict shaped like
+/// the file (`from_dict`, what `animat.ArenaBuilder` makes) or a generated family
+/// (`animat.arenas.generate`). Every value is checked as it is read; arenas compare equal
+/// when their descriptions are equal.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct Arena {
     pub(crate) config: ArenaConfig,

@@ -14,7 +14,22 @@ use crate::shared::Shared;
 /// A native brain's state, locked while it runs.
 pub type Native = Shared<Box<dyn Brain>>;
 
-/// Smooth random turning with wall avoidance from the range sensors.
+/// A smooth random walk that avoids walls: the turn rate follows an
+/// Ornstein–Uhlenbeck process, and range rays closer than `avoid.distance` turn it away
+/// and slow it down.
+///
+/// Args:
+///     seed: Its own random stream's seed; None means 0.
+///     speed: Forward speed (m/s); default 0.2.
+///     turn_sigma: The random turn rate's standard deviation (rad/s); default 1.0.
+///     turn_tau: Its correlation time (s); default 1.0.
+///     avoid: The obstacle behaviour shared with the papers' brains, a dict:
+///         `distance` (m, 0.3), `turn` (rad/s, 3.0), `clear`, and the stall escape's
+///         `escape` (True), `stall_window` (s, 3), `stall_distance` (m, 0.08),
+///         `back_speed`, `back_time`, `escape_turn`, `turn_time`.
+///
+/// Raises:
+///     ParameterError: On an unknown keyword or a value out of its range, naming it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct RandomWalk {
     pub(crate) inner: Native,
@@ -73,7 +88,15 @@ impl RandomWalk {
     }
 }
 
-/// Replays a sequence of (forward, turn) commands, one per step.
+/// Replays a sequence of commands, one per step.
+///
+/// Args:
+///     commands: An (N, 2) array of forward speed (m/s) and turn rate (rad/s).
+///     repeat: Start over after the last command; by default the robot stands still
+///         after it.
+///
+/// Raises:
+///     ParameterError: When `commands` is not an (N, 2) array of finite numbers.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct Commands {
     pub(crate) inner: Native,

@@ -187,8 +187,13 @@ macro_rules! population_methods {
     };
 }
 
-/// Place cells (RatInABox's `PlaceCells`): a field around each centre, its distance
-/// euclidean, by line of sight or geodesic (fields do not leak through walls).
+/// Place cells in the style of RatInABox's `PlaceCells`: `n` fields of `description`
+/// (gaussian, gaussian_threshold, diff_of_gaussians, top_hat, one_hot) of width `widths`
+/// (m), centred at `centres` or drawn (`place_cell_centres`), with walls taken into account
+/// by `wall_geometry` (euclidean, line_of_sight or geodesic). Rates in [min_fr, max_fr] (Hz).
+///
+/// Raises:
+///     ParameterError: On a bad parameter, naming it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct PlaceCells {
     pub(crate) inner: Inner,
@@ -234,8 +239,12 @@ impl PlaceCells {
 }
 population_methods!(PlaceCells);
 
-/// Grid cells (RatInABox's `GridCells`): three cosines at 60°, in modules of spacing
-/// and orientation.
+/// Grid cells in the style of RatInABox's `GridCells`: `n` cells, each the sum of three
+/// cosines at 60° (`description`), of scale `gridscale` (m), `orientation` (rad) and
+/// `phase_offset`, drawn per module or uniformly. Rates in [min_fr, max_fr] (Hz).
+///
+/// Raises:
+///     ParameterError: On a bad parameter, naming it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct GridCells {
     pub(crate) inner: Inner,
@@ -260,8 +269,12 @@ impl GridCells {
 }
 population_methods!(GridCells);
 
-/// Boundary vector cells (RatInABox's `BoundaryVectorCells`): tuned to a boundary at a
-/// preferred distance and direction, allocentric or egocentric, found by casting rays.
+/// Boundary vector cells in the style of RatInABox's: each fires when a wall lies at its
+/// preferred distance and direction (allocentric or egocentric), read along a fan of rays
+/// over the world's colliders, so walls occlude. Rates in [min_fr, max_fr] (Hz).
+///
+/// Raises:
+///     ParameterError: On a bad parameter, naming it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct BoundaryVectorCells {
     pub(crate) inner: Inner,
@@ -285,8 +298,11 @@ impl BoundaryVectorCells {
 }
 population_methods!(BoundaryVectorCells);
 
-/// Head-direction cells (RatInABox's `HeadDirectionCells`): von Mises tuning to the
-/// heading.
+/// Head-direction cells: von Mises tuning around preferred headings (rad). Rates in
+/// [min_fr, max_fr] (Hz).
+///
+/// Raises:
+///     ParameterError: On a bad parameter, naming it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct HeadDirectionCells {
     pub(crate) inner: Inner,
@@ -316,8 +332,11 @@ impl HeadDirectionCells {
 }
 population_methods!(HeadDirectionCells);
 
-/// Object vector cells (RatInABox's `ObjectVectorCells`): tuned to one of the arena's
-/// landmarks at a preferred distance and direction; walls may hide it.
+/// Object vector cells: each fires when one of the arena's landmarks lies at its
+/// preferred distance (m) and direction (rad). Rates in [min_fr, max_fr] (Hz).
+///
+/// Raises:
+///     ParameterError: On a bad parameter, naming it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct ObjectVectorCells {
     pub(crate) inner: Inner,

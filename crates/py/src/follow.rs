@@ -10,9 +10,25 @@ use pyo3::types::PyDict;
 use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 
-/// Yan, Weber & Wermter's robot: particle filters on an uncalibrated ceiling camera, a
-/// growing neural gas learned from the person's movements, reward spreading, Sigma-Pi
-/// action codes, a ring neural field steering by eq 20, and the sonar interaction.
+/// Paper 002 (Yan, Weber & Wermter): particle filters on an uncalibrated ceiling
+/// camera, a growing neural gas learned from the person's movements, reward spreading,
+/// Sigma-Pi action codes, a ring neural field steering (eq 20) and the sonar
+/// interaction.
+///
+/// Every other parameter is a keyword nested as `params` lists them: the loop's own
+/// (`forward`, `settle`, `near_person`, `arrive`, `learn_in_approach`, `reflex_exit`,
+/// `block_cone`, ...) and the kernels' under `kernels` (`kernels={"particles":
+/// {"particles": 500}, "gng": {"lambda": 50, "max_nodes": 300}}`); sizes are bounded (at
+/// most 10,000 particles and 10,000 neurons).
+///
+/// Args:
+///     image_size: The ceiling image's (width, height) px (`World.ceiling_image_size`).
+///     seed: The particle filters' and the GNG's random stream; None means 0.
+///     **params: The parameters above, nested.
+///
+/// Raises:
+///     ParameterError: On an unknown keyword or a value out of its range, naming its
+///         path.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct FollowPersonBrain {
     pub(crate) inner: Shared<Rust>,

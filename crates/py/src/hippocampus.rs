@@ -117,8 +117,24 @@ pub(crate) fn weights<'py>(
 
 /// Paper 003's nervous system (Huang, Tang & Tian 2014): HMAX and colour vision, HD
 /// cells, the rate-coded hippocampus of Tables A1–A3, Mhdg and its readout. It
-/// perceives (`view`), decides (`decide`) and learns (`reward`), and in `simulate`
-/// runs Algorithm 1 step by step: one goal-hunting trial per episode (`reset`).
+/// perceives (`view`), decides (`decide`) and learns (`reward`); the experiment drives
+/// the robot.
+///
+/// Every other parameter is a keyword nested as `params` lists them: `prototypes` (HMAX
+/// prototypes, at most V1shape's units, sampled in equal shares from the first
+/// `prototype_views` images), `reset_per_view`, `shape_contrast`, `hmax={"s1": {...},
+/// "c1": {...}, "s2": {...}, "colour": {...}}`, `readout={"width": ..., "iterations":
+/// ...}`.
+///
+/// Args:
+///     seed: The network's wiring and the prototypes' sampling; None means 0.
+///     network: The network description: None (the paper's, `paper003_network()`),
+///         TOML text, or a path to a TOML file.
+///     **params: The parameters above, nested.
+///
+/// Raises:
+///     ParameterError: On an unknown keyword, a value out of its range or an invalid
+///         network description, naming its path.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct HippocampusBrain {
     pub(crate) inner: Shared<Rust>,

@@ -11,8 +11,26 @@ use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 use crate::world::World;
 
-/// Gaussier et al.'s cognitive map (Section 5): landmark-azimuth places linked by eq 3,
+/// Paper 001's cognitive map (Section 5): landmark-azimuth places linked by eq 3,
 /// max-rule goal diffusion and a chain of sub-goals followed with learned movements.
+///
+/// Every parameter is a keyword, nested as `params` lists them, in the units of the Rust
+/// fields: `front_end` (`"landmarks"` or `"visual"`; not with `navigation="potential"`),
+/// `place_cells` (`rt`, `max_cells`), `map` (eq 3's `c`, `lambda` per iteration,
+/// `trace_tau` in iterations, `held`), `motivations`, `reward_rate`, `period` (s),
+/// `speed` (m/s), `heading_gain` (1/s), `reflex_distance` (m), `reflex_turn` (rad/s),
+/// `reflex_hold` (s), `avoidance_rt`, `patience` and `wander` (iterations), `both_ways`,
+/// `explore_turn`, `source_rt`, `homing_rt`, `stall_radius` (m), `navigation`
+/// (`"subgoals"`, `"potential"` or `"attraction"`) and `probe` (`directions`, `step` in
+/// m). `MapBrain(**b.params)` builds `b` untrained.
+///
+/// Args:
+///     seed: The exploration's random headings; None means 0.
+///     **params: The parameters above, nested.
+///
+/// Raises:
+///     ParameterError: On an unknown keyword or a value out of its range, naming its
+///         path.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct MapBrain {
     pub(crate) inner: Shared<Rust>,

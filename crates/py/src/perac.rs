@@ -9,8 +9,19 @@ use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 use crate::world::World;
 
-/// Gaussier et al.'s PerAc homing: landmark-azimuth place cells learned around goals,
-/// each associated with the direction to its goal and with a motivation (eq 2).
+/// Paper 001's PerAc homing (Gaussier et al.): landmark-azimuth place cells learned
+/// around goals, each associated with the direction to its goal and a motivation (eq 2).
+///
+/// Every parameter is a keyword, nested as `params` lists them, in the units of the Rust
+/// fields: `front_end` (`"landmarks"`, the landmark sensor, or `"visual"`, paper 000's
+/// visual system on the panorama), `place_cells` (`rt`, `max_cells`), `perac` (`k`,
+/// `places`, `radius` in m), `motivations`, `period` (s), `speed` (m/s), `heading_gain`
+/// (1/s), `reflex_distance` (m), `reflex_turn` (rad/s), `reflex_hold` (s).
+/// `PerAcBrain(**b.params)` builds `b` untaught.
+///
+/// Raises:
+///     ParameterError: On an unknown keyword or a value out of its range, naming its
+///         path.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct PerAcBrain {
     pub(crate) inner: Shared<Rust>,

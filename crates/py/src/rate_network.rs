@@ -8,8 +8,16 @@ use crate::errors::{Error, Result};
 use crate::hippocampus::{activity, description, reward_of, weights};
 use crate::shared::Shared;
 
-/// The rate-coded network engine of paper 003 on any description (areas, projections,
+/// Paper 003's rate-coded network engine on any description (areas, projections,
 /// BCM/TD rules, theta): drive its input areas, run cycles, learn, read activities.
+///
+/// Args:
+///     network: The description: None (the paper's, `paper003_network()`), TOML text,
+///         or a path to a TOML file.
+///     seed: The wiring's random stream; None means 0.
+///
+/// Raises:
+///     ParameterError: When the description is invalid, naming its field.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct RateNetwork {
     inner: Shared<Network>,

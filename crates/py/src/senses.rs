@@ -6,8 +6,11 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// Everything the robot sensed at one step. Angles are radians, counter-clockwise,
-/// relative to the heading; distances are metres.
+/// Everything the robot sensed at one step.
+///
+/// Angles are radians, counter-clockwise, relative to the heading; distances are
+/// metres. The dearer senses (camera, landmarks, range) are None or empty when not
+/// asked for (`World.sense` flags, a brain's `needs`).
 #[pyclass(frozen, module = "animat._animat")]
 pub struct Senses {
     /// Simulated time (s).

@@ -8,8 +8,26 @@ use crate::errors::Result;
 use crate::map_brain::MapBrain;
 use crate::shared::{saved_brain, Shared};
 
-/// Gaussier et al.'s animat (Section 6): hunger, thirst and rest (eq 4) drive the
+/// Paper 001's animat of Section 6: hunger, thirst and rest (eq 4) drive the
 /// cognitive map of places; sated goals repel; dangerous zones reinforce links less.
+///
+/// Every other parameter is a keyword, nested as `params` lists them, in the units of
+/// the Rust fields: `food`, `water`, `nest`, `danger` (indices of the arena's zones of
+/// each kind, checked when a simulation starts), `map` (every `MapBrain` parameter),
+/// `essentials` (eq 4: `food`, `water` and `rest` each with `alpha`, `beta`, `gamma` per
+/// time unit and `max`, `min`; `mu`, `mu_prime`, `lt`, `ht`, `viability`,
+/// `consume_while_seeking`), `danger_reward` (dR/dt in a dangerous zone), `time_unit`
+/// (s per unit of eq 4), `look_back` (m), `stop_to_consume`, `home` (rest's motivation
+/// while no need is on). `SurvivalBrain(**b.params)` builds `b` newborn.
+///
+/// Args:
+///     levels: The initial (food, water, rest) levels; None: all at the maximum.
+///     seed: The map's random headings; None means 0.
+///     **params: The parameters above, nested (`essentials={"lt": 25.0}`).
+///
+/// Raises:
+///     ParameterError: On an unknown keyword or a value out of its range, naming its
+///         path.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct SurvivalBrain {
     pub(crate) inner: Shared<Rust>,

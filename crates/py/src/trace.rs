@@ -8,8 +8,8 @@ use pyo3::types::{PyDict, PyList};
 
 use crate::errors::Error;
 
-/// What a run recorded; row `k` is step `k`: the state the brain sensed and the command it
-/// chose (the applied, clamped command), before the world moved.
+/// What a run recorded; row `k` is the state the brain sensed at a recorded step and
+/// the command it chose (applied, clamped), before the world moved.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct Trace {
     pub(crate) inner: RustTrace,

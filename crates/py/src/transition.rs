@@ -12,8 +12,27 @@ use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 use crate::world::World;
 
-/// Giovannangeli & Gaussier's architecture: place cells, transition cells, a cognitive
+/// Paper 000 (Giovannangeli & Gaussier): place cells, transition cells, a cognitive
 /// map of transitions with drives, and sensory-motor learning of movements.
+///
+/// Every parameter of the model is a keyword, nested as `params` lists them, in the
+/// units of the Rust fields: `period` (s), `vigilance`, `max_places`, `ideal_sigma` (m),
+/// `product` (`bins`, `sigma` in rad), `theta_r`, `lambda_t`, `s_b`, `map` (`gamma_t`,
+/// `gamma0`, `gamma1`, `gamma2`), `drives`, `n_m`, `motor_rate`, `speed` (m/s),
+/// `heading_gain` (1/s), `reflex_distance` (m), `reflex_turn` (rad/s), `patience` and
+/// `wander` (iterations), `cosine`. `TransitionBrain(**b.params)` builds `b` untrained.
+///
+/// Args:
+///     seed: The exploration's random headings; None means 0.
+///     front_end: The place code: `"visual"` (the paper's visual system on the
+///         panorama), `"landmarks"` (the landmark sensor's identities and azimuths) or
+///         `"ideal"` (Gaussian cells of the true position); their defaults differ
+///         (the vigilance, the cosine).
+///     **params: The model's parameters, nested (`map={"gamma0": 0.2}`).
+///
+/// Raises:
+///     ParameterError: On an unknown keyword or a value out of its range, naming its
+///         path (`map.gamma1`).
 #[pyclass(frozen, module = "animat._animat")]
 pub struct TransitionBrain {
     pub(crate) inner: Shared<Rust>,

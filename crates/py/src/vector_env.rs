@@ -30,7 +30,9 @@ impl From<NavigateError> for Error {
     }
 }
 
-/// Many worlds of one navigation task, with their observation and outcome arrays.
+/// Many navigation tasks (`animat.gym`) stepped in Rust across cores, with the GIL
+/// released: each world's observations, rewards and flags are written into preallocated
+/// arrays. `animat.gym.VectorNavigate` is the Gymnasium face of it.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct NavigateVector {
     nav: Shared<Navigator>,

@@ -13,7 +13,19 @@ use crate::errors::{Error, Result};
 use crate::senses::Senses;
 use crate::shared::Shared;
 
-/// An arena with a robot in it.
+/// An arena with a robot in it: rapier2d physics, the panoramic camera, range
+/// sensors, compass, odometry and zones (and, when the arena has them, a walking person
+/// and a ceiling camera).
+///
+/// Args:
+///     arena: The arena; the robot starts at its `[robot] start`.
+///     seed: Seeds the world's noise stream (the sensors' noise, the person's
+///         way-points): the same seed gives the same bits. None means 0.
+///     dt: The time step (s), in [0.001, 1]; default 0.05 (20 Hz).
+///
+/// Raises:
+///     ParameterError: When `seed` is not an integer in [0, 2^64) or `dt` is out of
+///         its range.
 #[pyclass(frozen, module = "animat._animat")]
 pub struct World {
     inner: Shared<RustWorld>,
