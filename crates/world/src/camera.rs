@@ -6,6 +6,8 @@
 //! left, the middle column looks ahead); row `i` looks at the elevation
 //! `+vfov/2 − (i + 0.5)·vfov/rows` (row 0 is the top).
 
+use std::ops::Not;
+
 use rapier2d::prelude::*;
 
 use crate::robot_config::CameraConfig;
@@ -96,6 +98,8 @@ impl Camera {
         let range = self.config.range as f32;
         let cam_h = self.config.height as f32;
         let mut filled = vec![false; rows];
+        // The cards at the hit point of one column and layer.
+        let mut covering: Vec<usize> = Vec::new();
         for (j, &(ca, sa)) in self.columns.iter().enumerate() {
             // World direction = heading rotated by the column's azimuth.
             let dir = Vector::new(ch * ca - sh * sa, sh * ca + ch * sa);
@@ -137,26 +141,39 @@ impl Camera {
                         }
                     }
                 }
-                for (i, &t) in self.rows_tan.iter().enumerate() {
+                // The rows that see this surface form one run (z = cam_h + toi·tan grows
+                // as the row index falls): shade the run, with what does not depend on
+                // the row (the texture coordinate, the cards at `s`, a colour that
+                // varies only along the surface) worked out once for the column.
+                let z_of = |t: f32| cam_h + toi * t;
+                let first = self.rows_tan.partition_point(|&t| z_of(t) > entity.height);
+                let end = self.rows_tan.partition_point(|&t| z_of(t) >= 0.0);
+                // Seen from the left of its direction a wall's `s` runs to the viewer's
+                // left: mirror it so that glyphs read the right way round.
+                let s_view = if side > 0 && is_wall { length - s } else { s };
+                covering.clear();
+                covering.extend(entity.cards.iter().copied().filter(|&c| {
+                    let card = &scene.cards[c];
+                    s >= card.s0 && s <= card.s1 && (card.side == 0 || card.side == side)
+                }));
+                let flat = entity
+                    .material
+                    .varies_with_height()
+                    .not()
+                    .then(|| entity.material.sample(s_view, 0.0, length, entity.height));
+                for i in first..end.max(first) {
                     if filled[i] {
                         continue;
                     }
-                    let z = cam_h + toi * t;
-                    if z < 0.0 || z > entity.height {
-                        continue;
-                    }
-                    // Seen from the left of its direction a wall's `s` runs to the viewer's
-                    // left: mirror it so that glyphs read the right way round.
-                    let s_view = if side > 0 && is_wall { length - s } else { s };
-                    let mut color = entity.material.sample(s_view, z, length, entity.height);
-                    for &c in &entity.cards {
+                    let z = z_of(self.rows_tan[i]);
+                    let mut color = match flat {
+                        Some(c) => c,
+                        None => entity.material.sample(s_view, z, length, entity.height),
+                    };
+                    // The last card listed that covers the pixel paints it.
+                    for &c in &covering {
                         let card = &scene.cards[c];
-                        if s >= card.s0
-                            && s <= card.s1
-                            && z >= card.z0
-                            && z <= card.z1
-                            && (card.side == 0 || card.side == side)
-                        {
+                        if z >= card.z0 && z <= card.z1 {
                             let u = if side > 0 { card.s1 - s } else { s - card.s0 };
                             color = card.material.sample(
                                 u,

@@ -48,6 +48,16 @@ impl Material {
         }
     }
 
+    /// Whether the colour depends on the height `z` (checkers and glyphs), not only on
+    /// the coordinate along the surface.
+    pub fn varies_with_height(&self) -> bool {
+        match self.pattern {
+            Pattern::Solid | Pattern::Stripes => false,
+            Pattern::Checker => true,
+            Pattern::Glyph => self.glyph.is_some(),
+        }
+    }
+
     /// The colour at `s` metres along the surface (`0..length`) and `z` metres above the
     /// floor (`0..height`).
     ///
