@@ -161,11 +161,17 @@ impl Camera {
                     .varies_with_height()
                     .not()
                     .then(|| entity.material.sample(s_view, 0.0, length, entity.height));
-                for i in first..end.max(first) {
-                    if filled[i] {
+                let run = first..end.max(first);
+                for (i, (done, &t)) in filled[run.clone()]
+                    .iter_mut()
+                    .zip(&self.rows_tan[run])
+                    .enumerate()
+                    .map(|(k, x)| (k + first, x))
+                {
+                    if *done {
                         continue;
                     }
-                    let z = z_of(self.rows_tan[i]);
+                    let z = z_of(t);
                     let mut color = match flat {
                         Some(c) => c,
                         None => entity.material.sample(s_view, z, length, entity.height),
@@ -185,7 +191,7 @@ impl Camera {
                     }
                     let k = (i * cols + j) * 3;
                     out.pixels[k..k + 3].copy_from_slice(&color.0);
-                    filled[i] = true;
+                    *done = true;
                     remaining -= 1;
                 }
                 // Something taller may show above this surface only if it is lower than
