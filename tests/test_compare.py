@@ -177,3 +177,33 @@ def test_the_command_line_runs_a_comparison(tmp_path, capsys):
     assert (out / "leaderboard.md").is_file() and (out / "results.csv").is_file()
     assert main(["compare", "--tasks", "swim", "--out", str(out)]) == 2
     assert "tasks: no task 'swim'" in capsys.readouterr().err
+
+
+def test_the_goal_moved_task_measures_the_switch(tmp_path):
+    """The oracle goes to the new goal at once and never back to the old one; the random
+    walk, which knows no goal, does worse; a TransitionBrain can run it too."""
+    small = [
+        "protocol.explore_s=40",
+        "protocol.trials_before=1",
+        "protocol.trials_after=3",
+        "protocol.timeout_s=40",
+        "protocol.move_distance=1.5",
+        "protocol.min_start_distance=1.0",
+        "protocol.reliable=2",
+    ]
+    arena = "generated:clutter:2:width=4,height=3,pillars=2,boxes=1,narrow=0"
+
+    def moved(brain, extra=()):
+        return run(
+            "compare-goal-moved", arena=arena, brain=brain, sets=[*small, *extra], progress=False
+        )
+
+    oracle = moved({"class": "animat.compare.baselines:Oracle"})
+    assert oracle["success_before"] == 1.0 and oracle["success_rate"] == 1.0
+    assert oracle["reliable_after"] == 1
+    assert oracle["old_goal_visits"] in (0.0, None)
+    assert math.dist(oracle["goal"], oracle["moved_goal"]) >= 1.5 - 1e-9
+    walk = moved({"class": "RandomWalk"})
+    assert walk["success_rate"] < 1.0
+    brain = moved({"class": "TransitionBrain", "front_end": "landmarks"})
+    assert 0.0 <= brain["success_rate"] <= 1.0 and brain["trials"] == 3

@@ -2,13 +2,15 @@
 (`animat compare`; see `animat.compare.suite`).
 
 - `tasks`: the task protocols (latent learning then homing, a goal behind a wall, the
-  Tartarus maze), registered as experiments `compare-TASK`;
+  Tartarus maze), registered as experiments `compare-TASK`; `goal_moved`: the goal
+  moved after the first trials;
 - `adapters`: how each brain class is driven, and the interface it declares;
 - `baselines`: the oracle (the ceiling; `RandomWalk` is the floor);
 - `tartarus`: the maze of de Cothi et al. 2022 and its published measures;
 - `suite`: `compare(...)`, the entrants; `report`: the tables, leaderboard and figures.
 """
 
+from animat.compare import goal_moved as _goal_moved  # noqa: F401  (registers it)
 from animat.compare import tasks as _tasks  # noqa: F401  (registers the tasks)
 from animat.compare.adapters import ADAPTERS, Adapter, register
 from animat.compare.baselines import Oracle

@@ -74,6 +74,13 @@ class Adapter:
         where the walk left it)."""
         self.goal = goal
 
+    def move_goal(self, world: World, goal: tuple[float, float]) -> None:
+        """The goal has moved to `goal`: the robot is put on it and the brain told as at a
+        discovery (`set_goal` with no zone); what it learned of the old goal stays."""
+        if not _teleported(world, goal):
+            raise ArenaError(f"protocol.move_distance: the robot does not fit at {goal}")
+        self.set_goal(world, goal, None)
+
     def memory_bytes(self) -> int | None:
         """The size of what the brain has learned (its saved state), if it can say."""
         to_json = getattr(self.brain, "to_json", None)

@@ -63,7 +63,11 @@ def add_parser(sub: Any) -> None:
         + ", ".join(suite.ENTRANTS)
         + ", Class/front_end, or package.module:Class",
     )
-    p.add_argument("--tasks", default=",".join(TASKS), help="comma-separated tasks (default: all)")
+    p.add_argument(
+        "--tasks",
+        default="homing,rooms,tartarus",
+        help=f"comma-separated tasks, of {', '.join(TASKS)} (default: homing,rooms,tartarus)",
+    )
     p.add_argument(
         "--brains",
         default=None,

@@ -124,6 +124,30 @@ def _goal_zone(arena: Any, name: str) -> tuple[tuple[float, float], int]:
     return goal, index
 
 
+def measures(outcomes: list[Any], radius: float, goal: tuple[float, float]) -> dict[str, Any]:
+    """The trials' `success_rate`, `path_ratio`, `spl`, `time_to_goal_s` and
+    `blocked_fraction` (starts whose straight line to the goal is blocked)."""
+    ok = [o for o in outcomes if o.success]
+    # The shortest way into the goal disc is the geodesic less the radius; SPL is success
+    # weighted by (shortest / max(path, shortest)), Anderson et al. 2018's navigation measure.
+    shortest = [max(o.geodesic_m - radius, 1e-9) for o in outcomes]
+    spl = [
+        s / max(o.path_m, s) if o.success else 0.0 for o, s in zip(outcomes, shortest, strict=True)
+    ]
+    ratios = [o.path_m / (o.geodesic_m - radius) for o in ok if o.geodesic_m > 2 * radius]
+    blocked = [
+        o.geodesic_m > float(np.hypot(o.start[0] - goal[0], o.start[1] - goal[1])) + 0.05
+        for o in outcomes
+    ]
+    return {
+        "success_rate": len(ok) / len(outcomes),
+        "path_ratio": float(np.median(ratios)) if ratios else None,
+        "spl": float(np.mean(spl)),
+        "time_to_goal_s": float(np.median([o.time_s for o in ok])) if ok else None,
+        "blocked_fraction": float(np.mean(blocked)),
+    }
+
+
 def _episode(
     run: Any,
     task: str,
@@ -160,21 +184,6 @@ def _episode(
         run, world, adapter.brain, trial_starts, goal, radius=p.goal_radius, timeout_s=timeout_s
     )
     wall = time.perf_counter() - t0
-    ok = [o for o in outcomes if o.success]
-    # The shortest way into the goal disc is the geodesic less the radius; SPL is success
-    # weighted by (shortest / max(path, shortest)), Anderson et al. 2018's navigation measure.
-    shortest = [max(o.geodesic_m - p.goal_radius, 1e-9) for o in outcomes]
-    spl = float(
-        np.mean(
-            [
-                s / max(o.path_m, s) if o.success else 0.0
-                for o, s in zip(outcomes, shortest, strict=True)
-            ]
-        )
-    )
-    ratios = [
-        o.path_m / (o.geodesic_m - p.goal_radius) for o in ok if o.geodesic_m > 2 * p.goal_radius
-    ]
     learns = "explore" in adapter.implements
     experience = walked * dt if learns else 0.0
     first = None
@@ -184,10 +193,6 @@ def _episode(
             break
         experience += o.time_s
     sim_s = walked * dt + sum(o.time_s for o in outcomes)
-    blocked = [
-        o.geodesic_m > float(np.hypot(o.start[0] - goal[0], o.start[1] - goal[1])) + 0.05
-        for o in outcomes
-    ]
     memory = adapter.memory_bytes()
     summary: dict[str, Any] = {
         "task": task,
@@ -199,14 +204,10 @@ def _episode(
         "goal": [goal[0], goal[1]],
         "goal_learned": bool(learned_goal),
         "trials": len(outcomes),
-        "success_rate": len(ok) / len(outcomes),
-        "path_ratio": float(np.median(ratios)) if ratios else None,
-        "spl": spl,
-        "time_to_goal_s": float(np.median([o.time_s for o in ok])) if ok else None,
+        **measures(outcomes, p.goal_radius, goal),
         "learning_min": first / 60.0 if first is not None else None,
         "explore_min": walked * dt / 60.0,
         "explore_coverage": world.coverage(walk, resolution=0.1) if len(walk) else 0.0,
-        "blocked_fraction": float(np.mean(blocked)),
         "memory_kb": memory / 1024.0 if memory is not None else None,
         "outcomes": [o.success for o in outcomes],
         "timing.wall_s": wall,
