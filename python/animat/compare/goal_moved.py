@@ -9,8 +9,9 @@ trials until the new goal is reached in `reliable` trials in a row: the trial nu
 after the move at which such a run starts, None if none), `old_goal_visits` (the fraction
 of the trials after the move that passed within `goal_radius` of the old goal before
 reaching the new one or timing out, among the trials whose shortest way does not lead
-past it), and before the move `success_before`; `path_ratio`,
-`spl` and `time_to_goal_s` are those of the trials after the move.
+past it), and before the move `success_before`; `path_ratio`, `spl` and `time_to_goal_s`
+are those of the trials after the move, and `learning_min` the simulated minutes of them
+before the first success (re-learning).
 """
 
 from __future__ import annotations
@@ -68,6 +69,16 @@ def _detours(
         if world.geodesic_distance(o.start[:2], old) + between > o.geodesic_m + 2 * radius
     ]
     return float(np.mean(visits)) if visits else None
+
+
+def _relearning_min(outcomes: list[Any]) -> float | None:
+    """Simulated minutes of trials after the move until the first success, or None."""
+    spent = 0.0
+    for o in outcomes:
+        if o.success:
+            return spent / 60.0
+        spent += o.time_s
+    return None
 
 
 def _reliable_from(successes: list[bool], n: int) -> int | None:
@@ -149,7 +160,7 @@ def goal_moved(run: Any) -> dict[str, Any]:
         **measures(after, p.goal_radius, new),
         "reliable_after": _reliable_from(successes, p.reliable),
         "old_goal_visits": _detours(world, after, traces, old, new, p.goal_radius),
-        "learning_min": None,
+        "learning_min": _relearning_min(after),
         "explore_min": walked * world.dt / 60.0,
         "memory_kb": (m / 1024.0) if (m := adapter.memory_bytes()) is not None else None,
         "outcomes": successes,

@@ -22,6 +22,8 @@ EMPTY = {
     "learning_min": "no trial reached the goal",
     "memory_kb": "the brain does not report its state",
     "timing.ms_per_sim_s": "nothing was simulated",
+    "reliable_after": "never reached reliably",
+    "old_goal_visits": "every shortest way led past it",
 }
 
 
@@ -42,7 +44,7 @@ def _table(out: Path, name: str, records: list[dict[str, Any]]) -> Any:
 
 
 def _number(x: float, metric: str) -> str:
-    if metric == "success_rate":
+    if metric in ("success_rate", "success_before", "old_goal_visits"):
         return f"{100 * x:.0f} %"
     if metric in ("timing.ms_per_sim_s", "memory_kb"):
         return f"{x:.3g}"
@@ -73,7 +75,7 @@ def _runs(cell: dict[str, Any]) -> str:
 
 def leaderboard(cells: list[dict[str, Any]], definition: dict[str, Any]) -> str:
     """The Markdown leaderboard: a table per task, entrants by success rate."""
-    from animat.compare.suite import METRICS
+    from animat.compare.suite import METRICS, TASK_METRICS
 
     lines = [
         "# animat compare: leaderboard",
@@ -98,6 +100,14 @@ def leaderboard(cells: list[dict[str, Any]], definition: dict[str, Any]) -> str:
             if c.get("reason"):
                 notes.append(f"- {c['entrant']}: {c['status']}: {c['reason']}")
         lines += ["", *notes, ""] if notes else [""]
+        extra = TASK_METRICS.get(task)
+        if extra:
+            head = ["entrant", *extra.values()]
+            lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+            for c in mine:
+                values = [cell_text(c, m) for m in extra]
+                lines.append("| " + " | ".join([c["entrant"], *values]) + " |")
+            lines.append("")
     return "\n".join(lines)
 
 

@@ -35,7 +35,7 @@ from animat.compare.tasks import TASKS
 from animat.config import parameter_error, toml_value
 from animat.sweep import aggregate, parse_seeds
 
-__all__ = ["DEFAULT_BRAINS", "ENTRANTS", "METRICS", "compare", "entrant_spec"]
+__all__ = ["DEFAULT_BRAINS", "ENTRANTS", "METRICS", "TASK_METRICS", "compare", "entrant_spec"]
 
 #: The entrants by name: a brain table (class and the parameters that make the entrant).
 ENTRANTS: dict[str, dict[str, Any]] = {
@@ -74,6 +74,16 @@ METRICS = {
     "learning_min": "learning (sim. min)",
     "timing.ms_per_sim_s": "compute (ms / sim. s)",
     "memory_kb": "memory (kB)",
+}
+
+
+#: Metrics of one task only, shown in a second table under its leaderboard.
+TASK_METRICS: dict[str, dict[str, str]] = {
+    "goal-moved": {
+        "success_before": "success before the move",
+        "reliable_after": "trials until reliable",
+        "old_goal_visits": "detours by the old goal",
+    },
 }
 
 
@@ -317,7 +327,7 @@ def cells(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
             runs=len(members),
             failed=len(members) - len(ok),
         )
-        for m in METRICS:
+        for m in [*METRICS, *TASK_METRICS.get(first["task"], {})]:
             for stat in ("mean", "ci95_low", "ci95_high"):
                 cell[f"{m}.{stat}"] = agg.get(f"{m}.{stat}")
         out.append(cell)
