@@ -207,3 +207,29 @@ def test_the_goal_moved_task_measures_the_switch(tmp_path):
     assert walk["success_rate"] < 1.0
     brain = moved({"class": "TransitionBrain", "front_end": "landmarks"})
     assert 0.0 <= brain["success_rate"] <= 1.0 and brain["trials"] == 3
+
+
+def test_the_new_obstacle_task_puts_a_wall_across_the_way(tmp_path):
+    """The wall lengthens the shortest way yet leaves start and goal connected; the oracle,
+    which knows the true map, goes around it every time."""
+    small = [
+        "protocol.explore_s=40",
+        "protocol.trials_before=1",
+        "protocol.trials_after=2",
+        "protocol.timeout_s=60",
+        "protocol.min_start_distance=2.5",
+        "protocol.obstacle_length=1.0",
+    ]
+
+    def task(brain):
+        return run(
+            "compare-new-obstacle", arena="open-field", brain=brain, sets=small, progress=False
+        )
+
+    oracle = task({"class": "animat.compare.baselines:Oracle"})
+    assert oracle["detour_m"] > 0.05
+    assert oracle["success_before"] == 1.0 and oracle["success_rate"] == 1.0
+    a, b = oracle["obstacle"]
+    assert math.dist(a, b) == pytest.approx(1.0)
+    brain = task({"class": "TransitionBrain", "front_end": "landmarks"})
+    assert brain["trials"] == 2 and 0.0 <= brain["success_rate"] <= 1.0

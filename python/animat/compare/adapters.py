@@ -81,6 +81,10 @@ class Adapter:
             raise ArenaError(f"protocol.move_distance: the robot does not fit at {goal}")
         self.set_goal(world, goal, None)
 
+    def world_changed(self, world: World) -> None:
+        """The arena changed (an obstacle was added); a brain learns of it by moving in it,
+        so by default nothing is done."""
+
     def memory_bytes(self) -> int | None:
         """The size of what the brain has learned (its saved state), if it can say."""
         to_json = getattr(self.brain, "to_json", None)
@@ -109,6 +113,11 @@ class OracleAdapter(Adapter):
         super().set_goal(world, goal, zone)
         res = 0.05
         self.brain.set_goal(goal, world.distance_field(goal, resolution=res), res)
+
+    def world_changed(self, world: World) -> None:
+        # The true map is the ceiling's: it knows the change at once.
+        if self.goal is not None:
+            self.set_goal(world, self.goal, None)
 
     def memory_bytes(self) -> int | None:
         return int(self.brain.memory_bytes)

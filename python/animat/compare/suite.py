@@ -84,6 +84,10 @@ TASK_METRICS: dict[str, dict[str, str]] = {
         "reliable_after": "trials until reliable",
         "old_goal_visits": "detours by the old goal",
     },
+    "new-obstacle": {
+        "success_before": "success before the obstacle",
+        "detour_m": "detour (m)",
+    },
 }
 
 

@@ -1,0 +1,185 @@
+"""The comparison's `new-obstacle` task (paper 002, Fig. 5: a new obstacle across a
+learned route, in any arena): after a walk without reward the goal is where the walk ends
+and `trials_before` trials go there from one start; then a wall `obstacle_length` m long
+is added across the middle of the shortest way from that start to the goal (the first
+place along it where the wall leaves the two connected), and `trials_after` trials go
+from the same start around it.
+
+Measured after the obstacle: `success_rate`, `path_ratio` (against the geodesic around
+the obstacle), `spl`, `time_to_goal_s`, `learning_min` (simulated minutes of trials before
+the first success); before it, `success_before`; and `detour_m`, how much longer the
+shortest way became.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+from pydantic import Field
+
+from animat._animat import ParameterError, World
+from animat.compare.adapters import adapter_class
+from animat.compare.goal_moved import _relearning_min
+from animat.compare.tasks import TaskProtocol, _register, measures
+from animat.experiments.trials import draw_starts, run_trials
+
+__all__ = ["NewObstacleProtocol", "across_the_way"]
+
+#: The distance field's cell side (m) for finding the shortest way.
+RESOLUTION = 0.05
+
+
+class NewObstacleProtocol(TaskProtocol):
+    """Homing from one start, then around a wall put across the way."""
+
+    trials_before: int = Field(4, gt=0, le=256, description="trials before the obstacle")
+    trials_after: int = Field(4, gt=0, le=256, description="trials around the obstacle")
+    timeout_s: float = Field(180.0, gt=0, le=3600, description="longest trial (s, simulated)")
+    min_start_distance: float = Field(
+        3.0, ge=0, le=50, description="the start is this far from the goal at least (m, geodesic)"
+    )
+    obstacle_length: float = Field(
+        1.2, gt=0, le=20, description="the length of the wall put across the way (m)"
+    )
+
+
+def _way(world: Any, start: tuple[float, float], goal: tuple[float, float]) -> np.ndarray:
+    """The shortest way from `start` to `goal`: the cells down the distance field."""
+    field = world.distance_field(goal, resolution=RESOLUTION)
+    ny, nx = field.shape
+    i, j = int(start[1] / RESOLUTION), int(start[0] / RESOLUTION)
+    points = [(start[0], start[1])]
+    for _ in range(nx * ny):
+        best = (field[i, j], i, j)
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                a, b = i + di, j + dj
+                if 0 <= a < ny and 0 <= b < nx and field[a, b] < best[0]:
+                    best = (field[a, b], a, b)
+        if best[1:] == (i, j):
+            break
+        i, j = best[1], best[2]
+        points.append(((j + 0.5) * RESOLUTION, (i + 0.5) * RESOLUTION))
+    return np.asarray(points)
+
+
+def across_the_way(
+    world: Any, start: tuple[float, float], goal: tuple[float, float], length: float
+) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    """Adds a wall of `length` m across the shortest way from `start` to `goal` (in a
+    world with no obstacle added yet), at the first point from the way's middle on (then
+    from its middle back) where it stands without cutting the two apart or touching the
+    robot; returns its ends, or None."""
+    way = _way(world, start, goal)
+    if len(way) < 5:
+        return None
+    steps = np.hypot(*np.diff(way, axis=0).T)
+    along = np.concatenate([[0.0], np.cumsum(steps)])
+    middle = int(np.searchsorted(along, along[-1] / 2))
+    order = [*range(middle, len(way) - 2), *range(middle - 1, 1, -1)]
+    for k in order:
+        d = way[k + 1] - way[k - 1]
+        d = d / max(np.hypot(*d), 1e-12)
+        normal = np.array([-d[1], d[0]]) * length / 2
+        a, b = tuple(way[k] - normal), tuple(way[k] + normal)
+        probe = _copy(world)
+        try:
+            probe.add_obstacle(a, b)
+        except Exception:
+            continue
+        if np.isfinite(probe.geodesic_distance(start, goal)):
+            world.add_obstacle(a, b)
+            return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
+    return None
+
+
+def _copy(world: Any) -> Any:
+    """A world of the same arena (no obstacle added yet) with the robot where it is."""
+    w = World(world.arena, dt=world.dt)
+    x, y, h = world.pose
+    w.teleport(x, y, h)
+    return w
+
+
+@_register(
+    "new-obstacle",
+    summary="comparison task: homing from one start, then around a wall put across the way",
+    protocol=NewObstacleProtocol,
+    arena="open-field",
+    needs="free space reachable from where the walk ends, a start protocol."
+    "min_start_distance away, and room for a wall across the way between them",
+    arenas=("open-field",),
+    full=("open-field", "generated:clutter:1", "generated:rooms:0"),
+)
+def new_obstacle(run: Any) -> dict[str, Any]:
+    """Walk, the goal where it ends, trials from one start; a wall across the way, trials."""
+    p: NewObstacleProtocol = run.protocol
+    name = run.config.brain["class"]
+    adapter_type = adapter_class(name)
+    reason = adapter_type.unable("new-obstacle")
+    if reason is not None:
+        raise ParameterError(f"brain.class: {name} cannot run new-obstacle: {reason}")
+    world = run.world()
+    adapter = adapter_type(run, run.brain())
+    t0 = time.perf_counter()
+    parts = adapter.explore(world, int(round(p.explore_s / world.dt)), None)
+    walked = sum(len(t) for t in parts)
+    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
+    x, y, _ = world.pose
+    goal = (float(x), float(y))
+    adapter.set_goal(world, goal, None)
+    start = draw_starts(world, goal, 1, run.rng, min_distance=p.min_start_distance, among=walk)[0]
+    before_geodesic = world.geodesic_distance(start[:2], goal)
+    before, _ = run_trials(
+        run,
+        world,
+        adapter.brain,
+        [start] * p.trials_before,
+        goal,
+        radius=p.goal_radius,
+        timeout_s=p.timeout_s,
+        phase="trials on the learned way",
+    )
+    world.teleport(*start)
+    wall = across_the_way(world, start[:2], goal, p.obstacle_length)
+    if wall is None:
+        raise ParameterError(
+            "protocol.obstacle_length: no wall of this length fits across the way from "
+            f"{start[:2]} to {goal} without cutting them apart"
+        )
+    adapter.world_changed(world)
+    after, _ = run_trials(
+        run,
+        world,
+        adapter.brain,
+        [start] * p.trials_after,
+        goal,
+        radius=p.goal_radius,
+        timeout_s=p.timeout_s,
+        phase="trials around the obstacle",
+    )
+    elapsed = time.perf_counter() - t0
+    sim_s = walked * world.dt + sum(o.time_s for o in [*before, *after])
+    return {
+        "task": "new-obstacle",
+        "brain": name,
+        "front_end": str(run.config.brain.get("front_end", "")),
+        "interface": ",".join(sorted(adapter.implements)),
+        "arena": run.arena.name,
+        "seed": run.config.seed,
+        "goal": [goal[0], goal[1]],
+        "start": [float(v) for v in start],
+        "obstacle": [list(wall[0]), list(wall[1])],
+        "detour_m": float(world.geodesic_distance(start[:2], goal) - before_geodesic),
+        "trials": len(after),
+        "success_before": float(np.mean([o.success for o in before])),
+        **measures(after, p.goal_radius, goal),
+        "learning_min": _relearning_min(after),
+        "explore_min": walked * world.dt / 60.0,
+        "memory_kb": (m / 1024.0) if (m := adapter.memory_bytes()) is not None else None,
+        "outcomes": [o.success for o in after],
+        "timing.wall_s": elapsed,
+        "timing.ms_per_sim_s": 1000.0 * elapsed / sim_s if sim_s > 0 else None,
+    }
