@@ -8,7 +8,7 @@ import pytest
 
 import animat
 from animat.compare import tartarus
-from animat.compare.report import cell_text
+from animat.compare.report import cell_text, learning_curves
 from animat.compare.suite import METRICS, compare
 from animat.experiments import run
 
@@ -61,6 +61,7 @@ def test_every_cell_is_filled_or_na_with_a_reason(tmp_path):
     for f in ("results.parquet", "results.csv", "runs.csv", "figures/success_rate.png"):
         assert (tmp_path / "small" / f).is_file(), f
     assert (tmp_path / "small" / "figures" / "path_ratio.png").is_file()
+    assert (tmp_path / "small" / "figures" / "learning_curves.png").is_file()
 
 
 def test_the_oracle_reaches_every_goal_on_a_near_shortest_path(tmp_path):
@@ -233,3 +234,14 @@ def test_the_new_obstacle_task_puts_a_wall_across_the_way(tmp_path):
     assert math.dist(a, b) == pytest.approx(1.0)
     brain = task({"class": "TransitionBrain", "front_end": "landmarks"})
     assert brain["trials"] == 2 and 0.0 <= brain["success_rate"] <= 1.0
+
+
+def test_learning_curves_are_the_fraction_of_runs_succeeding_at_each_trial():
+    rows = [
+        {"task": "t", "entrant": "a", "status": "ok", "summary.outcomes": [False, True, True]},
+        {"task": "t", "entrant": "a", "status": "ok", "summary.outcomes": "[false, false]"},
+        {"task": "t", "entrant": "b", "status": "failed", "summary.outcomes": None},
+    ]
+    curves = learning_curves(rows)
+    assert list(curves) == ["t"] and list(curves["t"]) == ["a"]
+    assert curves["t"]["a"].tolist() == [0.0, 0.5, 1.0]

@@ -13,7 +13,7 @@ import numpy as np
 from animat.compare import tartarus
 from animat.runfolder import atomic_write
 
-__all__ = ["cell_text", "leaderboard", "tartarus_rows", "write_report"]
+__all__ = ["cell_text", "leaderboard", "learning_curves", "tartarus_rows", "write_report"]
 
 #: Why a metric of a finished cell can be empty.
 EMPTY = {
@@ -170,6 +170,56 @@ def _bars(out: Path, cells: list[dict[str, Any]], tasks: list[str], metric: str,
 BASELINES = ("RandomWalk", "animat.compare.baselines:Oracle")
 
 
+def learning_curves(rows: list[dict[str, Any]]) -> dict[str, dict[str, np.ndarray]]:
+    """Per task and entrant, the fraction of runs whose k-th trial reached the goal
+    (NaN where fewer runs had that many trials): success by trial."""
+    curves: dict[str, dict[str, list[list[bool]]]] = {}
+    for r in rows:
+        outcomes = r.get("summary.outcomes")
+        if isinstance(outcomes, str):  # a sweep's table holds lists as JSON text
+            outcomes = json.loads(outcomes)
+        if r.get("status") != "ok" or not isinstance(outcomes, list) or not outcomes:
+            continue
+        curves.setdefault(r["task"], {}).setdefault(r["entrant"], []).append(outcomes)
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for task, entrants in curves.items():
+        out[task] = {}
+        for entrant, runs in entrants.items():
+            n = max(len(o) for o in runs)
+            grid = np.full((len(runs), n), np.nan)
+            for i, o in enumerate(runs):
+                grid[i, : len(o)] = o
+            out[task][entrant] = np.nanmean(grid, axis=0)
+    return out
+
+
+def _curves_figure(out: Path, rows: list[dict[str, Any]], tasks: list[str]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    curves = learning_curves(rows)
+    tasks = [t for t in tasks if t in curves]
+    if not tasks:
+        return
+    fig, axes = plt.subplots(1, len(tasks), figsize=(max(8.0, 4.6 * len(tasks)), 3.8))
+    for ax, task in zip(np.atleast_1d(axes), tasks, strict=True):
+        for entrant, curve in sorted(curves[task].items()):
+            ls = ":" if any(entrant.startswith(b) for b in ("RandomWalk", "Oracle")) else "-"
+            ax.plot(np.arange(1, len(curve) + 1), curve, ls, marker="o", ms=3, label=entrant)
+        ax.set_xlabel("trial")
+        ax.set_ylabel("runs reaching the goal (fraction)")
+        ax.set_ylim(-0.05, 1.05)
+        ax.set_title(task)
+    np.atleast_1d(axes)[-1].legend(fontsize=6, loc="best")
+    fig.suptitle("success by trial (learning curves; dotted: baselines)")
+    fig.tight_layout()
+    path = out / "figures" / "learning_curves.png"
+    atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=150, format="png"))
+    plt.close(fig)
+
+
 def _tartarus_figure(out: Path, rows: list[dict[str, Any]]) -> None:
     import matplotlib
 
@@ -221,4 +271,5 @@ def write_report(
         ("path_ratio", "path length / shortest path into the goal"),
     ):
         _bars(out, table_cells, definition["tasks"], metric, label)
+    _curves_figure(out, rows, definition["tasks"])
     return table
