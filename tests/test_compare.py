@@ -245,3 +245,40 @@ def test_learning_curves_are_the_fraction_of_runs_succeeding_at_each_trial():
     curves = learning_curves(rows)
     assert list(curves) == ["t"] and list(curves["t"]) == ["a"]
     assert curves["t"]["a"].tolist() == [0.0, 0.5, 1.0]
+
+
+def test_two_needs_alternates_the_motivating_need(tmp_path):
+    """Each need's trials end at its own goal; a brain without motivations is n/a; the
+    comparison gives the brains the two drives the task needs."""
+    sets = ["protocol.explore_s=60", "protocol.trials=4", "protocol.timeout_s=60"]
+    oracle = run(
+        "compare-two-needs",
+        brain={"class": "animat.compare.baselines:Oracle"},
+        sets=sets,
+        progress=False,
+    )
+    assert oracle["success_rate"] == 1.0 and oracle["trials"] == 4
+    assert oracle["goals"][0] != oracle["goals"][1]
+    with pytest.raises(animat.ParameterError, match="no motivations"):
+        run(
+            "compare-two-needs",
+            brain={"class": "compare_helpers:Beeline"},
+            sets=sets,
+            progress=False,
+        )
+    table = compare(
+        tasks=["two-needs"],
+        brains=["TransitionBrain/landmarks", "MapBrain/landmarks", "SurvivalBrain"],
+        seeds="0:1",
+        sets={"two-needs": sets},
+        workers=1,
+        out=tmp_path / "needs",
+        progress=False,
+        figures=False,
+    ).to_pylist()
+    status = {c["entrant"]: c["status"] for c in table}
+    assert status == {
+        "TransitionBrain/landmarks": "ok",
+        "MapBrain/landmarks": "ok",
+        "SurvivalBrain": "n/a",
+    }, table

@@ -4,6 +4,7 @@
 - `tasks`: the task protocols (latent learning then homing, a goal behind a wall, the
   Tartarus maze), registered as experiments `compare-TASK`; `goal_moved`: the goal
   moved after the first trials; `new_obstacle`: a wall put across the learned way;
+  `two_needs`: two goals, the trials alternating the motivating need;
 - `adapters`: how each brain class is driven, and the interface it declares;
 - `baselines`: the oracle (the ceiling; `RandomWalk` is the floor);
 - `tartarus`: the maze of de Cothi et al. 2022 and its published measures;
@@ -13,6 +14,7 @@
 from animat.compare import goal_moved as _goal_moved  # noqa: F401  (registers it)
 from animat.compare import new_obstacle as _new_obstacle  # noqa: F401  (registers it)
 from animat.compare import tasks as _tasks  # noqa: F401  (registers the tasks)
+from animat.compare import two_needs as _two_needs  # noqa: F401  (registers it)
 from animat.compare.adapters import ADAPTERS, Adapter, register
 from animat.compare.baselines import Oracle
 from animat.compare.suite import DEFAULT_BRAINS, ENTRANTS, compare

@@ -38,16 +38,26 @@ class Adapter:
     """The comparison's view of a brain; the base drives a brain that learns nothing."""
 
     implements: ClassVar[frozenset[str]] = frozenset({"reset"})
+    #: A baseline (floor or ceiling) runs every task, motivations or not.
+    baseline: ClassVar[bool] = False
 
     def __init__(self, run: Any, brain: Any) -> None:
         self.run = run
         self.brain = brain
         self.goal: tuple[float, float] | None = None
+        self.goals: list[tuple[float, float]] = []
 
     @classmethod
     def unable(cls, task: str) -> str | None:
         """Why `task` cannot run this brain, or None when it can."""
+        if task == "two-needs" and "motivation" not in cls.implements and not cls.baseline:
+            return "has no motivations to choose between two goals"
         return None
+
+    @classmethod
+    def brain_for(cls, task: str) -> dict[str, Any]:
+        """Brain parameters `task` needs (e.g. two drives for two needs)."""
+        return {}
 
     def walker(self) -> Any:
         """What walks in the unrewarded phase: the brain itself when it learns from the
@@ -85,6 +95,13 @@ class Adapter:
         """The arena changed (an obstacle was added); a brain learns of it by moving in it,
         so by default nothing is done."""
 
+    def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
+        """Makes each need's goal known ((x, y), zone index), need k as motivation k."""
+        self.goals = [g for g, _ in goals]
+
+    def motivate_need(self, world: World, need: int) -> None:
+        """Motivates the brain by need `need` alone (before a trial)."""
+
     def memory_bytes(self) -> int | None:
         """The size of what the brain has learned (its saved state), if it can say."""
         to_json = getattr(self.brain, "to_json", None)
@@ -103,16 +120,22 @@ def _teleported(world: World, goal: tuple[float, float]) -> bool:
 class RandomWalkAdapter(Adapter):
     """The floor: a correlated random walk that ignores the goal."""
 
+    baseline = True
+
 
 class OracleAdapter(Adapter):
     """The ceiling: knows the true map (the geodesic distance field) and its pose."""
 
     implements = frozenset({"goal", "reset"})
+    baseline = True
 
     def set_goal(self, world: World, goal: tuple[float, float], zone: int | None) -> None:
         super().set_goal(world, goal, zone)
         res = 0.05
         self.brain.set_goal(goal, world.distance_field(goal, resolution=res), res)
+
+    def motivate_need(self, world: World, need: int) -> None:
+        self.set_goal(world, self.goals[need], None)
 
     def world_changed(self, world: World) -> None:
         # The true map is the ceiling's: it knows the change at once.
@@ -151,6 +174,21 @@ class TransitionAdapter(Adapter):
             self.brain.discover_goal(world)
         self.brain.motivate(0, 1.0)
 
+    @classmethod
+    def brain_for(cls, task: str) -> dict[str, Any]:
+        return {"drives": 2} if task == "two-needs" else {}
+
+    def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
+        super().set_needs(world, goals)
+        for k, (goal, _) in enumerate(goals):
+            if not _teleported(world, goal):
+                raise ArenaError(f"protocol.needs[{k}]: the robot does not fit at {goal}")
+            self.brain.discover_goal(world, k)
+
+    def motivate_need(self, world: World, need: int) -> None:
+        for k in range(len(self.goals)):
+            self.brain.motivate(k, 1.0 if k == need else 0.0)
+
 
 class MapAdapter(Adapter):
     """Paper 001's cognitive map of places: explores without motivation, the place it
@@ -170,6 +208,26 @@ class MapAdapter(Adapter):
             world.teleport(x, y, h)
             self.brain.learn_goal_place(world, 0, goal)
         self.brain.motivate(0, 1.0)
+
+    @classmethod
+    def brain_for(cls, task: str) -> dict[str, Any]:
+        return {"motivations": 2} if task == "two-needs" else {}
+
+    def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
+        super().set_needs(world, goals)
+        for k, (goal, _) in enumerate(goals):
+            if not _teleported(world, goal):
+                raise ArenaError(f"protocol.needs[{k}]: the robot does not fit at {goal}")
+            place, _ = self.brain.recognise(world)
+            if place is not None:
+                self.brain.set_goal(place, k)
+            for x, y, h in _around(world, goal):
+                world.teleport(x, y, h)
+                self.brain.learn_goal_place(world, k, goal)
+
+    def motivate_need(self, world: World, need: int) -> None:
+        for k in range(len(self.goals)):
+            self.brain.motivate(k, 1.0 if k == need else 0.0)
 
 
 def _around(world: World, goal: tuple[float, float]) -> list[tuple[float, float, float]]:
@@ -199,6 +257,21 @@ class PerAcAdapter(Adapter):
             self.brain.learn_place(world, 0, goal)
         self.brain.motivate(0, 1.0)
 
+    @classmethod
+    def brain_for(cls, task: str) -> dict[str, Any]:
+        return {"motivations": 2} if task == "two-needs" else {}
+
+    def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
+        super().set_needs(world, goals)
+        for k, (goal, _) in enumerate(goals):
+            for x, y, h in _around(world, goal):
+                world.teleport(x, y, h)
+                self.brain.learn_place(world, k, goal)
+
+    def motivate_need(self, world: World, need: int) -> None:
+        for k in range(len(self.goals)):
+            self.brain.motivate(k, 1.0 if k == need else 0.0)
+
 
 class SurvivalAdapter(Adapter):
     """Paper 001's survival animat: its cognitive map is driven by eq 4's needs."""
@@ -207,6 +280,11 @@ class SurvivalAdapter(Adapter):
 
     @classmethod
     def unable(cls, task: str) -> str | None:
+        if task == "two-needs":
+            return (
+                "its needs are eq 4's internal levels, which this task does not set yet (its "
+                "navigation is MapBrain's, which runs here)"
+            )
         return (
             "drives its map by three needs (food, water, rest zones, eq 4); a one-goal task "
             "has no needs to satisfy (its navigation is MapBrain's, which runs here)"

@@ -24,6 +24,7 @@ EMPTY = {
     "timing.ms_per_sim_s": "nothing was simulated",
     "reliable_after": "never reached reliably",
     "old_goal_visits": "every shortest way led past it",
+    "wrong_goal": "every shortest way led past it",
 }
 
 
@@ -44,7 +45,7 @@ def _table(out: Path, name: str, records: list[dict[str, Any]]) -> Any:
 
 
 def _number(x: float, metric: str) -> str:
-    if metric in ("success_rate", "success_before", "old_goal_visits"):
+    if metric in ("success_rate", "success_before", "old_goal_visits", "wrong_goal"):
         return f"{100 * x:.0f} %"
     if metric in ("timing.ms_per_sim_s", "memory_kb"):
         return f"{x:.3g}"

@@ -84,6 +84,7 @@ TASK_METRICS: dict[str, dict[str, str]] = {
         "reliable_after": "trials until reliable",
         "old_goal_visits": "detours by the old goal",
     },
+    "two-needs": {"wrong_goal": "detours by the other need's goal"},
     "new-obstacle": {
         "success_before": "success before the obstacle",
         "detour_m": "detour (m)",
@@ -244,7 +245,11 @@ def _run_all(
             if reason is not None:
                 rows.append(_na_row(task, entrant, spec, reason))
                 continue
-            brain_sets = [f"brain.{k}={toml_value(v)}" for k, v in spec.items()]
+            # What the task needs at least (two drives for two needs) over the entrant's own.
+            needed = dict(spec)
+            for k, v in adapter_class(spec["class"]).brain_for(task).items():
+                needed[k] = max(v, needed.get(k, v))
+            brain_sets = [f"brain.{k}={toml_value(v)}" for k, v in needed.items()]
             for arena in definition["arenas"][task]:
                 for seed in definition["seeds"]:
                     sets = [*definition["sets"][task], *brain_sets, f"arena={toml_value(arena)}"]

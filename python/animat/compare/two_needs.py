@@ -1,0 +1,116 @@
+"""The comparison's `two-needs` task (paper 001's t-maze and survival, in any arena with
+two zones): after a walk without reward each of two needs (`protocol.needs`, zone kinds or
+names: food and water by default) is given its goal, its zone, as at a discovery; then the
+trials alternate the need the brain is motivated by, each from a start at least
+`min_start_distance` m from that need's goal, and succeed on reaching it.
+
+Measured: `success_rate` (the motivated need's goal reached), `wrong_goal` (the fraction of
+trials that passed by the other need's goal on the way, among those whose shortest way
+does not lead past it), `path_ratio`, `spl`, `time_to_goal_s`, `learning_min`
+(simulated minutes of trials before the first success). A brain without motivations
+cannot choose between the two and is n/a; `RandomWalk` and the oracle run as floor and
+ceiling.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+from pydantic import Field
+
+from animat._animat import ParameterError
+from animat.compare.adapters import adapter_class
+from animat.compare.goal_moved import _passed, _relearning_min
+from animat.compare.tasks import TaskProtocol, _goal_zone, _register, measures
+from animat.experiments.trials import draw_starts, run_trials
+
+__all__ = ["TwoNeedsProtocol"]
+
+
+class TwoNeedsProtocol(TaskProtocol):
+    """Two goals, one per need; trials alternating the need."""
+
+    needs: tuple[str, str] = Field(
+        ("food", "water"), description="the two needs' goal zones (kinds or names)"
+    )
+    trials: int = Field(8, gt=0, le=256, description="trials, alternating the needs")
+    timeout_s: float = Field(180.0, gt=0, le=3600, description="longest trial (s, simulated)")
+    min_start_distance: float = Field(
+        1.5, ge=0, le=50, description="starts are this far from the goal at least (m, geodesic)"
+    )
+
+
+@_register(
+    "two-needs",
+    summary="comparison task: two goals, one per need; trials alternate the motivating need",
+    protocol=TwoNeedsProtocol,
+    arena="survival",
+    needs="two goal zones, one per need (protocol.needs: food and water by default)",
+    arenas=("survival",),
+    full=("survival", "t-maze"),
+)
+def two_needs(run: Any) -> dict[str, Any]:
+    """Walk, each need's goal made known, trials alternating the need."""
+    p: TwoNeedsProtocol = run.protocol
+    name = run.config.brain["class"]
+    adapter_type = adapter_class(name)
+    reason = adapter_type.unable("two-needs")
+    if reason is not None:
+        raise ParameterError(f"brain.class: {name} cannot run two-needs: {reason}")
+    goals = [_goal_zone(run.arena, need) for need in p.needs]
+    if goals[0][0] == goals[1][0]:
+        raise ParameterError(f"protocol.needs: {p.needs[0]!r} and {p.needs[1]!r} are one zone")
+    world = run.world()
+    adapter = adapter_type(run, run.brain())
+    t0 = time.perf_counter()
+    parts = adapter.explore(world, int(round(p.explore_s / world.dt)), None)
+    walked = sum(len(t) for t in parts)
+    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
+    adapter.set_needs(world, goals)
+    outcomes, wrong, blocked = [], [], []
+    for k in range(p.trials):
+        need = k % 2
+        goal, other = goals[need][0], goals[1 - need][0]
+        start = draw_starts(world, goal, 1, run.rng, min_distance=p.min_start_distance, among=walk)[
+            0
+        ]
+        done, traces = run_trials(
+            run,
+            world,
+            adapter.brain,
+            [start],
+            goal,
+            radius=p.goal_radius,
+            timeout_s=p.timeout_s,
+            before=lambda brain, world, _, need=need: adapter.motivate_need(world, need),
+            phase="",
+        )
+        outcomes += done
+        straight = float(np.hypot(start[0] - goal[0], start[1] - goal[1]))
+        blocked.append(done[0].geodesic_m > straight + 0.05)
+        past = world.geodesic_distance(start[:2], other) + world.geodesic_distance(other, goal)
+        if past > done[0].geodesic_m + 2 * p.goal_radius:
+            wrong.append(_passed(traces[0], other, p.goal_radius))
+    elapsed = time.perf_counter() - t0
+    sim_s = walked * world.dt + sum(o.time_s for o in outcomes)
+    return {
+        "task": "two-needs",
+        "brain": name,
+        "front_end": str(run.config.brain.get("front_end", "")),
+        "interface": ",".join(sorted(adapter.implements)),
+        "arena": run.arena.name,
+        "seed": run.config.seed,
+        "goals": [list(g[0]) for g in goals],
+        "trials": len(outcomes),
+        **measures(outcomes, p.goal_radius, goals[0][0]),
+        "blocked_fraction": float(np.mean(blocked)),
+        "wrong_goal": float(np.mean(wrong)) if wrong else None,
+        "learning_min": _relearning_min(outcomes),
+        "explore_min": walked * world.dt / 60.0,
+        "memory_kb": (m / 1024.0) if (m := adapter.memory_bytes()) is not None else None,
+        "outcomes": [o.success for o in outcomes],
+        "timing.wall_s": elapsed,
+        "timing.ms_per_sim_s": 1000.0 * elapsed / sim_s if sim_s > 0 else None,
+    }
