@@ -359,6 +359,19 @@ impl Brain for FollowPersonBrain {
         }
     }
 
+    /// The GNG neurons' activities (eq 5) for the robot seen by the ceiling camera where
+    /// it stands, as one particle of weight 1 (all 0 where the camera does not see it);
+    /// `None` before the map's first neurons.
+    fn place_units(&mut self, senses: &Senses) -> Option<Vec<f32>> {
+        let gng = self.gng.as_ref()?;
+        let mut out = Vec::new();
+        match senses.ceiling.and_then(|c| c.robot) {
+            Some(px) => gng.activities(&[px], &[1.0], &mut out),
+            None => gng.activities(&[], &[], &mut out),
+        }
+        Some(out)
+    }
+
     fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
         let dt = senses.dt as f32;
         let det = senses.ceiling.unwrap_or_default();

@@ -144,3 +144,33 @@ fn bad_parameters_name_the_field() {
     let e = FollowPersonBrain::new(p, 0).unwrap_err().to_string();
     assert!(e.starts_with("block_cone"), "{e}");
 }
+
+#[test]
+fn place_units_are_the_gng_neurons_seeing_the_robot_where_it_stands() {
+    let mut b = FollowPersonBrain::new(FollowParams::default(), 3).unwrap();
+    assert!(b.place_units(&senses(0.0, [100.0, 200.0], [0.0, 0.0])).is_none());
+    let mut b = mapped(3);
+    let nodes: Vec<[f32; 2]> = {
+        let g = b.gng.as_ref().unwrap();
+        g.nodes().iter().filter(|n| n.alive).map(|n| n.position).collect()
+    };
+    // The robot seen on a neuron: that neuron is the most active one.
+    let on = nodes[0];
+    let units = b.place_units(&senses(0.0, [0.0, 0.0], on)).unwrap();
+    let slots = b.gng.as_ref().unwrap().nodes().len();
+    assert_eq!(units.len(), slots);
+    let best = units
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(i, _)| i)
+        .unwrap();
+    let g = b.gng.as_ref().unwrap();
+    assert_eq!(g.nodes()[best].position, on);
+    // Far from every neuron (they lie along y = 200) and unseen: nothing fires.
+    let far = b.place_units(&senses(0.0, [0.0, 0.0], [320.0, 470.0])).unwrap();
+    assert!(far.iter().all(|&a| a < 1e-3), "{far:?}");
+    let mut unseen = senses(0.0, [0.0, 0.0], [0.0, 0.0]);
+    unseen.ceiling.as_mut().unwrap().robot = None;
+    assert!(b.place_units(&unseen).unwrap().iter().all(|&a| a == 0.0));
+}
