@@ -49,7 +49,7 @@ class TwoNeedsProtocol(TaskProtocol):
     arena="survival",
     needs="two goal zones, one per need (protocol.needs: food and water by default)",
     arenas=("survival",),
-    full=("survival", "t-maze"),
+    full=("survival", "generated:clutter:1:zones=food+water"),
 )
 def two_needs(run: Any) -> dict[str, Any]:
     """Walk, each need's goal made known, trials alternating the need."""
@@ -63,7 +63,12 @@ def two_needs(run: Any) -> dict[str, Any]:
     if goals[0][0] == goals[1][0]:
         raise ParameterError(f"protocol.needs: {p.needs[0]!r} and {p.needs[1]!r} are one zone")
     world = run.world()
-    adapter = adapter_type(run, run.brain())
+    # Two drives (or motivations) at least, whatever the configuration gave.
+    needed = {
+        k: max(v, run.config.brain.get(k, v))
+        for k, v in adapter_type.brain_for("two-needs").items()
+    }
+    adapter = adapter_type(run, run.brain(**needed))
     t0 = time.perf_counter()
     parts = adapter.explore(world, int(round(p.explore_s / world.dt)), None)
     walked = sum(len(t) for t in parts)

@@ -148,11 +148,17 @@ fn bad_parameters_name_the_field() {
 #[test]
 fn place_units_are_the_gng_neurons_seeing_the_robot_where_it_stands() {
     let mut b = FollowPersonBrain::new(FollowParams::default(), 3).unwrap();
-    assert!(b.place_units(&senses(0.0, [100.0, 200.0], [0.0, 0.0])).is_none());
+    assert!(b
+        .place_units(&senses(0.0, [100.0, 200.0], [0.0, 0.0]))
+        .is_none());
     let mut b = mapped(3);
     let nodes: Vec<[f32; 2]> = {
         let g = b.gng.as_ref().unwrap();
-        g.nodes().iter().filter(|n| n.alive).map(|n| n.position).collect()
+        g.nodes()
+            .iter()
+            .filter(|n| n.alive)
+            .map(|n| n.position)
+            .collect()
     };
     // The robot seen on a neuron: that neuron is the most active one.
     let on = nodes[0];
@@ -168,7 +174,9 @@ fn place_units_are_the_gng_neurons_seeing_the_robot_where_it_stands() {
     let g = b.gng.as_ref().unwrap();
     assert_eq!(g.nodes()[best].position, on);
     // Far from every neuron (they lie along y = 200) and unseen: nothing fires.
-    let far = b.place_units(&senses(0.0, [0.0, 0.0], [320.0, 470.0])).unwrap();
+    let far = b
+        .place_units(&senses(0.0, [0.0, 0.0], [320.0, 470.0]))
+        .unwrap();
     assert!(far.iter().all(|&a| a < 1e-3), "{far:?}");
     let mut unseen = senses(0.0, [0.0, 0.0], [0.0, 0.0]);
     unseen.ceiling.as_mut().unwrap().robot = None;
