@@ -152,6 +152,24 @@ def test_mapping_grows_the_map_while_the_robot_stands():
     )
 
 
+def test_the_gng_neurons_have_rate_maps_through_the_ceiling_camera():
+    from animat.cells import brain_rate_map
+
+    world, brain = _mapped_brain()
+    maps = brain_rate_map(world, brain, 0.25)
+    nodes = brain.nodes()
+    assert maps.shape[0] >= len(nodes) > 2
+    free = np.isfinite(maps[0])
+    assert free.any()
+    # Each neuron fires somewhere in the arena, most where the camera sees the robot on
+    # it, and not everywhere: fields, not constants.
+    peaks = np.nanmax(maps, axis=(1, 2))
+    alive = peaks > 0
+    assert alive.sum() >= len(nodes) // 2
+    for k in np.flatnonzero(alive)[:5]:
+        assert np.nanmin(maps[k]) < 0.1 * peaks[k]
+
+
 def test_save_load_identical_and_continues_identically(tmp_path):
     world, brain = _mapped_brain(600)
     brain.set_mode("approach")

@@ -1480,11 +1480,13 @@ CellPopulation = (
 
 def brain_rate_map(
     world: World,
-    brain: TransitionBrain | PerAcBrain | MapBrain,
+    brain: TransitionBrain | PerAcBrain | MapBrain | FollowPersonBrain,
     resolution: float = 0.05,
     *,
     heading: float = 0.0,
 ) -> npt.NDArray[np.float32]:
     """The activities of `brain`'s place-like units at every free point of `world` at
     `resolution` (m) and `heading` (rad): an array (units, rows, columns), NaN off the free
-    space. The robot is put back where it stood."""
+    space. The units: the place cells of TransitionBrain, PerAcBrain and MapBrain; the GNG
+    neurons of FollowPersonBrain (eq 5, the robot seen by the ceiling camera where it
+    stands; the arena needs the camera). The robot is put back where it stood."""
