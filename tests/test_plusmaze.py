@@ -150,6 +150,25 @@ def test_the_brain_runs_a_trial_in_the_loop_and_stops():
     assert e.value.field == "platform_zone" and "of kind arm" in str(e.value)
 
 
+def test_ca1_has_rate_maps_over_the_maze():
+    from animat.cells import brain_rate_map
+
+    world = animat.World(animat.Arena.preset("plus-maze-front"), seed=0)
+    b = HippocampusBrain(seed=0, platform_zone=0)
+    animat.simulate(world, b, 3000, progress=False)  # one trial: its views sample HMAX
+    saved = b.to_json()
+    maps = brain_rate_map(world, b, 0.5)
+    assert b.to_json() == saved, "mapping changed the brain"
+    ca1 = maps.shape[0]
+    assert ca1 > 100
+    peaks = np.nanmax(maps, axis=(1, 2))
+    assert (peaks > 0).any(), "CA1 silent over the whole maze"
+    # Views differ over the maze: CA1 is not one pattern everywhere.
+    free = np.isfinite(maps[0])
+    patterns = maps[:, free].T
+    assert len({tuple(np.round(p, 4)) for p in patterns}) > 1
+
+
 def _views(seed):
     rng = np.random.default_rng(seed)
     return [rng.integers(0, 255, size=(48, 64, 3), dtype=np.uint8) for _ in range(3)]

@@ -1480,7 +1480,7 @@ CellPopulation = (
 
 def brain_rate_map(
     world: World,
-    brain: TransitionBrain | PerAcBrain | MapBrain | FollowPersonBrain,
+    brain: TransitionBrain | PerAcBrain | MapBrain | FollowPersonBrain | HippocampusBrain,
     resolution: float = 0.05,
     *,
     heading: float = 0.0,
@@ -1489,4 +1489,6 @@ def brain_rate_map(
     `resolution` (m) and `heading` (rad): an array (units, rows, columns), NaN off the free
     space. The units: the place cells of TransitionBrain, PerAcBrain and MapBrain; the GNG
     neurons of FollowPersonBrain (eq 5, the robot seen by the ceiling camera where it
-    stands; the arena needs the camera). The robot is put back where it stood."""
+    stands; the arena needs the camera); CA1 of HippocampusBrain (the network settled on
+    the view there, from rest, without learning, on a copy of the brain). The robot is put
+    back where it stood."""

@@ -16,8 +16,8 @@ the trace channel `cells.<name>` (and so in Rerun recordings).
 100
 
 `brain_rate_map(world, brain)` maps a brain's place-like units (the place cells of
-`TransitionBrain`, `PerAcBrain`, `MapBrain`, the GNG neurons of `FollowPersonBrain`) the
-same way.
+`TransitionBrain`, `PerAcBrain`, `MapBrain`, the GNG neurons of `FollowPersonBrain`, CA1
+of `HippocampusBrain`) the same way.
 """
 
 from __future__ import annotations

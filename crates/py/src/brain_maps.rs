@@ -77,7 +77,8 @@ fn brain_map(
 }
 
 /// Activities of `brain`'s place-like units (the place cells of TransitionBrain, PerAcBrain,
-/// MapBrain; FollowPersonBrain's GNG neurons seeing the robot through the ceiling camera)
+/// MapBrain; FollowPersonBrain's GNG neurons seeing the robot through the ceiling camera;
+/// HippocampusBrain's CA1 for the view there)
 /// over the free space the robot of `world` can reach: an array (units, rows,
 /// columns) laid out as `rate_map`'s, NaN off the free space. Computed in Rust with the
 /// GIL released, point by point (the robot senses at each); without learning. The robot
@@ -95,7 +96,7 @@ pub fn brain_rate_map<'py>(
         return Err(Error::parameter(
             "brain",
             "must be a native brain with place-like units (TransitionBrain, PerAcBrain, \
-             MapBrain, FollowPersonBrain)",
+             MapBrain, FollowPersonBrain, HippocampusBrain)",
         )
         .into());
     }

@@ -242,6 +242,19 @@ impl Brain for HippocampusBrain {
         self.check_arena_for(arena)
     }
 
+    /// CA1's place-like units: their activity for the view where the robot stands
+    /// ([`HippocampusBrain::ca1_probe`]).
+    fn place_units(&mut self, senses: &Senses) -> Option<Vec<f32>> {
+        self.ca1_probe(senses.camera.as_ref()?, senses.compass)
+    }
+
+    fn place_needs(&self) -> Needs {
+        Needs {
+            camera: true,
+            ..Needs::default()
+        }
+    }
+
     fn finished(&self) -> bool {
         self.trial.phase == Phase::Done
     }

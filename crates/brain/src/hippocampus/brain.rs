@@ -337,6 +337,19 @@ impl HippocampusBrain {
         }
     }
 
+    /// CA1's activity for `image` seen at `compass` (rad), probed on a copy: from rest,
+    /// perceived without sampling prototypes, the network's cycles per input run without
+    /// learning. `None` if the image is refused. Nothing of `self` changes.
+    pub fn ca1_probe(&self, image: &Image, compass: f64) -> Option<Vec<f32>> {
+        let mut probe = self.clone();
+        probe.network.reset_activity();
+        probe.views_seen = probe.views_seen.max(probe.params.prototype_views);
+        probe.perceive(image, compass).ok()?;
+        let n = probe.network.cycles_per_input() as usize;
+        probe.run_cycles(n, None);
+        probe.network.activity("CA1").ok().map(<[f32]>::to_vec)
+    }
+
     /// Forgets the decision under way (the views summed so far) and the network's
     /// activity; keeps what was learned. (`Brain::reset` also starts a new trial.)
     pub fn forget_decision(&mut self) {

@@ -99,3 +99,29 @@ fn a_description_without_the_areas_is_refused_by_name() {
     .to_string();
     assert!(e.starts_with("prototypes"), "{e}");
 }
+
+#[test]
+fn ca1_probes_change_nothing_and_tell_views_apart() {
+    let mut b = HippocampusBrain::paper003(small());
+    let (east, north) = (card([200, 40, 40], 20), card([40, 60, 200], 10));
+    b.view(&east, 0.0, true).unwrap();
+    b.view(&north, 90f64.to_radians(), true).unwrap();
+    let before = b.clone();
+    let a = b.ca1_probe(&east, 0.0).unwrap();
+    let again = b.ca1_probe(&east, 0.0).unwrap();
+    assert_eq!(a, again, "a probe starts from rest each time");
+    assert_eq!(b, before, "nothing of the brain changed");
+    let n = b.network().activity("CA1").unwrap().len();
+    assert_eq!(a.len(), n);
+    assert!(a.iter().any(|&x| x > 0.0), "CA1 silent");
+    let other = b.ca1_probe(&north, 90f64.to_radians()).unwrap();
+    assert_ne!(a, other, "two views, two CA1 patterns");
+    // Through the Brain trait: the camera image of the senses, none without one.
+    let mut s = crate::senses::Senses {
+        camera: Some(east.clone()),
+        ..Default::default()
+    };
+    assert_eq!(crate::brain::Brain::place_units(&mut b, &s), Some(a));
+    s.camera = None;
+    assert_eq!(crate::brain::Brain::place_units(&mut b, &s), None);
+}
