@@ -153,23 +153,15 @@ def homing_figure(
 
 def place_fields_figure(run: Any, world: Any, brain: Any, places: np.ndarray, n: int = 21):
     """Place-cell activity over the arena: the cells recruited nearest to a regular 5 × 5
-    grid (Fig. 3), each sampled on an n × n grid of free poses."""
+    grid (Fig. 3), each mapped over the reachable free space on a grid of about n × n
+    cells (`animat.cells.brain_rate_map`, in Rust, without learning)."""
     import matplotlib.pyplot as plt
 
+    from animat.cells import brain_rate_map
+
     w, h = run.arena.size
-    xs, ys = np.linspace(0.2, w - 0.2, n), np.linspace(0.2, h - 0.2, n)
-    saved = world.pose
-    count = int(brain.place_count)
-    maps = np.full((count, n, n), np.nan, dtype=np.float32)
-    with run.progress.phase("place fields", n * n, unit="pose") as update:
-        for i, y in enumerate(ys):
-            for j, x in enumerate(xs):
-                if world.is_free(x, y):
-                    world.teleport(x, y, 0.0)
-                    a = brain.place_activities(world)
-                    maps[: len(a), i, j] = a[:count]
-                update(i * n + j + 1)
-    world.teleport(*saved)
+    res = max(w, h) / n
+    maps = brain_rate_map(world, brain, res)
     grid = [
         (gx, gy)
         for gy in np.linspace(h * 0.85, h * 0.15, 5)
@@ -186,9 +178,11 @@ def place_fields_figure(run: Any, world: Any, brain: Any, places: np.ndarray, n:
         if len(places) == 0:
             continue
         k = int(np.argmin(np.hypot(places[:, 0] - gx, places[:, 1] - gy)))
-        image = ax.imshow(
-            maps[k], origin="lower", extent=(0, w, 0, h), vmin=0, vmax=1, cmap="viridis"
-        )
+        if k >= len(maps):
+            continue
+        ny, nx = maps.shape[1:]
+        extent = (0, nx * res, 0, ny * res)
+        image = ax.imshow(maps[k], origin="lower", extent=extent, vmin=0, vmax=1, cmap="viridis")
         ax.plot(*places[k], "w+", ms=6)
         ax.set_title(f"cell {k}", fontsize=7)
     for ax in axes[-1]:
