@@ -1,6 +1,8 @@
 //! The free space reachable from the robot's start: a flood fill of a fine grid, so
 //! that a region sealed off by walls or outside a polygon outline is never "free"
-//! (`World::is_free`, `World::free_grid`, hence coverage and geodesic distances).
+//! (`World::is_free`, `World::free_grid`, hence coverage and geodesic distances). Filled
+//! again after an obstacle is added, from the start and from where the robot stands
+//! then (an obstacle may cover the start).
 
 use crate::geodesic::FreeGrid;
 use crate::limits::MAX_GRID_CELLS;
@@ -22,12 +24,13 @@ pub struct Reach {
 
 impl Reach {
     /// Flood-fills the cells of an arena of `size` (m) where a robot of `radius` fits
-    /// (`fits(x, y)`) from the free cell nearest to `start` (none reached if no free cell
-    /// lies within two cells).
+    /// (`fits(x, y)`) from the free cell nearest to `start` and to each of `also` (a
+    /// point with no free cell within two cells seeds nothing).
     pub fn new(
         size: [f64; 2],
         radius: f64,
         start: [f64; 2],
+        also: &[[f64; 2]],
         fits: impl Fn(f64, f64) -> bool,
     ) -> Self {
         let most = (MAX_GRID_CELLS / 16) as f64;
@@ -35,10 +38,18 @@ impl Reach {
             .min(REACH_RESOLUTION)
             .max((size[0] * size[1] / most).sqrt());
         let grid = FreeGrid::new(size, resolution, fits);
-        let reached = match grid.nearest_free(start[0], start[1]) {
-            Some(c) => grid.reachable(c),
-            None => vec![false; grid.free.len()],
-        };
+        let mut reached = vec![false; grid.free.len()];
+        for p in std::iter::once(&start).chain(also) {
+            let Some(c) = grid.nearest_free(p[0], p[1]) else {
+                continue;
+            };
+            if reached[c] {
+                continue;
+            }
+            for (r, new) in reached.iter_mut().zip(grid.reachable(c)) {
+                *r |= new;
+            }
+        }
         Self {
             grid,
             reached,
@@ -96,7 +107,7 @@ mod tests {
                 && !((2.6..=3.4).contains(&x) && (0.6..=1.4).contains(&y));
             !in_box_wall
         };
-        let r = Reach::new([4.0, 2.0], 0.15, [1.0, 1.0], fits);
+        let r = Reach::new([4.0, 2.0], 0.15, [1.0, 1.0], &[], fits);
         assert!(r.contains(1.0, 1.0));
         assert!(r.contains(3.9, 1.9));
         assert!(!r.contains(3.0, 1.0));
@@ -108,8 +119,20 @@ mod tests {
     }
 
     #[test]
+    fn a_second_seed_adds_its_region() {
+        // Two halves of a 4 × 2 m room split at x = 2: seeded in both, both are reached.
+        let fits = |x: f64, _: f64| (x - 2.0).abs() > 0.1;
+        let one = Reach::new([4.0, 2.0], 0.15, [1.0, 1.0], &[], fits);
+        let both = Reach::new([4.0, 2.0], 0.15, [1.0, 1.0], &[[3.0, 1.0]], fits);
+        assert!(!one.contains(3.0, 1.0) && both.contains(3.0, 1.0) && both.contains(1.0, 1.0));
+        // A seed inside an obstacle seeds nothing.
+        let none = Reach::new([4.0, 2.0], 0.15, [2.0, 1.0], &[], fits);
+        assert_eq!(none.cells().0, 0);
+    }
+
+    #[test]
     fn a_huge_arena_gets_coarser_cells() {
-        let r = Reach::new([1000.0, 1000.0], 0.15, [1.0, 1.0], |_, _| true);
+        let r = Reach::new([1000.0, 1000.0], 0.15, [1.0, 1.0], &[], |_, _| true);
         let (n, res) = r.cells();
         assert!(res > REACH_RESOLUTION);
         assert!(n <= MAX_GRID_CELLS / 16 + 2000);

@@ -320,17 +320,16 @@ impl World {
         self.robot_fits(x, y, true, CONTACT_TOLERANCE) && self.reach().contains(x, y)
     }
 
-    /// The free space reachable from the robot's start (the person is no obstacle in
-    /// it), computed on first use and shared by clones of the handle.
+    /// The free space reachable from the robot's start, and from where it stands when
+    /// this is computed (on first use, and again after an obstacle is added, which may
+    /// cover the start); the person is no obstacle in it.
     pub fn reach(&self) -> &std::sync::Arc<crate::reach::Reach> {
         self.reach.get_or_init(|| {
             let (size, radius) = (self.config.arena.size, self.config.robot.radius);
-            std::sync::Arc::new(crate::reach::Reach::new(
-                size,
-                radius,
-                self.start,
-                |x, y| self.robot_fits(x, y, false, CONTACT_TOLERANCE),
-            ))
+            let [x, y, _] = self.pose();
+            let fits = |x, y| self.robot_fits(x, y, false, CONTACT_TOLERANCE);
+            let reach = crate::reach::Reach::new(size, radius, self.start, &[[x, y]], fits);
+            std::sync::Arc::new(reach)
         })
     }
 
