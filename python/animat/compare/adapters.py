@@ -20,6 +20,7 @@ A user's Python class without an adapter gets `PythonAdapter`: it walks with its
 
 from __future__ import annotations
 
+import contextlib
 from typing import Any, ClassVar
 
 import numpy as np
@@ -90,6 +91,14 @@ class Adapter:
         if not _teleported(world, goal):
             raise ArenaError(f"protocol.move_distance: the robot does not fit at {goal}")
         self.set_goal(world, goal, None)
+
+    def training_s(self) -> float:
+        """Simulated seconds of experience the brain had outside the task (training)."""
+        return 0.0
+
+    def training_steps(self) -> int | None:
+        """Env steps of training outside the task (an RL baseline's budget), or None."""
+        return None
 
     def world_changed(self, world: World) -> None:
         """The arena changed (an obstacle was added); a brain learns of it by moving in it,
@@ -356,5 +365,12 @@ def register(class_name: str, adapter: type[Adapter]) -> None:
 
 
 def adapter_class(class_name: str) -> type[Adapter]:
-    """The adapter of a brain class: its own, or `PythonAdapter` for a user's class."""
+    """The adapter of a brain class: its own, or `PythonAdapter` for a user's class. A
+    `module:Class` not registered yet has its module imported first (a module may
+    register its classes' adapters when imported, as `animat.compare.rl` does)."""
+    if class_name not in ADAPTERS and ":" in class_name:
+        import importlib
+
+        with contextlib.suppress(ImportError):
+            importlib.import_module(class_name.split(":", 1)[0])
     return ADAPTERS.get(class_name, PythonAdapter)

@@ -185,7 +185,7 @@ def _episode(
     )
     wall = time.perf_counter() - t0
     learns = "explore" in adapter.implements
-    experience = walked * dt if learns else 0.0
+    experience = (walked * dt if learns else 0.0) + adapter.training_s()
     first = None
     for o in outcomes:
         if o.success:
@@ -209,6 +209,7 @@ def _episode(
         "explore_min": walked * dt / 60.0,
         "explore_coverage": world.coverage(walk, resolution=0.1) if len(walk) else 0.0,
         "memory_kb": memory / 1024.0 if memory is not None else None,
+        "training_env_steps": adapter.training_steps(),
         "outcomes": [o.success for o in outcomes],
         "timing.wall_s": wall,
         "timing.ms_per_sim_s": 1000.0 * wall / sim_s if sim_s > 0 else None,
