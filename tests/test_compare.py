@@ -282,3 +282,28 @@ def test_two_needs_alternates_the_motivating_need(tmp_path):
         "MapBrain/landmarks": "ok",
         "SurvivalBrain": "n/a",
     }, table
+
+
+def test_the_ppo_entrant_observes_what_the_env_observes():
+    """PPO acts in the trials on what it was trained on: its observation of the world's
+    senses is the env's, bit for bit (stable-baselines3 itself is not needed here)."""
+    from types import SimpleNamespace
+
+    from animat.compare.adapters import adapter_class
+    from animat.compare.rl import PPOAdapter, PPOPolicy
+    from animat.gym import VectorNavigate
+
+    assert adapter_class("animat.compare.rl:PPOPolicy") is PPOAdapter
+    assert PPOAdapter.unable("two-needs") and PPOAdapter.unable("homing") is None
+    goal = (1.5, 5.0)
+    env = VectorNavigate(1, goal=goal, observations=("range", "goal_vector"))
+    obs, _ = env.reset(seed=3)
+    world = env.worlds[0]
+    senses = world.sense(camera=False, landmarks=False)
+    policy = PPOPolicy(seed=2**40)
+    mine = policy.observation(SimpleNamespace(position=world.pose, range=senses.range), goal)
+    np.testing.assert_allclose(mine["goal_vector"], obs["goal_vector"][0], atol=1e-5)
+    np.testing.assert_array_equal(mine["range"], obs["range"][0])
+    assert policy.step(senses) == (0.0, 0.0)  # untrained: stands still
+    with pytest.raises(animat.ParameterError, match="timesteps"):
+        PPOPolicy(timesteps=0)

@@ -2,11 +2,9 @@
 `Oracle`, the ceiling, which knows the true map and its own pose and follows the shortest
 free path to the goal.
 
-The reinforcement-learning baseline (PPO from stable-baselines3, trained through the
-Gymnasium env `animat.gym`, as `examples/ppo_navigate.py` does) is not an entrant yet: it
-would register an adapter with `animat.compare.adapters.register` (its class name, the
-interface it implements, and its training budget in env steps as its learning time).
-Until then the table has no RL row.
+The reinforcement-learning baseline, PPO from stable-baselines3 trained through the
+Gymnasium env, is `animat.compare.rl.PPOPolicy` (the `rl` extra; run by
+`benchmarks/compare_ppo.py`, not by the tests).
 """
 
 from __future__ import annotations

@@ -96,18 +96,22 @@ class PPOPolicy:
     def reset(self) -> None:
         """Nothing to forget between trials."""
 
-    def step(self, senses: Any) -> tuple[float, float]:
-        """The policy's action for these senses (deterministic)."""
-        if self.model is None or self.goal is None:
-            return (0.0, 0.0)
+    def observation(self, senses: Any, goal: tuple[float, float]) -> dict[str, np.ndarray]:
+        """What the env would observe: the range readings, and the goal in the robot's
+        frame (x ahead, y to its left; m)."""
         x, y, h = senses.position
-        dx, dy = self.goal[0] - x, self.goal[1] - y
+        dx, dy = goal[0] - x, goal[1] - y
         c, s = np.cos(h), np.sin(h)
-        obs = {
+        return {
             "range": np.concatenate([np.asarray(v, np.float32) for v in senses.range.values()]),
             "goal_vector": np.array([c * dx + s * dy, -s * dx + c * dy], np.float32),
         }
-        action, _ = self.model.predict(obs, deterministic=True)
+
+    def step(self, senses: Any) -> tuple[float, float]:
+        """The policy's action for these senses (deterministic); still before training."""
+        if self.model is None or self.goal is None:
+            return (0.0, 0.0)
+        action, _ = self.model.predict(self.observation(senses, self.goal), deterministic=True)
         return (float(action[0]), float(action[1]))
 
 
