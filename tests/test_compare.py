@@ -280,7 +280,7 @@ def test_two_needs_alternates_the_motivating_need(tmp_path):
     assert status == {
         "TransitionBrain/landmarks": "ok",
         "MapBrain/landmarks": "ok",
-        "SurvivalBrain": "n/a",
+        "SurvivalBrain": "ok",
     }, table
 
 

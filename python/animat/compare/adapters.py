@@ -56,8 +56,9 @@ class Adapter:
         return None
 
     @classmethod
-    def brain_for(cls, task: str) -> dict[str, Any]:
-        """Brain parameters `task` needs (e.g. two drives for two needs)."""
+    def brain_for(cls, task: str, zones: list[int] | None = None) -> dict[str, Any]:
+        """Brain parameters `task` needs (e.g. two drives for two needs; `zones`, the
+        indices of the task's goal zones, when the task knows them)."""
         return {}
 
     def walker(self) -> Any:
@@ -184,7 +185,7 @@ class TransitionAdapter(Adapter):
         self.brain.motivate(0, 1.0)
 
     @classmethod
-    def brain_for(cls, task: str) -> dict[str, Any]:
+    def brain_for(cls, task: str, zones: list[int] | None = None) -> dict[str, Any]:
         return {"drives": 2} if task == "two-needs" else {}
 
     def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
@@ -219,7 +220,7 @@ class MapAdapter(Adapter):
         self.brain.motivate(0, 1.0)
 
     @classmethod
-    def brain_for(cls, task: str) -> dict[str, Any]:
+    def brain_for(cls, task: str, zones: list[int] | None = None) -> dict[str, Any]:
         return {"motivations": 2} if task == "two-needs" else {}
 
     def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
@@ -267,7 +268,7 @@ class PerAcAdapter(Adapter):
         self.brain.motivate(0, 1.0)
 
     @classmethod
-    def brain_for(cls, task: str) -> dict[str, Any]:
+    def brain_for(cls, task: str, zones: list[int] | None = None) -> dict[str, Any]:
         return {"motivations": 2} if task == "two-needs" else {}
 
     def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
@@ -283,17 +284,38 @@ class PerAcAdapter(Adapter):
 
 
 class SurvivalAdapter(Adapter):
-    """Paper 001's survival animat: its cognitive map is driven by eq 4's needs."""
+    """Paper 001's survival animat: its cognitive map is driven by eq 4's needs. On
+    *two needs* the task's two goal zones are its food and water sources (no nest, no
+    danger); it explores with its needs held (learning the sources as it passes them, as
+    `animat run survival` does), and a trial motivated by need k starts with that level
+    halfway between the viability floor and LT (seeking) and the others at their maximum
+    (sated: their goals repel)."""
 
     implements = frozenset({"explore", "goal", "motivation"})
 
     @classmethod
+    def brain_for(cls, task: str, zones: list[int] | None = None) -> dict[str, Any]:
+        if task != "two-needs" or zones is None:
+            return {}
+        return {"food": [zones[0]], "water": [zones[1]], "nest": [], "danger": []}
+
+    def explore(self, world: World, steps: int, zone: int | None) -> list[Trace]:
+        self.brain.set_living(False)
+        return super().explore(world, steps, zone)
+
+    def motivate_need(self, world: World, need: int) -> None:
+        e = self.brain.params["essentials"]
+        floor = e["viability"][0]
+        names = ("food", "water", "rest")
+        levels = [e[n]["max"] for n in names]
+        levels[need] = (max(floor, e[names[need]]["min"]) + e["lt"]) / 2
+        self.brain.set_levels(tuple(levels))
+        self.brain.set_living(True)
+
+    @classmethod
     def unable(cls, task: str) -> str | None:
         if task == "two-needs":
-            return (
-                "its needs are eq 4's internal levels, which this task does not set yet (its "
-                "navigation is MapBrain's, which runs here)"
-            )
+            return None
         return (
             "drives its map by three needs (food, water, rest zones, eq 4); a one-goal task "
             "has no needs to satisfy (its navigation is MapBrain's, which runs here)"

@@ -248,7 +248,7 @@ def _run_all(
             # What the task needs at least (two drives for two needs) over the entrant's own.
             needed = dict(spec)
             for k, v in adapter_class(spec["class"]).brain_for(task).items():
-                needed[k] = max(v, needed.get(k, v))
+                needed[k] = max(v, needed.get(k, v)) if isinstance(v, int) else v
             brain_sets = [f"brain.{k}={toml_value(v)}" for k, v in needed.items()]
             for arena in definition["arenas"][task]:
                 for seed in definition["seeds"]:

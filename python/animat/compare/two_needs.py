@@ -65,8 +65,8 @@ def two_needs(run: Any) -> dict[str, Any]:
     world = run.world()
     # Two drives (or motivations) at least, whatever the configuration gave.
     needed = {
-        k: max(v, run.config.brain.get(k, v))
-        for k, v in adapter_type.brain_for("two-needs").items()
+        k: max(v, run.config.brain.get(k, v)) if isinstance(v, int) else v
+        for k, v in adapter_type.brain_for("two-needs", [z for _, z in goals]).items()
     }
     adapter = adapter_type(run, run.brain(**needed))
     t0 = time.perf_counter()
