@@ -1,6 +1,7 @@
 """Arena files: strict parsing, errors naming the field, presets, the builder."""
 
 import math
+import tomllib
 
 import pytest
 
@@ -240,3 +241,24 @@ def test_a_dict_that_is_not_plain_data_names_the_value():
     with pytest.raises(animat.ArenaError) as info:
         animat.ArenaBuilder("x", size=("wide", 3)).build()
     assert info.value.field == "arena.size[0]"
+
+
+@pytest.mark.parametrize(
+    ("text", "field"),
+    [
+        ("[arena]\nsize = [4.0, 3.0, 5.0]\n", "arena.size"),
+        ("[arena]\nsize = [4.0, 3.0]\n[robot]\nstart = [1.0, 1.0, 0.0, 9.0]\n", "robot.start"),
+        (
+            '[arena]\nsize = [4.0, 3.0]\n[[zones]]\nkind = "goal"\nat = [1, 1, 1]\nradius = 0.2\n',
+            "zones[0].at",
+        ),
+    ],
+)
+def test_a_list_longer_than_its_field_is_refused_not_cut(text, field):
+    # A fixed-size field (a point, a size) given too many numbers was cut without a word.
+    with pytest.raises(animat.ArenaError) as info:
+        animat.Arena.parse(text)
+    assert info.value.field == field and "items" in str(info.value), info.value
+    with pytest.raises(animat.ArenaError) as info:
+        animat.Arena.from_dict(tomllib.loads(text))
+    assert info.value.field == field and "more items than it takes" in str(info.value)

@@ -13,6 +13,10 @@ impl ArenaConfig {
             let path = e.path().to_string();
             toml_error(text, &path, e.inner())
         })?;
+        // The text parsed once already: it parses again.
+        if let Ok(given) = toml::from_str::<serde_json::Value>(text) {
+            same_lengths(&given, &cfg)?;
+        }
         validate(&cfg)?;
         Ok(cfg)
     }
@@ -21,9 +25,16 @@ impl ArenaConfig {
     pub fn from_json(text: &str) -> Result<Self> {
         let mut de = serde_json::Deserializer::from_str(text);
         let cfg: ArenaConfig = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-            let message = e.inner().to_string();
+            let mut message = e.inner().to_string();
+            // serde_json's word for a fixed-size list given too many items.
+            if message.starts_with("trailing characters") {
+                message = "has more items than it takes".into();
+            }
             Error::arena(serde_field(&e.path().to_string(), &message), message)
         })?;
+        if let Ok(given) = serde_json::from_str::<serde_json::Value>(text) {
+            same_lengths(&given, &cfg)?;
+        }
         validate(&cfg)?;
         Ok(cfg)
     }
@@ -45,6 +56,51 @@ impl ArenaConfig {
         // Serialising plain structs of numbers, strings and tables cannot fail.
         toml::to_string(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
     }
+}
+
+/// Refuses a list longer than the fixed-size one it filled (a point of three numbers,
+/// `size = [4, 3, 5]`): serde reads the first numbers and drops the rest without a word.
+/// Compares every list of the text with the arena read from it.
+fn same_lengths(given: &serde_json::Value, cfg: &ArenaConfig) -> Result<()> {
+    let Ok(read) = serde_json::to_value(cfg) else {
+        return Ok(());
+    };
+    compare(given, &read, &mut String::new())
+}
+
+fn compare(given: &serde_json::Value, read: &serde_json::Value, path: &mut String) -> Result<()> {
+    use serde_json::Value;
+    match (given, read) {
+        (Value::Object(g), Value::Object(r)) => {
+            for (key, value) in g {
+                if let Some(other) = r.get(key) {
+                    let len = path.len();
+                    if !path.is_empty() {
+                        path.push('.');
+                    }
+                    path.push_str(key);
+                    compare(value, other, path)?;
+                    path.truncate(len);
+                }
+            }
+        }
+        (Value::Array(g), Value::Array(r)) => {
+            if g.len() != r.len() {
+                return Err(Error::arena(
+                    path.clone(),
+                    format!("must have {} items, got {}", r.len(), g.len()),
+                ));
+            }
+            for (i, (a, b)) in g.iter().zip(r).enumerate() {
+                let len = path.len();
+                path.push_str(&format!("[{i}]"));
+                compare(a, b, path)?;
+                path.truncate(len);
+            }
+        }
+        _ => {}
+    }
+    Ok(())
 }
 
 /// The field named by errors about the whole document (a syntax error outside every

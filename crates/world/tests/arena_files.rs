@@ -57,3 +57,42 @@ fn errors_name_the_field() {
         assert_eq!(e.field, field, "{text}: {e}");
     }
 }
+
+#[test]
+fn a_list_longer_than_its_field_is_refused_not_cut() {
+    // serde fills a fixed-size field from the first numbers and would drop the rest.
+    let cases = [
+        (
+            "[arena]\nsize = [4.0, 4.0, 5.0]\n",
+            "arena.size",
+            "must have 2 items, got 3",
+        ),
+        (
+            "[arena]\nsize = [4.0, 4.0]\n[[walls]]\nfrom = [1, 1, 9]\nto = [2, 2]\n",
+            "walls[0].from",
+            "got 3",
+        ),
+        (
+            "[arena]\nsize = [4.0, 4.0]\noutline = [[0, 0], [4, 0], [4, 4, 7], [0, 4]]\n",
+            "arena.outline[2]",
+            "got 3",
+        ),
+        (
+            "[arena]\nsize = [4.0, 4.0]\n[robot]\nstart = [1, 1, 0, 0]\n",
+            "robot.start",
+            "must have 3 items, got 4",
+        ),
+    ];
+    for (text, field, message) in cases {
+        let e = ArenaConfig::from_toml(text).unwrap_err();
+        assert_eq!(e.field, field, "{e}");
+        assert!(e.to_string().contains(message), "{e}");
+    }
+    let json = r#"{"arena": {"size": [4.0, 4.0, 1.0]}}"#;
+    let e = ArenaConfig::from_json(json).unwrap_err();
+    assert_eq!(e.field, "arena.size");
+    assert!(e.to_string().contains("more items than it takes"), "{e}");
+    // Lists of any length stay lists of any length.
+    let ok = "[arena]\nsize = [4.0, 4.0]\n[[robot.range]]\nname = \"ir\"\nangles = [0.0, 90.0, 180.0]\nmax_range = 0.5\n";
+    assert!(ArenaConfig::from_toml(ok).is_ok());
+}
