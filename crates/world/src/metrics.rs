@@ -1,13 +1,40 @@
-//! Metrics over the free space: geodesic distances, distance fields and coverage.
+//! Metrics over the free space: the free space reachable from the start, geodesic
+//! distances, distance fields and coverage.
 
 use crate::error::{finite, Error, Result};
 use crate::geodesic::FreeGrid;
+use crate::limits::CONTACT_TOLERANCE;
 use crate::world::World;
 
 /// Default cell side of the metric grid (m).
 pub const DEFAULT_RESOLUTION: f64 = 0.05;
 
 impl World {
+    /// The free space reachable from the robot's start, and from where it stands when
+    /// this is computed (on first use, and again after an obstacle is added, which may
+    /// cover the start); the person is no obstacle in it.
+    pub fn reach(&self) -> &std::sync::Arc<crate::reach::Reach> {
+        self.reach.get_or_init(|| {
+            let (size, radius) = (self.config.arena.size, self.config.robot.radius);
+            let [x, y, _] = self.pose();
+            let fits = |x, y| self.robot_fits(x, y, false, CONTACT_TOLERANCE);
+            let reach = crate::reach::Reach::new(size, radius, self.start, &[[x, y]], fits);
+            std::sync::Arc::new(reach)
+        })
+    }
+
+    /// Takes the reachable free space another world of the same arena made (a task that
+    /// builds a world per episode computes it once); `false`, and nothing taken, when
+    /// this world already has one, has obstacles added, or `reach` was made for another
+    /// size, radius or start. The caller vouches that the arenas are the same.
+    pub fn share_reach(&self, reach: std::sync::Arc<crate::reach::Reach>) -> bool {
+        let (size, radius) = (self.config.arena.size, self.config.robot.radius);
+        if !self.added.is_empty() || !reach.made_for(size, radius, self.start) {
+            return false;
+        }
+        self.reach.set(reach).is_ok()
+    }
+
     /// The free-space grid of this arena for the robot's radius, at `resolution` m:
     /// the cells where it fits that are reachable from its start (the person, who
     /// moves, is not an obstacle in it).

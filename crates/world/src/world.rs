@@ -104,7 +104,7 @@ pub struct World {
     /// physics sub-step may move the robot by a fraction of.
     pub(crate) thinnest: f64,
     /// Where the robot started (m): the free space is what is reachable from there.
-    start: [f64; 2],
+    pub(crate) start: [f64; 2],
     /// The reachable free space, filled on first use and emptied when obstacles change.
     pub(crate) reach: std::sync::OnceLock<std::sync::Arc<crate::reach::Reach>>,
 }
@@ -318,31 +318,6 @@ impl World {
     /// pushed against a wall, is free.
     pub fn is_free(&self, x: f64, y: f64) -> bool {
         self.robot_fits(x, y, true, CONTACT_TOLERANCE) && self.reach().contains(x, y)
-    }
-
-    /// The free space reachable from the robot's start, and from where it stands when
-    /// this is computed (on first use, and again after an obstacle is added, which may
-    /// cover the start); the person is no obstacle in it.
-    pub fn reach(&self) -> &std::sync::Arc<crate::reach::Reach> {
-        self.reach.get_or_init(|| {
-            let (size, radius) = (self.config.arena.size, self.config.robot.radius);
-            let [x, y, _] = self.pose();
-            let fits = |x, y| self.robot_fits(x, y, false, CONTACT_TOLERANCE);
-            let reach = crate::reach::Reach::new(size, radius, self.start, &[[x, y]], fits);
-            std::sync::Arc::new(reach)
-        })
-    }
-
-    /// Takes the reachable free space another world of the same arena made (a task that
-    /// builds a world per episode computes it once); `false`, and nothing taken, when
-    /// this world already has one, has obstacles added, or `reach` was made for another
-    /// size, radius or start. The caller vouches that the arenas are the same.
-    pub fn share_reach(&self, reach: std::sync::Arc<crate::reach::Reach>) -> bool {
-        let (size, radius) = (self.config.arena.size, self.config.robot.radius);
-        if !self.added.is_empty() || !reach.made_for(size, radius, self.start) {
-            return false;
-        }
-        self.reach.set(reach).is_ok()
     }
 
     /// Whether a disc of the robot's radius less `slack` at (x, y) is clear of the

@@ -110,7 +110,11 @@ class Adapter:
         self.goals = [g for g, _ in goals]
 
     def motivate_need(self, world: World, need: int) -> None:
-        """Motivates the brain by need `need` alone (before a trial)."""
+        """Motivates the brain by need `need` alone (before a trial): its motivation
+        `need` on, the others off; nothing for a brain without motivations."""
+        if "motivation" in self.implements:
+            for k in range(len(self.goals)):
+                self.brain.motivate(k, 1.0 if k == need else 0.0)
 
     def memory_bytes(self) -> int | None:
         """The size of what the brain has learned (its saved state), if it can say."""
@@ -195,10 +199,6 @@ class TransitionAdapter(Adapter):
                 raise ArenaError(f"protocol.needs[{k}]: the robot does not fit at {goal}")
             self.brain.discover_goal(world, k)
 
-    def motivate_need(self, world: World, need: int) -> None:
-        for k in range(len(self.goals)):
-            self.brain.motivate(k, 1.0 if k == need else 0.0)
-
 
 class MapAdapter(Adapter):
     """Paper 001's cognitive map of places: explores without motivation, the place it
@@ -234,10 +234,6 @@ class MapAdapter(Adapter):
             for x, y, h in _around(world, goal):
                 world.teleport(x, y, h)
                 self.brain.learn_goal_place(world, k, goal)
-
-    def motivate_need(self, world: World, need: int) -> None:
-        for k in range(len(self.goals)):
-            self.brain.motivate(k, 1.0 if k == need else 0.0)
 
 
 def _around(world: World, goal: tuple[float, float]) -> list[tuple[float, float, float]]:
@@ -277,10 +273,6 @@ class PerAcAdapter(Adapter):
             for x, y, h in _around(world, goal):
                 world.teleport(x, y, h)
                 self.brain.learn_place(world, k, goal)
-
-    def motivate_need(self, world: World, need: int) -> None:
-        for k in range(len(self.goals)):
-            self.brain.motivate(k, 1.0 if k == need else 0.0)
 
 
 class SurvivalAdapter(Adapter):

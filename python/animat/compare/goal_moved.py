@@ -16,15 +16,12 @@ before the first success (re-learning).
 
 from __future__ import annotations
 
-import time
 from typing import Any
 
 import numpy as np
 from pydantic import Field
 
-from animat._animat import ParameterError
-from animat.compare.adapters import adapter_class
-from animat.compare.tasks import TaskProtocol, _register, measures
+from animat.compare.tasks import TaskProtocol, _register, measures, walk_first
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["GoalMovedProtocol"]
@@ -102,17 +99,8 @@ def _reliable_from(successes: list[bool], n: int) -> int | None:
 def goal_moved(run: Any) -> dict[str, Any]:
     """Walk, the goal where it ends, trials; the goal moved, trials to the new one."""
     p: GoalMovedProtocol = run.protocol
-    name = run.config.brain["class"]
-    adapter_type = adapter_class(name)
-    reason = adapter_type.unable("goal-moved")
-    if reason is not None:
-        raise ParameterError(f"brain.class: {name} cannot run goal-moved: {reason}")
-    world = run.world()
-    adapter = adapter_type(run, run.brain())
-    t0 = time.perf_counter()
-    parts = adapter.explore(world, int(round(p.explore_s / world.dt)), None)
-    walked = sum(len(t) for t in parts)
-    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
+    w = walk_first(run, "goal-moved")
+    adapter, world, walk = w.adapter, w.world, w.walk
     x, y, _ = world.pose
     old = (float(x), float(y))
     adapter.set_goal(world, old, None)
@@ -143,16 +131,9 @@ def goal_moved(run: Any) -> dict[str, Any]:
         timeout_s=p.timeout_s,
         phase="trials after the move",
     )
-    wall = time.perf_counter() - t0
     successes = [o.success for o in after]
-    sim_s = walked * world.dt + sum(o.time_s for o in [*before, *after])
     summary: dict[str, Any] = {
-        "task": "goal-moved",
-        "brain": name,
-        "front_end": str(run.config.brain.get("front_end", "")),
-        "interface": ",".join(sorted(adapter.implements)),
-        "arena": run.arena.name,
-        "seed": run.config.seed,
+        **w.summary(run, "goal-moved", [*before, *after]),
         "goal": [old[0], old[1]],
         "moved_goal": [new[0], new[1]],
         "trials": len(after),
@@ -161,10 +142,6 @@ def goal_moved(run: Any) -> dict[str, Any]:
         "reliable_after": _reliable_from(successes, p.reliable),
         "old_goal_visits": _detours(world, after, traces, old, new, p.goal_radius),
         "learning_min": _relearning_min(after),
-        "explore_min": walked * world.dt / 60.0,
-        "memory_kb": (m / 1024.0) if (m := adapter.memory_bytes()) is not None else None,
         "outcomes": successes,
-        "timing.wall_s": wall,
-        "timing.ms_per_sim_s": 1000.0 * wall / sim_s if sim_s > 0 else None,
     }
     return summary

@@ -13,16 +13,14 @@ shortest way became.
 
 from __future__ import annotations
 
-import time
 from typing import Any
 
 import numpy as np
 from pydantic import Field
 
 from animat._animat import ParameterError, World
-from animat.compare.adapters import adapter_class
 from animat.compare.goal_moved import _relearning_min
-from animat.compare.tasks import TaskProtocol, _register, measures
+from animat.compare.tasks import TaskProtocol, _register, measures, walk_first
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["NewObstacleProtocol", "across_the_way"]
@@ -116,17 +114,8 @@ def _copy(world: Any) -> Any:
 def new_obstacle(run: Any) -> dict[str, Any]:
     """Walk, the goal where it ends, trials from one start; a wall across the way, trials."""
     p: NewObstacleProtocol = run.protocol
-    name = run.config.brain["class"]
-    adapter_type = adapter_class(name)
-    reason = adapter_type.unable("new-obstacle")
-    if reason is not None:
-        raise ParameterError(f"brain.class: {name} cannot run new-obstacle: {reason}")
-    world = run.world()
-    adapter = adapter_type(run, run.brain())
-    t0 = time.perf_counter()
-    parts = adapter.explore(world, int(round(p.explore_s / world.dt)), None)
-    walked = sum(len(t) for t in parts)
-    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
+    w = walk_first(run, "new-obstacle")
+    adapter, world, walk = w.adapter, w.world, w.walk
     x, y, _ = world.pose
     goal = (float(x), float(y))
     adapter.set_goal(world, goal, None)
@@ -160,15 +149,8 @@ def new_obstacle(run: Any) -> dict[str, Any]:
         timeout_s=p.timeout_s,
         phase="trials around the obstacle",
     )
-    elapsed = time.perf_counter() - t0
-    sim_s = walked * world.dt + sum(o.time_s for o in [*before, *after])
     return {
-        "task": "new-obstacle",
-        "brain": name,
-        "front_end": str(run.config.brain.get("front_end", "")),
-        "interface": ",".join(sorted(adapter.implements)),
-        "arena": run.arena.name,
-        "seed": run.config.seed,
+        **w.summary(run, "new-obstacle", [*before, *after]),
         "goal": [goal[0], goal[1]],
         "start": [float(v) for v in start],
         "obstacle": [list(wall[0]), list(wall[1])],
@@ -177,9 +159,5 @@ def new_obstacle(run: Any) -> dict[str, Any]:
         "success_before": float(np.mean([o.success for o in before])),
         **measures(after, p.goal_radius, goal),
         "learning_min": _relearning_min(after),
-        "explore_min": walked * world.dt / 60.0,
-        "memory_kb": (m / 1024.0) if (m := adapter.memory_bytes()) is not None else None,
         "outcomes": [o.success for o in after],
-        "timing.wall_s": elapsed,
-        "timing.ms_per_sim_s": 1000.0 * elapsed / sim_s if sim_s > 0 else None,
     }

@@ -45,7 +45,15 @@ from animat.config import Protocol
 from animat.experiments.registry import experiment
 from animat.experiments.trials import GOAL_RADIUS, draw_starts, resolve_goal, run_trials
 
-__all__ = ["TASKS", "HomingProtocol", "RoomsProtocol", "Task", "TartarusProtocol"]
+__all__ = [
+    "TASKS",
+    "HomingProtocol",
+    "RoomsProtocol",
+    "Task",
+    "TartarusProtocol",
+    "Walked",
+    "walk_first",
+]
 
 
 class TaskProtocol(Protocol):
@@ -146,6 +154,56 @@ def measures(outcomes: list[Any], radius: float, goal: tuple[float, float]) -> d
         "time_to_goal_s": float(np.median([o.time_s for o in ok])) if ok else None,
         "blocked_fraction": float(np.mean(blocked)),
     }
+
+
+@dataclass
+class Walked:
+    """A change task's start: the brain's adapter, the world, and the unrewarded walk."""
+
+    adapter: Any
+    world: Any
+    walked: int
+    """Steps walked."""
+    walk: np.ndarray | None
+    """The walk's positions (N, 2), None without one."""
+    t0: float
+    """When the task began (`time.perf_counter()`)."""
+
+    def summary(self, run: Any, task: str, outcomes: list[Any]) -> dict[str, Any]:
+        """The keys every task reports but its measures: who ran where, the walk, the
+        memory, the timing (`outcomes`: every trial of the task)."""
+        wall = time.perf_counter() - self.t0
+        dt = self.world.dt
+        sim_s = self.walked * dt + sum(o.time_s for o in outcomes)
+        memory = self.adapter.memory_bytes()
+        return {
+            "task": task,
+            "brain": run.config.brain["class"],
+            "front_end": str(run.config.brain.get("front_end", "")),
+            "interface": ",".join(sorted(self.adapter.implements)),
+            "arena": run.arena.name,
+            "seed": run.config.seed,
+            "explore_min": self.walked * dt / 60.0,
+            "memory_kb": memory / 1024.0 if memory is not None else None,
+            "timing.wall_s": wall,
+            "timing.ms_per_sim_s": 1000.0 * wall / sim_s if sim_s > 0 else None,
+        }
+
+
+def walk_first(run: Any, task: str, **overrides: Any) -> Walked:
+    """The brain of the run (with `overrides` over its parameters) through its adapter,
+    refused with the reason if it cannot run `task`, after the task's unrewarded walk."""
+    name = run.config.brain["class"]
+    adapter_type = adapter_class(name)
+    reason = adapter_type.unable(task)
+    if reason is not None:
+        raise ParameterError(f"brain.class: {name} cannot run {task}: {reason}")
+    world = run.world()
+    adapter = adapter_type(run, run.brain(**overrides))
+    t0 = time.perf_counter()
+    parts = adapter.explore(world, int(round(run.protocol.explore_s / world.dt)), None)
+    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
+    return Walked(adapter, world, sum(len(t) for t in parts), walk, t0)
 
 
 def _episode(

@@ -14,7 +14,6 @@ ceiling.
 
 from __future__ import annotations
 
-import time
 from typing import Any
 
 import numpy as np
@@ -23,7 +22,7 @@ from pydantic import Field
 from animat._animat import ParameterError
 from animat.compare.adapters import adapter_class
 from animat.compare.goal_moved import _passed, _relearning_min
-from animat.compare.tasks import TaskProtocol, _goal_zone, _register, measures
+from animat.compare.tasks import TaskProtocol, _goal_zone, _register, measures, walk_first
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["TwoNeedsProtocol"]
@@ -54,25 +53,16 @@ class TwoNeedsProtocol(TaskProtocol):
 def two_needs(run: Any) -> dict[str, Any]:
     """Walk, each need's goal made known, trials alternating the need."""
     p: TwoNeedsProtocol = run.protocol
-    name = run.config.brain["class"]
-    adapter_type = adapter_class(name)
-    reason = adapter_type.unable("two-needs")
-    if reason is not None:
-        raise ParameterError(f"brain.class: {name} cannot run two-needs: {reason}")
     goals = [_goal_zone(run.arena, need) for need in p.needs]
     if goals[0][0] == goals[1][0]:
         raise ParameterError(f"protocol.needs: {p.needs[0]!r} and {p.needs[1]!r} are one zone")
-    world = run.world()
     # Two drives (or motivations) at least, whatever the configuration gave.
+    wants = adapter_class(run.config.brain["class"]).brain_for("two-needs", [z for _, z in goals])
     needed = {
-        k: max(v, run.config.brain.get(k, v)) if isinstance(v, int) else v
-        for k, v in adapter_type.brain_for("two-needs", [z for _, z in goals]).items()
+        k: max(v, run.config.brain.get(k, v)) if isinstance(v, int) else v for k, v in wants.items()
     }
-    adapter = adapter_type(run, run.brain(**needed))
-    t0 = time.perf_counter()
-    parts = adapter.explore(world, int(round(p.explore_s / world.dt)), None)
-    walked = sum(len(t) for t in parts)
-    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
+    w = walk_first(run, "two-needs", **needed)
+    adapter, world, walk = w.adapter, w.world, w.walk
     adapter.set_needs(world, goals)
     outcomes, wrong, blocked = [], [], []
     for k in range(p.trials):
@@ -98,24 +88,13 @@ def two_needs(run: Any) -> dict[str, Any]:
         past = world.geodesic_distance(start[:2], other) + world.geodesic_distance(other, goal)
         if past > done[0].geodesic_m + 2 * p.goal_radius:
             wrong.append(_passed(traces[0], other, p.goal_radius))
-    elapsed = time.perf_counter() - t0
-    sim_s = walked * world.dt + sum(o.time_s for o in outcomes)
     return {
-        "task": "two-needs",
-        "brain": name,
-        "front_end": str(run.config.brain.get("front_end", "")),
-        "interface": ",".join(sorted(adapter.implements)),
-        "arena": run.arena.name,
-        "seed": run.config.seed,
+        **w.summary(run, "two-needs", outcomes),
         "goals": [list(g[0]) for g in goals],
         "trials": len(outcomes),
         **measures(outcomes, p.goal_radius, goals[0][0]),
         "blocked_fraction": float(np.mean(blocked)),
         "wrong_goal": float(np.mean(wrong)) if wrong else None,
         "learning_min": _relearning_min(outcomes),
-        "explore_min": walked * world.dt / 60.0,
-        "memory_kb": (m / 1024.0) if (m := adapter.memory_bytes()) is not None else None,
         "outcomes": [o.success for o in outcomes],
-        "timing.wall_s": elapsed,
-        "timing.ms_per_sim_s": 1000.0 * elapsed / sim_s if sim_s > 0 else None,
     }
