@@ -20,6 +20,8 @@ pub struct Reach {
     reached: Vec<bool>,
     /// What it was made for: the arena's size, the robot's radius and start.
     made_for: ([f64; 2], f64, [f64; 2]),
+    /// How many cells around a point `contains` looks (half the radius).
+    near: i64,
 }
 
 impl Reach {
@@ -50,10 +52,12 @@ impl Reach {
                 *r |= new;
             }
         }
+        let near = ((0.5 * radius / resolution).ceil() as i64).max(1);
         Self {
             grid,
             reached,
             made_for: (size, radius, start),
+            near,
         }
     }
 
@@ -62,8 +66,11 @@ impl Reach {
         self.made_for == (size, radius, start)
     }
 
-    /// Whether (x, y) lies in a reached cell or next to one (a point where the robot
-    /// fits may lie in a cell whose centre it does not fit).
+    /// Whether a reached cell lies within half the robot's radius of (x, y) (in cells,
+    /// rounded up): a point where the robot fits may lie in a sliver, pressed between a
+    /// wall and a pillar, whose nearby cell centres it does not fit. Free centres of two
+    /// regions the robot cannot pass between are at least a body apart unless the
+    /// passage misses by less than that.
     pub fn contains(&self, x: f64, y: f64) -> bool {
         let r = self.grid.resolution;
         let Some(c) = self.grid.cell(
@@ -73,8 +80,9 @@ impl Reach {
             return false;
         };
         let (ix, iy) = ((c % self.grid.nx) as i64, (c / self.grid.nx) as i64);
-        (-1..=1).any(|dy| {
-            (-1..=1).any(|dx| {
+        let k = self.near;
+        (-k..=k).any(|dy| {
+            (-k..=k).any(|dx| {
                 let (jx, jy) = (ix + dx, iy + dy);
                 jx >= 0
                     && jy >= 0
