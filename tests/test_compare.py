@@ -8,7 +8,7 @@ import pytest
 
 import animat
 from animat.compare import tartarus
-from animat.compare.report import cell_text, learning_curves
+from animat.compare.report import NONE, cell_text, learning_curves
 from animat.compare.suite import METRICS, compare
 from animat.experiments import run
 
@@ -54,7 +54,8 @@ def test_every_cell_is_filled_or_na_with_a_reason(tmp_path):
         assert c["runs"] == 2 and c["failed"] == 0
         for m in METRICS:
             text = cell_text(c, m)
-            assert text and (text[0].isdigit() or text.startswith("n/a (")), (c["entrant"], m)
+            plain = text[0].isdigit() or text.startswith("n/a (") or text == NONE.get(m)
+            assert text and plain, (c["entrant"], m)
     board = (tmp_path / "small" / "leaderboard.md").read_text()
     assert "## homing" in board and "## rooms" in board
     assert "HippocampusBrain: n/a: decides only" in board
@@ -294,7 +295,7 @@ def test_the_ppo_entrant_observes_what_the_env_observes():
     from animat.gym import VectorNavigate
 
     assert adapter_class("animat.compare.rl:PPOPolicy") is PPOAdapter
-    assert PPOAdapter.unable("two-needs") and PPOAdapter.unable("homing") is None
+    assert all(PPOAdapter.unable(t) is None for t in ("homing", "goal-moved", "two-needs"))
     goal = (1.5, 5.0)
     env = VectorNavigate(1, goal=goal, observations=("range", "goal_vector"))
     obs, _ = env.reset(seed=3)
@@ -307,3 +308,82 @@ def test_the_ppo_entrant_observes_what_the_env_observes():
     assert policy.step(senses) == (0.0, 0.0)  # untrained: stands still
     with pytest.raises(animat.ParameterError, match="timesteps"):
         PPOPolicy(timesteps=0)
+
+
+def test_ppo_trains_on_after_a_change_and_one_network_per_need(monkeypatch):
+    """PPO's re-learning: a moved goal or an added wall trains the acting network on (its
+    budget counted), two needs train one network each and the motivation picks which acts.
+    PPO itself is replaced by a recorder (stable-baselines3 is not needed here)."""
+    import sys
+    from types import ModuleType, SimpleNamespace
+
+    from animat.compare.rl import PPOAdapter, PPOPolicy
+
+    made: list = []
+
+    class FakePPO:
+        def __init__(self, policy, env, **kw):
+            self.env, self.learned = env, []
+            made.append(self)
+
+        def set_env(self, env):
+            self.env = env
+
+        def learn(self, total_timesteps, reset_num_timesteps=True):
+            self.learned.append((total_timesteps, reset_num_timesteps, self.env))
+
+        def predict(self, obs, deterministic):
+            return np.array([0.1 * (1 + made.index(self)), 0.0]), None
+
+    fake = ModuleType("stable_baselines3")
+    fake.PPO = FakePPO
+    monkeypatch.setitem(sys.modules, "stable_baselines3", fake)
+    monkeypatch.setattr(PPOPolicy, "_envs", lambda self, arena, goal, r, dt: (arena, goal))
+    policy = PPOPolicy(seed=1, timesteps=1000, retrain_timesteps=300)
+    run = SimpleNamespace(
+        protocol=SimpleNamespace(goal_radius=0.3), config=SimpleNamespace(dt=0.05)
+    )
+    world = animat.World(animat.Arena.preset("open-field"))
+    adapter = PPOAdapter(run, policy)
+    adapter.set_goal(world, (1.5, 1.5), None)
+    assert len(made) == 1 and made[0].learned[0][:2] == (1000, True)
+    adapter.move_goal(world, (5.0, 5.0))
+    assert len(made) == 1, "the goal moved: the same network trains on"
+    assert made[0].learned[1][:2] == (300, False) and made[0].learned[1][2][1] == (5.0, 5.0)
+    assert world.pose[:2] == pytest.approx((5.0, 5.0))
+    adapter.world_changed(world, [((2.0, 3.0), (4.0, 3.0), 0.1)])
+    arena, goal = made[0].learned[2][2]
+    assert goal == (5.0, 5.0) and len(arena.to_dict()["walls"]) == 1
+    assert adapter.training_steps() == 1600 and adapter.training_s() == pytest.approx(80.0)
+    got = world.sense(camera=False, landmarks=False)
+    senses = SimpleNamespace(position=world.pose, range=got.range)
+    assert policy.step(senses) == pytest.approx((0.1, 0.0))
+
+    needs = PPOAdapter(run, PPOPolicy(seed=1, timesteps=1000))
+    made.clear()
+    needs.set_needs(world, [((1.5, 1.5), 0), ((5.5, 5.5), 1)])
+    assert len(made) == 2 and needs.training_steps() == 2000
+    needs.motivate_need(world, 1)
+    assert needs.brain.step(senses) == pytest.approx((0.2, 0.0))
+    needs.motivate_need(world, 0)
+    assert needs.brain.step(senses) == pytest.approx((0.1, 0.0))
+    with pytest.raises(animat.ParameterError, match="goal"):
+        needs.brain.act_for((3.0, 3.0))
+    with pytest.raises(animat.ParameterError, match="retrain_timesteps"):
+        PPOPolicy(retrain_timesteps=-1)
+
+
+def test_an_arena_with_the_added_walls_is_the_world_with_the_obstacles():
+    """PPO re-learns a new obstacle in envs of the arena with the wall added as its own:
+    the free space there is the task world's after `add_obstacle`."""
+    from animat.compare.rl import with_walls
+
+    base = animat.Arena.preset("two-rooms")
+    wall = ((1.0, 2.0), (3.0, 2.5), 0.1)
+    mine = animat.World(with_walls(base, [wall]))
+    theirs = animat.World(base)
+    theirs.add_obstacle(wall[0], wall[1], thickness=wall[2])
+    w, h = base.size
+    points = [(x, y) for x in np.linspace(0.2, w - 0.2, 40) for y in np.linspace(0.2, h - 0.2, 25)]
+    assert [mine.is_free(x, y) for x, y in points] == [theirs.is_free(x, y) for x, y in points]
+    assert not mine.is_free(2.0, 2.25) and animat.World(base).is_free(2.0, 2.25)

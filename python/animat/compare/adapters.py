@@ -12,7 +12,7 @@ brain implements, from
 
 and `unable(task)` says why a task cannot run the brain at all (the cell then reads
 "n/a" with that reason). One adapter per brain class; `register` adds one (a user's
-brain that must be driven otherwise; the PPO baseline's, which is left to do).
+brain that must be driven otherwise, as the PPO baseline's in `animat.compare.rl`).
 A user's Python class without an adapter gets `PythonAdapter`: it walks with its own
 `step` and, when it has them, is given the goal by `set_goal((x, y))` and reset by
 `reset()`.
@@ -101,9 +101,9 @@ class Adapter:
         """Env steps of training outside the task (an RL baseline's budget), or None."""
         return None
 
-    def world_changed(self, world: World) -> None:
-        """The arena changed (an obstacle was added); a brain learns of it by moving in it,
-        so by default nothing is done."""
+    def world_changed(self, world: World, added: list[tuple[Any, Any, float]]) -> None:
+        """The arena changed: `added` obstacles ((start, end, thickness), m) were put in
+        `world`; a brain learns of them by moving in it, so by default nothing is done."""
 
     def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
         """Makes each need's goal known ((x, y), zone index), need k as motivation k."""
@@ -151,7 +151,7 @@ class OracleAdapter(Adapter):
     def motivate_need(self, world: World, need: int) -> None:
         self.set_goal(world, self.goals[need], None)
 
-    def world_changed(self, world: World) -> None:
+    def world_changed(self, world: World, added: list[tuple[Any, Any, float]]) -> None:
         # The true map is the ceiling's: it knows the change at once.
         if self.goal is not None:
             self.set_goal(world, self.goal, None)

@@ -27,6 +27,8 @@ __all__ = ["NewObstacleProtocol", "across_the_way"]
 
 #: The distance field's cell side (m) for finding the shortest way.
 RESOLUTION = 0.05
+#: The added wall's thickness (m).
+THICKNESS = 0.1
 
 
 class NewObstacleProtocol(TaskProtocol):
@@ -84,11 +86,11 @@ def across_the_way(
         a, b = tuple(way[k] - normal), tuple(way[k] + normal)
         probe = _copy(world)
         try:
-            probe.add_obstacle(a, b)
+            probe.add_obstacle(a, b, thickness=THICKNESS)
         except Exception:
             continue
         if np.isfinite(probe.geodesic_distance(start, goal)):
-            world.add_obstacle(a, b)
+            world.add_obstacle(a, b, thickness=THICKNESS)
             return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
     return None
 
@@ -138,7 +140,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
             "protocol.obstacle_length: no wall of this length fits across the way from "
             f"{start[:2]} to {goal} without cutting them apart"
         )
-    adapter.world_changed(world)
+    adapter.world_changed(world, [(*wall, THICKNESS)])
     after, _ = run_trials(
         run,
         world,

@@ -15,6 +15,8 @@ from animat.runfolder import atomic_write
 
 __all__ = ["cell_text", "leaderboard", "learning_curves", "tartarus_rows", "write_report"]
 
+#: What an empty metric reads when that is the normal case, not a failure.
+NONE = {"training_env_steps": "none"}
 #: Why a metric of a finished cell can be empty.
 EMPTY = {
     "path_ratio": "no trial reached the goal",
@@ -49,6 +51,8 @@ def _number(x: float, metric: str) -> str:
         return f"{100 * x:.0f} %"
     if metric in ("timing.ms_per_sim_s", "memory_kb"):
         return f"{x:.3g}"
+    if metric == "training_env_steps":
+        return f"{x:,.0f}"
     return f"{x:.2f}"
 
 
@@ -61,6 +65,8 @@ def cell_text(cell: dict[str, Any], metric: str) -> str:
         return "failed"
     mean = cell.get(f"{metric}.mean")
     if mean is None or (isinstance(mean, float) and math.isnan(mean)):
+        if metric in NONE:
+            return NONE[metric]
         return f"n/a ({EMPTY.get(metric, 'not measured')})"
     lo, hi = cell.get(f"{metric}.ci95_low"), cell.get(f"{metric}.ci95_high")
     text = _number(mean, metric)

@@ -8,8 +8,14 @@ pose, as the env's `goal_vector` does). Its adapter trains it when the task make
 known (`timesteps` env steps on `envs` native worlds, starts drawn over the reachable
 free space at least `min_goal_distance` m from the goal, the reward of the gym tutorial's
 PPO), and reports the training budget: `training_env_steps`, and `learning_min` counts
-the training's simulated time. Run it with `benchmarks/compare_ppo.py`, not in the tests
-(training takes a minute or more per run).
+the training's simulated time.
+
+After a change it re-learns as an RL agent does, by training on: when the goal moves,
+and when an obstacle is added (on the arena with the obstacle), the same network trains
+`retrain_timesteps` more env steps on the changed task; the budget so spent is part of
+`training_env_steps`. For two needs it trains one network per need's goal (each with the
+full budget) and the motivated need picks which acts. Run it with
+`benchmarks/compare_ppo.py`, not in the tests (training takes a minute or more per run).
 """
 
 from __future__ import annotations
@@ -18,13 +24,34 @@ from typing import Any
 
 import numpy as np
 
-from animat.compare.adapters import Adapter, register
+from animat._animat import Arena, ArenaError
+from animat.compare.adapters import Adapter, _teleported, register
 from animat.config import parameter_error
 
-__all__ = ["PPOAdapter", "PPOPolicy"]
+__all__ = ["PPOAdapter", "PPOPolicy", "with_walls"]
 
 #: The task's reward and episodes, as `examples/ppo_navigate.py` trains them.
 REWARD = dict(goal_reward=10.0, shaping=1.0, contact_penalty=0.05, time_cost=0.005)
+#: A goal's key among the policy's networks (mm, so a float's last bits do not matter).
+Key = tuple[int, int]
+
+
+def _key(goal: tuple[float, float]) -> Key:
+    return (round(goal[0] * 1000), round(goal[1] * 1000))
+
+
+def with_walls(arena: Arena, walls: list[tuple[Any, Any, float]]) -> Arena:
+    """`arena` with `walls` ((start, end, thickness), m) added as walls of its own: the
+    arena a world with those obstacles added stands in, for training envs."""
+    data = arena.to_dict()
+    data["walls"] = [
+        *data.get("walls", []),
+        *(
+            {"from": [float(a[0]), float(a[1])], "to": [float(b[0]), float(b[1])], "thickness": t}
+            for a, b, t in walls
+        ),
+    ]
+    return Arena.from_dict(data)
 
 
 class PPOPolicy:
@@ -32,7 +59,8 @@ class PPOPolicy:
 
     Args:
         seed: Seeds the training (PPO's and the env's).
-        timesteps: The training budget (env steps).
+        timesteps: The training budget for a new goal (env steps).
+        retrain_timesteps: The budget of re-learning after a change (env steps).
         envs: Native worlds stepped together while training.
         max_episode_steps: A training episode's longest (steps).
         min_goal_distance: Training starts are at least this far from the goal (m).
@@ -46,38 +74,45 @@ class PPOPolicy:
         *,
         seed: int | None = None,
         timesteps: int = 200_000,
+        retrain_timesteps: int = 100_000,
         envs: int = 16,
         max_episode_steps: int = 500,
         min_goal_distance: float = 1.5,
     ) -> None:
         for field, v in (
             ("timesteps", timesteps),
+            ("retrain_timesteps", retrain_timesteps),
             ("envs", envs),
             ("max_episode_steps", max_episode_steps),
         ):
             if isinstance(v, bool) or not isinstance(v, int) or v <= 0:
                 raise parameter_error(field, f"must be a positive integer, got {v!r}")
+        if not np.isfinite(min_goal_distance) or min_goal_distance < 0:
+            raise parameter_error(
+                "min_goal_distance", f"must be a finite distance >= 0 m, got {min_goal_distance!r}"
+            )
         # torch and numpy take 32-bit seeds; the run seeds brains with 64 bits.
         self.seed = 0 if seed is None else int(seed) % 2**32
         self.params = dict(
             timesteps=timesteps,
+            retrain_timesteps=retrain_timesteps,
             envs=envs,
             max_episode_steps=max_episode_steps,
             min_goal_distance=float(min_goal_distance),
         )
-        self.model: Any = None
+        #: The networks, by goal (one per need's goal; one when the goal moves on).
+        self.models: dict[Key, Any] = {}
         self.goal: tuple[float, float] | None = None
+        #: Env steps trained so far, re-learning included.
+        self.trained = 0
 
-    def train(self, arena: Any, goal: tuple[float, float], goal_radius: float, dt: float) -> None:
-        """Trains PPO on `arena` with the goal fixed at `goal` (m)."""
-        from stable_baselines3 import PPO
-
+    def _envs(self, arena: Any, goal: tuple[float, float], goal_radius: float, dt: float) -> Any:
         from animat.gym.sb3 import SB3Vector
 
         p = self.params
-        envs = SB3Vector(
+        return SB3Vector(
             p["envs"],
-            seed=self.seed,
+            seed=self.seed + self.trained,
             max_episode_steps=p["max_episode_steps"],
             arena=arena,
             goal=goal,
@@ -87,10 +122,40 @@ class PPOPolicy:
             dt=dt,
             **REWARD,
         )
-        self.model = PPO(
+
+    def train(self, arena: Any, goal: tuple[float, float], goal_radius: float, dt: float) -> None:
+        """Trains a new network on `arena` with the goal fixed at `goal` (m), `timesteps`
+        env steps; it acts from now on (and for `goal` when needs choose)."""
+        from stable_baselines3 import PPO
+
+        envs = self._envs(arena, goal, goal_radius, dt)
+        model = PPO(
             "MultiInputPolicy", envs, n_steps=128, batch_size=512, gamma=0.99, seed=self.seed
         )
-        self.model.learn(total_timesteps=p["timesteps"])
+        model.learn(total_timesteps=self.params["timesteps"])
+        self.trained += self.params["timesteps"]
+        self.goal = (float(goal[0]), float(goal[1]))
+        self.models[_key(self.goal)] = model
+
+    def retrain(self, arena: Any, goal: tuple[float, float], goal_radius: float, dt: float) -> None:
+        """Re-learns after a change: the acting network trains `retrain_timesteps` more
+        env steps on `arena` with the goal at `goal` (m); a new one if none acts yet."""
+        model = self.models.get(_key(self.goal)) if self.goal is not None else None
+        if model is None:
+            self.train(arena, goal, goal_radius, dt)
+            return
+        model.set_env(self._envs(arena, goal, goal_radius, dt))
+        steps = self.params["retrain_timesteps"]
+        model.learn(total_timesteps=steps, reset_num_timesteps=False)
+        self.trained += steps
+        del self.models[_key(self.goal)]
+        self.goal = (float(goal[0]), float(goal[1]))
+        self.models[_key(self.goal)] = model
+
+    def act_for(self, goal: tuple[float, float]) -> None:
+        """The network trained for `goal` acts from now on."""
+        if _key(goal) not in self.models:
+            raise parameter_error("goal", f"no network was trained for {goal}")
         self.goal = (float(goal[0]), float(goal[1]))
 
     def reset(self) -> None:
@@ -108,33 +173,60 @@ class PPOPolicy:
         }
 
     def step(self, senses: Any) -> tuple[float, float]:
-        """The policy's action for these senses (deterministic); still before training."""
-        if self.model is None or self.goal is None:
+        """The acting network's action for these senses (deterministic); still before
+        training."""
+        model = self.models.get(_key(self.goal)) if self.goal is not None else None
+        if model is None or self.goal is None:
             return (0.0, 0.0)
-        action, _ = self.model.predict(self.observation(senses, self.goal), deterministic=True)
+        action, _ = model.predict(self.observation(senses, self.goal), deterministic=True)
         return (float(action[0]), float(action[1]))
 
 
 class PPOAdapter(Adapter):
-    """Trains the policy when the goal is known (it learns nothing from the walk)."""
+    """Trains the policy when the goal is known (it learns nothing from the walk), trains
+    it on after a change, and one network per need."""
 
-    implements = frozenset({"goal", "reset"})
+    implements = frozenset({"goal", "motivation", "reset"})
+
+    def __init__(self, run: Any, brain: Any) -> None:
+        super().__init__(run, brain)
+        #: Obstacles added to the task's world: (start, end, thickness).
+        self.added: list[tuple[Any, Any, float]] = []
+
+    def _arena(self, world: Any) -> Any:
+        return with_walls(world.arena, self.added) if self.added else world.arena
 
     def set_goal(self, world: Any, goal: tuple[float, float], zone: int | None) -> None:
         super().set_goal(world, goal, zone)
-        self.brain.train(world.arena, goal, self.run.protocol.goal_radius, world.dt)
+        self.brain.train(self._arena(world), goal, self.run.protocol.goal_radius, world.dt)
+
+    def move_goal(self, world: Any, goal: tuple[float, float]) -> None:
+        if not _teleported(world, goal):
+            raise ArenaError(f"protocol.move_distance: the robot does not fit at {goal}")
+        self._retrain(world, goal)
+
+    def _retrain(self, world: Any, goal: tuple[float, float]) -> None:
+        self.goal = goal
+        self.brain.retrain(self._arena(world), goal, self.run.protocol.goal_radius, world.dt)
+
+    def world_changed(self, world: Any, added: list[tuple[Any, Any, float]]) -> None:
+        self.added.extend(added)
+        if self.goal is not None:
+            self._retrain(world, self.goal)
+
+    def set_needs(self, world: Any, goals: list[tuple[tuple[float, float], int]]) -> None:
+        super().set_needs(world, goals)
+        for goal, _ in goals:
+            self.brain.train(self._arena(world), goal, self.run.protocol.goal_radius, world.dt)
+
+    def motivate_need(self, world: Any, need: int) -> None:
+        self.brain.act_for(self.goals[need])
 
     def training_s(self) -> float:
-        return self.brain.params["timesteps"] * self.run.config.dt
+        return self.brain.trained * self.run.config.dt
 
     def training_steps(self) -> int | None:
-        return int(self.brain.params["timesteps"])
-
-    @classmethod
-    def unable(cls, task: str) -> str | None:
-        if task in ("two-needs", "goal-moved", "new-obstacle"):
-            return "trained for one fixed goal in an unchanging arena (retraining is left to do)"
-        return None
+        return int(self.brain.trained)
 
 
 register("animat.compare.rl:PPOPolicy", PPOAdapter)

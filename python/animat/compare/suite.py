@@ -72,6 +72,7 @@ METRICS = {
     "spl": "SPL",
     "time_to_goal_s": "time to goal (s)",
     "learning_min": "learning (sim. min)",
+    "training_env_steps": "training (env steps)",
     "timing.ms_per_sim_s": "compute (ms / sim. s)",
     "memory_kb": "memory (kB)",
 }

@@ -185,6 +185,7 @@ class Walked:
             "seed": run.config.seed,
             "explore_min": self.walked * dt / 60.0,
             "memory_kb": memory / 1024.0 if memory is not None else None,
+            "training_env_steps": self.adapter.training_steps(),
             "timing.wall_s": wall,
             "timing.ms_per_sim_s": 1000.0 * wall / sim_s if sim_s > 0 else None,
         }
