@@ -214,6 +214,20 @@ fn behind(range: &[Range]) -> f32 {
         .fold(f32::INFINITY, f32::min)
 }
 
+/// Which side is more open: the sign (+1 left, −1 right) of Σ d·sin(a) over the rays
+/// (reading d at angle a), so a ray straight ahead or behind counts for neither side and
+/// one across counts fully; `None` when the sides balance. Head on into a wall near a
+/// corner, the ray along the wall towards the corner reads short and the other long:
+/// the most open single ray is often the one behind, which names no side.
+pub fn open_side(range: &[Range]) -> Option<f64> {
+    let lateral: f64 = range
+        .iter()
+        .flat_map(|g| g.angles.iter().zip(&g.values))
+        .map(|(&a, &d)| d as f64 * (a as f64).sin())
+        .sum();
+    (lateral.abs() > 1e-6).then(|| lateral.signum())
+}
+
 /// The direction (rad, relative to the heading) of the ray reading farthest; ties go to
 /// the ray nearest to straight behind, the way the robot came in.
 pub fn most_open(range: &[Range]) -> Option<f64> {
@@ -246,9 +260,12 @@ impl Avoidance {
         let ahead = way(&senses.range, r, p.distance, p.margin);
         let m = if ahead.front > 0.0 {
             if self.side == 0.0 {
-                // Both sides equally near: turn towards the more open side.
+                // Head on (nothing in the path to one side): turn towards the more open
+                // side, then towards the most open ray.
                 self.side = if ahead.push.abs() > 1e-9 {
                     ahead.push.signum()
+                } else if let Some(side) = open_side(&senses.range) {
+                    side
                 } else {
                     most_open(&senses.range).map_or(1.0, |a| if a < 0.0 { -1.0 } else { 1.0 })
                 };

@@ -127,3 +127,45 @@ fn the_most_open_ray_wins() {
     let s = senses(0.0, 0.0, 0.1, 0.3, 0.2);
     assert_eq!(most_open(&s.range), Some(-0.7f32 as f64));
 }
+
+/// An 8-ray ring (45° apart) reading `values` from straight ahead counter-clockwise.
+fn ring(values: [f32; 8]) -> Senses {
+    Senses {
+        range: vec![Range {
+            name: "ring".into(),
+            angles: (0..8)
+                .map(|k| k as f32 * std::f32::consts::FRAC_PI_4)
+                .collect(),
+            values: values.to_vec(),
+            max_range: 2.0,
+        }],
+        body_radius: 0.15,
+        ..Senses::default()
+    }
+}
+
+#[test]
+fn head_on_near_a_corner_it_turns_away_from_the_corner() {
+    // Facing east into a wall 0.1 m ahead, a corner 0.3 m to the left (north), a door
+    // along the wall to the right: the most open ray is the one behind (2.0 m), which
+    // names no side; the rays across read 0.3 (left) and 1.5 (right), and the diagonals
+    // are equal, so Σ d·sin a = 0.3 − 1.5 + (0.8 − 0.8)·sin 135° < 0: turn right.
+    let s = ring([0.1, 0.14, 0.3, 0.8, 2.0, 0.8, 1.5, 0.14]);
+    assert_eq!(open_side(&s.range), Some(-1.0));
+    let m = Avoidance::default().step(&AvoidParams::default(), &s, GO);
+    assert!(m.turn < 0.0, "turned left, into the corner: {m:?}");
+    // Mirrored, it turns left.
+    let s = ring([0.1, 0.14, 1.5, 0.8, 2.0, 0.8, 0.3, 0.14]);
+    assert_eq!(open_side(&s.range), Some(1.0));
+    assert!(
+        Avoidance::default()
+            .step(&AvoidParams::default(), &s, GO)
+            .turn
+            > 0.0
+    );
+    // Balanced sides: no side.
+    assert_eq!(
+        open_side(&ring([0.1, 0.5, 0.5, 0.5, 2.0, 0.5, 0.5, 0.5]).range),
+        None
+    );
+}

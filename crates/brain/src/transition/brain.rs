@@ -59,6 +59,9 @@ pub struct TransitionBrain {
     avoidance: Avoidance,
     /// Whether the obstacle behaviour steered the last step.
     steered: bool,
+    /// A new winner of P+ not yet confirmed as the place, and its wins in a row.
+    #[serde(default)]
+    candidate: Option<(u32, u32)>,
     /// Whether the last step started a stall escape (exported as an event).
     #[serde(skip)]
     escaped: bool,
@@ -105,6 +108,7 @@ impl TransitionBrain {
             pending: true,
             avoidance: Avoidance::default(),
             steered: false,
+            candidate: None,
             escaped: false,
             scratch: Buffers::default(),
             params,
@@ -163,6 +167,7 @@ impl TransitionBrain {
         // Enter the goal place, then stay in it: both transitions are realised. Entering
         // it is a change of place, so the movement made since the last one is learned for
         // the transition into the goal (eqs 12 and 14 with ε^P = 1).
+        self.candidate = None;
         let entered = self.transit(goal);
         self.movement.update(senses.compass as f32, entered);
         if entered && self.learning {
@@ -199,6 +204,29 @@ impl TransitionBrain {
         changed
     }
 
+    /// The current place given this iteration's winner of P+: the winner once it has won
+    /// `confirm` iterations in a row, else the current place (`params.confirm`).
+    fn confirmed(&mut self, winner: u32) -> u32 {
+        let Some(current) = self.place else {
+            return winner;
+        };
+        if winner == current || self.params.confirm <= 1 {
+            self.candidate = None;
+            return winner;
+        }
+        let wins = match self.candidate {
+            Some((c, n)) if c == winner => n + 1,
+            _ => 1,
+        };
+        if wins >= self.params.confirm {
+            self.candidate = None;
+            winner
+        } else {
+            self.candidate = Some((winner, wins));
+            current
+        }
+    }
+
     /// One iteration of the network.
     fn iterate(&mut self, senses: &Senses, exports_place: &mut Option<usize>) {
         let mut places = std::mem::take(&mut self.scratch.places);
@@ -209,10 +237,11 @@ impl TransitionBrain {
         let winner = argmax(&places).map(|k| k as u32);
         self.scratch.places = places;
         self.scratch.front = front;
-        let Some(place) = winner else {
+        let Some(winner) = winner else {
             self.target.get_or_insert(senses.compass as f32);
             return;
         };
+        let place = self.confirmed(winner);
         let changed = self.transit(place);
 
         // Goal discovery by zone (the `--goal` protocol).
@@ -386,6 +415,7 @@ impl Brain for TransitionBrain {
         self.pending = true;
         self.avoidance.reset();
         self.steered = false;
+        self.candidate = None;
         self.escaped = false;
         self.movement = MovementField::new(self.params.n_m);
         self.chronology.realised = None;

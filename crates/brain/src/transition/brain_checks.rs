@@ -110,6 +110,9 @@ impl Validate for TransitionBrain {
         }
         maybe(self.place, |k| index("place", k, places))?;
         maybe(self.previous_place, |k| index("previous_place", k, places))?;
+        maybe(self.candidate.map(|c| c.0), |k| {
+            index("candidate", k, places)
+        })?;
         maybe(self.chosen, |k| index("chosen", k, n))?;
         maybe(self.target, |a| finite("target", a))?;
         finite("best_seen", self.best_seen)?;

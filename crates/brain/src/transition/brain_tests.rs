@@ -148,3 +148,44 @@ fn the_reflex_turns_away_from_the_nearer_side_and_a_pinned_one_escapes() {
     });
     assert!(backed && b.avoidance.escapes() > 0);
 }
+
+#[test]
+fn a_new_winner_is_the_place_after_confirm_wins_in_a_row() {
+    let mut p = TransitionParams::for_front_end(FrontEndKind::Ideal);
+    p.confirm = 3;
+    let mut b = TransitionBrain::new(p, 0);
+    assert_eq!(
+        b.confirmed(5),
+        5,
+        "no place yet: the first winner is the place"
+    );
+    b.place = Some(5);
+    assert_eq!(b.confirmed(7), 5);
+    assert_eq!(b.confirmed(7), 5);
+    assert_eq!(b.confirmed(8), 5, "another winner starts the count over");
+    assert_eq!(b.confirmed(8), 5);
+    assert_eq!(b.confirmed(8), 8, "the third win in a row");
+    b.place = Some(8);
+    assert_eq!(b.confirmed(7), 8);
+    assert_eq!(
+        b.confirmed(8),
+        8,
+        "the place winning again forgets the candidate"
+    );
+    assert_eq!(b.candidate, None);
+    assert_eq!(b.confirmed(7), 8);
+    assert_eq!(b.confirmed(7), 8);
+    assert_eq!(b.confirmed(7), 7);
+    // The paper's WTA: every winner at once.
+    let mut b = TransitionBrain::new(TransitionParams::default(), 0);
+    b.place = Some(5);
+    assert_eq!(b.confirmed(7), 7);
+    let bad = TransitionParams {
+        confirm: 0,
+        ..TransitionParams::default()
+    };
+    assert_eq!(
+        crate::check::Validate::validate(&bad).unwrap_err().field,
+        "confirm"
+    );
+}

@@ -110,6 +110,17 @@ pub struct TransitionParams {
     pub patience: u32,
     /// Iterations of exploration after a stall, in 0..=[`MAX_ITERATIONS`].
     pub wander: u32,
+    /// Iterations in a row a new winner of P+ must win before it is the current place
+    /// (ours, a consistency check), in 1..=[`MAX_ITERATIONS`]; 1 is the paper's WTA.
+    /// A view that looks like a place elsewhere (two rooms alike near a wall) wins for
+    /// an iteration or two; counted as a change of place, it would be learned as a
+    /// transition between the two and planned through as a shortcut.
+    #[serde(default = "one")]
+    pub confirm: u32,
+}
+
+fn one() -> u32 {
+    1
 }
 
 /// What a saved brain without the choice had.
@@ -135,7 +146,8 @@ impl Validate for TransitionParams {
         positive("heading_gain", self.heading_gain)?;
         nested("avoid", &self.avoid)?;
         count("patience", self.patience, 1, MAX_ITERATIONS as u64)?;
-        count("wander", self.wander, 0, MAX_ITERATIONS as u64)
+        count("wander", self.wander, 0, MAX_ITERATIONS as u64)?;
+        count("confirm", self.confirm, 1, MAX_ITERATIONS as u64)
     }
 }
 
@@ -172,6 +184,7 @@ impl TransitionParams {
             },
             patience: 20,
             wander: 8,
+            confirm: 1,
         }
     }
 }

@@ -1,0 +1,91 @@
+"""Generality of the walks: coverage of the reachable free space on generated arenas.
+
+Run from the repository root with the project's venv:
+
+    .venv/bin/python benchmarks/generality_walk.py                 # seeds 100-109
+    .venv/bin/python benchmarks/generality_walk.py --seeds 0:10 --per-m2 60
+
+For each family (`rooms` of 2-4 rooms in turn, `clutter`, `maze`) and seed it walks
+`RandomWalk` for `--per-m2` simulated seconds per square metre of reachable free space
+(at least `--min-s`), and prints the coverage of that space (10 cm cells) and the
+longest unbroken contact (s; a run of steps with the bump sensor on, so the longest
+contact with any one obstacle is at most that). Issue 13's targets: coverage >= 0.8 and
+no contact with the same obstacle for more than 10 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+
+import numpy as np
+
+import animat
+from animat.arenas import from_spec
+
+ROOMS = {2: "rows=1,cols=2", 3: "rows=1,cols=3,door_at=alternate", 4: "rows=2,cols=2"}
+
+
+def spec(family: str, seed: int, k: int) -> str:
+    """The k-th arena of a family."""
+    if family == "rooms":
+        return f"generated:rooms:{seed}:{ROOMS[2 + k % 3]}"
+    return f"generated:{family}:{seed}"
+
+
+def longest_contact(bump: np.ndarray, dt: float) -> float:
+    """The longest run of steps in contact (s)."""
+    best = run = 0
+    for b in bump:
+        run = run + 1 if b else 0
+        best = max(best, run)
+    return best * dt
+
+
+def walk(arena_spec: str, seed: int, per_m2: float, min_s: float) -> dict[str, float]:
+    """One walk's coverage and longest contact."""
+    world = animat.World(from_spec(arena_spec), seed=seed)
+    res = 0.1
+    area = float(world.free_space(resolution=res).sum()) * res * res
+    seconds = max(min_s, per_m2 * area)
+    steps = int(round(seconds / world.dt))
+    trace = animat.simulate(world, animat.RandomWalk(seed=seed), steps, record_range=False)
+    return {
+        "area_m2": area,
+        "walk_s": seconds,
+        "coverage": world.coverage(trace.pose, resolution=res),
+        "contact_s": longest_contact(trace.bump, world.dt),
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", default="100:110")
+    ap.add_argument("--per-m2", type=float, default=30.0, help="walk seconds per m²")
+    ap.add_argument("--min-s", type=float, default=300.0, help="shortest walk (s)")
+    ap.add_argument("--families", default="rooms,clutter,maze")
+    args = ap.parse_args()
+    a, _, b = args.seeds.partition(":")
+    seeds = list(range(int(a), int(b))) if b else [int(a)]
+    print(
+        f"{'family':<8} {'seed':>5} {'area m2':>8} {'walk s':>7} {'coverage':>9} {'contact s':>10}"
+    )
+    for family in args.families.split(","):
+        covs, contacts = [], []
+        for k, seed in enumerate(seeds):
+            r = walk(spec(family, seed, k), seed, args.per_m2, args.min_s)
+            covs.append(r["coverage"])
+            contacts.append(r["contact_s"])
+            print(
+                f"{family:<8} {seed:>5} {r['area_m2']:8.1f} {r['walk_s']:7.0f} "
+                f"{r['coverage']:9.3f} {r['contact_s']:10.2f}"
+            )
+        print(
+            f"{family:<8} {'all':>5} coverage {statistics.mean(covs):.3f} ± "
+            f"{statistics.pstdev(covs):.3f} (min {min(covs):.3f}); longest contact "
+            f"{max(contacts):.2f} s"
+        )
+
+
+if __name__ == "__main__":
+    main()
