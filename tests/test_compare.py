@@ -387,3 +387,28 @@ def test_an_arena_with_the_added_walls_is_the_world_with_the_obstacles():
     points = [(x, y) for x in np.linspace(0.2, w - 0.2, 40) for y in np.linspace(0.2, h - 0.2, 25)]
     assert [mine.is_free(x, y) for x, y in points] == [theirs.is_free(x, y) for x, y in points]
     assert not mine.is_free(2.0, 2.25) and animat.World(base).is_free(2.0, 2.25)
+
+
+def test_a_wall_through_a_pillar_is_cut_around_it_for_training():
+    """The arena's validation refuses a wall through a pillar, which an added obstacle may
+    cross: the training arena leaves out the stretch inside the pillar, and its free
+    space is the task world's away from the pillar."""
+    from animat.compare.rl import with_walls
+
+    base = animat.Arena.preset("open-field")
+    pillars = [lm for lm in base.to_dict()["landmarks"] if lm["kind"] == "pillar"]
+    pillar = min(pillars, key=lambda lm: abs(lm["at"][0] - 3.5))
+    (cx, cy), r = pillar["at"], pillar["radius"]
+    wall = ((cx - 1.0, cy + 0.2), (cx + 1.0, cy - 0.1), 0.1)
+    mine = animat.World(with_walls(base, [wall]))
+    walls = mine.arena.to_dict()["walls"]
+    assert len(walls) == 2, walls
+    theirs = animat.World(base)
+    theirs.add_obstacle(wall[0], wall[1], thickness=wall[2])
+    points = [
+        (x, y)
+        for x in np.linspace(cx - 1.5, cx + 1.5, 31)
+        for y in np.linspace(cy - 1.0, cy + 1.0, 21)
+        if 0.2 < x < 6.8 and 0.2 < y < 6.8 and np.hypot(x - cx, y - cy) > r + 0.5
+    ]
+    assert [mine.is_free(x, y) for x, y in points] == [theirs.is_free(x, y) for x, y in points]

@@ -42,16 +42,48 @@ def _key(goal: tuple[float, float]) -> Key:
 
 def with_walls(arena: Arena, walls: list[tuple[Any, Any, float]]) -> Arena:
     """`arena` with `walls` ((start, end, thickness), m) added as walls of its own: the
-    arena a world with those obstacles added stands in, for training envs."""
+    arena a world with those obstacles added stands in, for training envs. An arena's
+    wall may not pass through a pillar (an obstacle may), so the stretch of a wall
+    within a pillar's radius plus half its thickness is left out: the pillar fills it."""
     data = arena.to_dict()
-    data["walls"] = [
-        *data.get("walls", []),
-        *(
-            {"from": [float(a[0]), float(a[1])], "to": [float(b[0]), float(b[1])], "thickness": t}
-            for a, b, t in walls
-        ),
+    pillars = [
+        (np.asarray(lm["at"], float), float(lm["radius"]))
+        for lm in data.get("landmarks", [])
+        if lm.get("kind") == "pillar"
     ]
+    added = []
+    for a, b, t in walls:
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        for lo, hi in _outside(a, b, [(c, r + t / 2 + 1e-6) for c, r in pillars]):
+            p, q = a + lo * (b - a), a + hi * (b - a)
+            added.append({"from": p.tolist(), "to": q.tolist(), "thickness": float(t)})
+    data["walls"] = [*data.get("walls", []), *added]
     return Arena.from_dict(data)
+
+
+def _outside(a: np.ndarray, b: np.ndarray, discs: list[tuple[np.ndarray, float]]) -> list:
+    """The stretches [lo, hi] of the segment a-b (as fractions, each at least 1 mm long)
+    outside every disc (centre, radius)."""
+    d = b - a
+    length2 = float(d @ d)
+    cuts = []
+    for c, radius in discs:
+        # |a + s d - c|^2 = radius^2, a quadratic in s.
+        f = a - c
+        qb, qc = float(f @ d), float(f @ f) - radius * radius
+        disc = qb * qb - length2 * qc
+        if disc > 0:
+            root = np.sqrt(disc)
+            cuts.append(((-qb - root) / length2, (-qb + root) / length2))
+    pieces, start = [], 0.0
+    for lo, hi in sorted(cuts):
+        if lo > start:
+            pieces.append((start, min(lo, 1.0)))
+        start = max(start, hi)
+    if start < 1.0:
+        pieces.append((start, 1.0))
+    least = 1e-3 / max(np.sqrt(length2), 1e-12)
+    return [(lo, hi) for lo, hi in pieces if hi - lo >= least]
 
 
 class PPOPolicy:
