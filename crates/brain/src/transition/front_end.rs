@@ -7,7 +7,7 @@ use super::params::{FrontEndKind, TransitionParams};
 use super::place_cells::{Code, IdealPlaceCells, PlaceCells, ProductSpace};
 use crate::check::{nested, Checked, Validate};
 use crate::senses::{Needs, Senses};
-use crate::vision::{Sighting, VisualLandmarks, VisualParams};
+use crate::vision::{Sighting, VisualLandmarks};
 
 /// A place-code front end and its place cells.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -127,7 +127,7 @@ impl FrontEnd {
     pub fn new(p: &TransitionParams) -> Self {
         match p.front_end {
             FrontEndKind::Visual => FrontEnd::Visual {
-                vision: VisualLandmarks::new(VisualParams::default()),
+                vision: VisualLandmarks::new(p.vision),
                 product: p.product,
                 cells: PlaceCells::new(p.vigilance, p.max_places).with_cosine(p.cosine),
             },

@@ -8,6 +8,7 @@ use super::cognitive_map::MapParams;
 use super::place_cells::ProductSpace;
 use crate::check::{above_up_to, count, inside, nested, positive, Checked, Validate};
 use crate::steering::{AvoidParams, Obstacle};
+use crate::vision::VisualParams;
 
 /// The most place cells (a bound of the place cells, kept here with the other bounds of
 /// the parameters).
@@ -77,6 +78,10 @@ pub struct TransitionParams {
     pub ideal_sigma: f32,
     /// Azimuth coding of the product space.
     pub product: ProductSpace,
+    /// The visual system of Section II (the `visual` front end): DoG, focus points,
+    /// local views and landmark neurons.
+    #[serde(default)]
+    pub vision: VisualParams,
     /// θR (eq 1): predictions read 1 − θR; in (0, 1).
     pub theta_r: f32,
     /// λT (eq 6): fading of the chronology per iteration; in (0, 1).
@@ -135,6 +140,7 @@ impl Validate for TransitionParams {
         count("max_places", self.max_places, 1, MAX_PLACES as u64)?;
         positive("ideal_sigma", self.ideal_sigma)?;
         nested("product", &self.product)?;
+        nested("vision", &self.vision)?;
         inside("theta_r", self.theta_r, 0.0, 1.0)?;
         inside("lambda_t", self.lambda_t, 0.0, 1.0)?;
         inside("s_b", self.s_b, 0.0, 1.0)?;
@@ -167,6 +173,7 @@ impl TransitionParams {
             max_places: 2000,
             ideal_sigma: 0.4,
             product: ProductSpace::default(),
+            vision: VisualParams::default(),
             theta_r: 0.1,
             lambda_t: 0.95,
             s_b: 0.5,
