@@ -6,6 +6,7 @@
   moved after the first trials; `new_obstacle`: a wall put across the learned way;
   `two_needs`: two goals, the trials alternating the motivating need;
 - `adapters`: how each brain class is driven, and the interface it declares;
+  `person`: FollowPersonBrain's (a person who walks the arena first, a ceiling camera);
 - `baselines`: the oracle (the ceiling; `RandomWalk` is the floor);
 - `tartarus`: the maze of de Cothi et al. 2022 and its published measures;
 - `suite`: `compare(...)`, the entrants; `report`: the tables, leaderboard and figures.
@@ -13,6 +14,7 @@
 
 from animat.compare import goal_moved as _goal_moved  # noqa: F401  (registers it)
 from animat.compare import new_obstacle as _new_obstacle  # noqa: F401  (registers it)
+from animat.compare import person as _person  # noqa: F401  (FollowPersonBrain's adapter)
 from animat.compare import tasks as _tasks  # noqa: F401  (registers the tasks)
 from animat.compare import two_needs as _two_needs  # noqa: F401  (registers it)
 from animat.compare.adapters import ADAPTERS, Adapter, register

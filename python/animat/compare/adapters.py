@@ -61,6 +61,13 @@ class Adapter:
         indices of the task's goal zones, when the task knows them)."""
         return {}
 
+    @classmethod
+    def build(cls, run: Any, arena: Any = None, **overrides: Any) -> tuple[World, Adapter]:
+        """The world of `arena` (default: the run's) and the adapter of the run's brain
+        (`overrides` over its parameters); a brain whose learning needs something the
+        arena lacks adds it here (`animat.compare.person`: a person who walks first)."""
+        return run.world(arena), cls(run, run.brain(**overrides))
+
     def walker(self) -> Any:
         """What walks in the unrewarded phase: the brain itself when it learns from the
         walk, else a `RandomWalk` seeded like the brain (so the goal found at the walk's
@@ -75,6 +82,24 @@ class Adapter:
         if steps <= 0:
             return []
         return [self.run.simulate(world, self.walker(), steps, phase="explore")]
+
+    def walked(self, parts: list[Trace]) -> np.ndarray:
+        """The positions (N, 2) the walk visited (`parts`: the traces `explore` returned):
+        the robot's."""
+        if not parts:
+            return np.zeros((0, 2))
+        return np.concatenate([t.pose[:, :2] for t in parts])
+
+    def walk_end(self, world: World) -> tuple[float, float]:
+        """Where the walk ended (the goal of the tasks whose goal it is): the robot's
+        position."""
+        x, y, _ = world.pose
+        return (float(x), float(y))
+
+    def goal_radius(self, radius: float) -> float:
+        """A trial's success radius round the goal's point for this brain, given the
+        task's `radius` (a person standing on the goal covers it: paper 002)."""
+        return radius
 
     def learned_goal(self) -> bool:
         """Whether the brain has its goal (False when it still looks for the goal zone)."""
@@ -178,6 +203,24 @@ class TransitionAdapter(Adapter):
             parts.append(self.run.simulate(world, self.brain, n, phase=""))
             extra += n
         return parts
+
+    def walked(self, parts: list[Trace]) -> np.ndarray:
+        """The positions (N, 2) the walk visited (`parts`: the traces `explore` returned):
+        the robot's."""
+        if not parts:
+            return np.zeros((0, 2))
+        return np.concatenate([t.pose[:, :2] for t in parts])
+
+    def walk_end(self, world: World) -> tuple[float, float]:
+        """Where the walk ended (the goal of the tasks whose goal it is): the robot's
+        position."""
+        x, y, _ = world.pose
+        return (float(x), float(y))
+
+    def goal_radius(self, radius: float) -> float:
+        """A trial's success radius round the goal's point for this brain, given the
+        task's `radius` (a person standing on the goal covers it: paper 002)."""
+        return radius
 
     def learned_goal(self) -> bool:
         return not self.brain.goal_pending
@@ -314,19 +357,6 @@ class SurvivalAdapter(Adapter):
         )
 
 
-class FollowPersonAdapter(Adapter):
-    """Paper 002: learns its map from a person walking under a ceiling camera."""
-
-    implements = frozenset({"explore", "goal", "reset"})
-
-    @classmethod
-    def unable(cls, task: str) -> str | None:
-        return (
-            "learns its map by watching a person through a ceiling camera and walks to the "
-            "person; this task's arenas have neither (a person walking first is left to do)"
-        )
-
-
 class HippocampusAdapter(Adapter):
     """Paper 003: chooses an arm at a plus maze's intersection (view, decide, reward)."""
 
@@ -366,7 +396,6 @@ ADAPTERS: dict[str, type[Adapter]] = {
     "PerAcBrain": PerAcAdapter,
     "MapBrain": MapAdapter,
     "SurvivalBrain": SurvivalAdapter,
-    "FollowPersonBrain": FollowPersonAdapter,
     "HippocampusBrain": HippocampusAdapter,
 }
 

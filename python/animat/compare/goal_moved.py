@@ -101,8 +101,7 @@ def goal_moved(run: Any) -> dict[str, Any]:
     p: GoalMovedProtocol = run.protocol
     w = walk_first(run, "goal-moved")
     adapter, world, walk = w.adapter, w.world, w.walk
-    x, y, _ = world.pose
-    old = (float(x), float(y))
+    old = w.end
     adapter.set_goal(world, old, None)
 
     def starts(goal: tuple[float, float], n: int) -> list:
@@ -114,7 +113,7 @@ def goal_moved(run: Any) -> dict[str, Any]:
         adapter.brain,
         starts(old, p.trials_before),
         old,
-        radius=p.goal_radius,
+        radius=w.radius,
         timeout_s=p.timeout_s,
         phase="trials to the first goal",
     )
@@ -127,7 +126,7 @@ def goal_moved(run: Any) -> dict[str, Any]:
         adapter.brain,
         starts(new, p.trials_after),
         new,
-        radius=p.goal_radius,
+        radius=w.radius,
         timeout_s=p.timeout_s,
         phase="trials after the move",
     )
@@ -138,7 +137,7 @@ def goal_moved(run: Any) -> dict[str, Any]:
         "moved_goal": [new[0], new[1]],
         "trials": len(after),
         "success_before": float(np.mean([o.success for o in before])),
-        **measures(after, p.goal_radius, new),
+        **measures(after, w.radius, new),
         "reliable_after": _reliable_from(successes, p.reliable),
         "old_goal_visits": _detours(world, after, traces, old, new, p.goal_radius),
         "learning_min": _relearning_min(after),

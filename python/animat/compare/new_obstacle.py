@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import ParameterError, World
+from animat._animat import AnimatError, ParameterError, World
 from animat.compare.goal_moved import _relearning_min
 from animat.compare.tasks import TaskProtocol, _register, measures, walk_first
 from animat.experiments.trials import draw_starts, run_trials
@@ -94,9 +94,17 @@ def across_the_way(
 
 
 def _copy(world: Any) -> Any:
-    """A world of the same arena (no obstacle added yet) with the robot where it is."""
+    """A world of the same arena (no obstacle added yet) with the robot where it is, and
+    the person, if any, standing where it is."""
     w = World(world.arena, dt=world.dt)
     x, y, h = world.pose
+    person = world.person_pose
+    if person is not None:
+        try:
+            w.set_person_stand(person[0], person[1])
+        except AnimatError:  # the copy's robot, at its start, is in the way: move it first
+            w.teleport(x, y, h)
+            w.set_person_stand(person[0], person[1])
     w.teleport(x, y, h)
     return w
 
@@ -116,8 +124,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
     p: NewObstacleProtocol = run.protocol
     w = walk_first(run, "new-obstacle")
     adapter, world, walk = w.adapter, w.world, w.walk
-    x, y, _ = world.pose
-    goal = (float(x), float(y))
+    goal = w.end
     adapter.set_goal(world, goal, None)
     start = draw_starts(world, goal, 1, run.rng, min_distance=p.min_start_distance, among=walk)[0]
     before_geodesic = world.geodesic_distance(start[:2], goal)
@@ -127,7 +134,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
         adapter.brain,
         [start] * p.trials_before,
         goal,
-        radius=p.goal_radius,
+        radius=w.radius,
         timeout_s=p.timeout_s,
         phase="trials on the learned way",
     )
@@ -145,7 +152,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
         adapter.brain,
         [start] * p.trials_after,
         goal,
-        radius=p.goal_radius,
+        radius=w.radius,
         timeout_s=p.timeout_s,
         phase="trials around the obstacle",
     )
@@ -157,7 +164,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
         "detour_m": float(world.geodesic_distance(start[:2], goal) - before_geodesic),
         "trials": len(after),
         "success_before": float(np.mean([o.success for o in before])),
-        **measures(after, p.goal_radius, goal),
+        **measures(after, w.radius, goal),
         "learning_min": _relearning_min(after),
         "outcomes": [o.success for o in after],
     }

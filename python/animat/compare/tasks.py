@@ -166,6 +166,10 @@ class Walked:
     """Steps walked."""
     walk: np.ndarray | None
     """The walk's positions (N, 2), None without one."""
+    end: tuple[float, float]
+    """Where the walk ended (`Adapter.walk_end`)."""
+    radius: float
+    """A trial's success radius for this brain (`Adapter.goal_radius`)."""
     t0: float
     """When the task began (`time.perf_counter()`)."""
 
@@ -198,12 +202,15 @@ def walk_first(run: Any, task: str, **overrides: Any) -> Walked:
     reason = adapter_type.unable(task)
     if reason is not None:
         raise ParameterError(f"brain.class: {name} cannot run {task}: {reason}")
-    world = run.world()
-    adapter = adapter_type(run, run.brain(**overrides))
+    world, adapter = adapter_type.build(run, **overrides)
     t0 = time.perf_counter()
     parts = adapter.explore(world, int(round(run.protocol.explore_s / world.dt)), None)
-    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else None
-    return Walked(adapter, world, sum(len(t) for t in parts), walk, t0)
+    walk = adapter.walked(parts)
+    radius = adapter.goal_radius(run.protocol.goal_radius)
+    end = adapter.walk_end(world)
+    return Walked(
+        adapter, world, sum(len(t) for t in parts), walk if len(walk) else None, end, radius, t0
+    )
 
 
 def _episode(
@@ -225,21 +232,20 @@ def _episode(
         raise ParameterError(f"brain.class: {name} cannot run {task}: {reason}")
     arena = arena if arena is not None else run.arena
     goal, zone = _goal_zone(arena, zone_goal) if zone_goal is not None else (None, None)
-    world = run.world(arena)
-    adapter = adapter_type(run, run.brain())
+    world, adapter = adapter_type.build(run, arena)
     dt = world.dt
     t0 = time.perf_counter()
     parts = adapter.explore(world, int(round(p.explore_s / dt)), zone)
     walked = sum(len(t) for t in parts)
     if goal is None:  # discovered where the walk ends
-        x, y, _ = world.pose
-        goal = (float(x), float(y))
-    walk = np.concatenate([t.pose[:, :2] for t in parts]) if parts else np.zeros((0, 2))
+        goal = adapter.walk_end(world)
+    walk = adapter.walked(parts)
+    radius = adapter.goal_radius(p.goal_radius)
     learned_goal = adapter.learned_goal()
     adapter.set_goal(world, goal, zone)
     trial_starts = starts(world, goal, walk)
     outcomes, _ = run_trials(
-        run, world, adapter.brain, trial_starts, goal, radius=p.goal_radius, timeout_s=timeout_s
+        run, world, adapter.brain, trial_starts, goal, radius=radius, timeout_s=timeout_s
     )
     wall = time.perf_counter() - t0
     learns = "explore" in adapter.implements
@@ -262,7 +268,8 @@ def _episode(
         "goal": [goal[0], goal[1]],
         "goal_learned": bool(learned_goal),
         "trials": len(outcomes),
-        **measures(outcomes, p.goal_radius, goal),
+        "goal_radius": radius,
+        **measures(outcomes, radius, goal),
         "learning_min": first / 60.0 if first is not None else None,
         "explore_min": walked * dt / 60.0,
         "explore_coverage": world.coverage(walk, resolution=0.1) if len(walk) else 0.0,
