@@ -4,7 +4,7 @@
 use crate::bounds::{arena as check, closed, grid_cells, items};
 use crate::config::{ArenaConfig, Blocks, LandmarkKind};
 use crate::error::{Error, Result};
-use crate::geometry::point_segment_distance;
+use crate::geometry::point_rectangle_distance;
 use crate::limits::{
     MAX_GRID_CELLS, MAX_PAUSE, PERSON_GRID_RESOLUTION, PERSON_HEIGHT, PERSON_RADIUS, PERSON_SPEED,
 };
@@ -110,8 +110,10 @@ pub(crate) fn person_free(cfg: &ArenaConfig, field: &str, at: [f64; 2], radius: 
         ));
     }
     for (i, w) in cfg.walls.iter().enumerate() {
+        // A wall is the cuboid round its segment (as in the physics), not a capsule: a
+        // capsule refused a person beside a thick wall's end, in the free space.
         if w.blocks == Blocks::All
-            && point_segment_distance(at, w.from, w.to) < radius + w.thickness / 2.0
+            && point_rectangle_distance(at, w.from, w.to, w.thickness / 2.0) < radius
         {
             return Err(Error::arena(
                 field,

@@ -240,6 +240,30 @@ fn modes_can_be_changed_at_run_time() {
 }
 
 #[test]
+fn the_person_stands_beside_the_end_of_a_thick_wall() {
+    // A 0.5 m block (a Tartarus module): its cuboid ends at x = 2.0; a capsule round its
+    // segment reached 0.25 m further and refused the free module beside it.
+    let text = r##"
+[arena]
+size = [4.0, 4.0]
+[[walls]]
+from = [2.0, 2.0]
+to = [2.5, 2.0]
+thickness = 0.5
+[robot]
+start = [0.5, 0.5, 0.0]
+[person]
+start = [1.75, 2.0]
+mode = "stand"
+radius = 0.15
+"##;
+    let mut w = world(text, 0);
+    w.set_person_stand(1.75, 2.0).unwrap();
+    let e = w.set_person_stand(1.9, 2.0).unwrap_err();
+    assert_eq!(e.field, "x, y", "{e}");
+}
+
+#[test]
 fn a_world_without_a_person_has_none() {
     let mut w = world(TWO_ROOMS, 0);
     assert!(w.person_pose().is_none() && !w.person_moving());
