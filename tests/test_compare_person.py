@@ -1,0 +1,89 @@
+"""`animat compare` with paper 002's FollowPersonBrain: a person walks the arena first."""
+
+import numpy as np
+import pytest
+from test_compare import HOMING, SMALL
+
+import animat
+from animat.compare.person import ceiling_camera, with_person
+from animat.compare.suite import compare
+from animat.experiments import run
+from animat.experiments.common import resolve_arena
+
+
+def _homing(tmp_path, name, brains, seeds="0:2"):
+    return compare(
+        tasks=("homing", "two-needs"),
+        brains=brains,
+        seeds=seeds,
+        arenas={"homing": [HOMING]},
+        sets={"homing": SMALL["homing"]},
+        workers=1,
+        out=tmp_path / name,
+        progress=False,
+    )
+
+
+def test_follow_person_runs_homing_after_a_person_walked_the_arena(tmp_path):
+    cells = {
+        (c["task"], c["entrant"]): c
+        for c in _homing(tmp_path, "person", ["FollowPersonBrain", "RandomWalk"]).to_pylist()
+    }
+    c = cells[("homing", "FollowPersonBrain")]
+    assert c["status"] == "ok" and c["runs"] == 2 and c["failed"] == 0, c
+    assert c["interface"] == "explore,goal,reset"
+    assert 0.0 <= c["success_rate.mean"] <= 1.0
+    # The person's walk (30 s) is the brain's learning time.
+    assert c["learning_min.mean"] is None or c["learning_min.mean"] >= 0.5
+    na = cells[("two-needs", "FollowPersonBrain")]
+    assert na["status"] == "n/a" and "no motivations" in na["reason"], na
+    board = (tmp_path / "person" / "leaderboard.md").read_text()
+    assert "FollowPersonBrain: n/a: walks to the one person" in board
+
+
+def test_the_same_seed_gives_the_same_row(tmp_path):
+    def row(name):
+        (c,) = [
+            {k: v for k, v in c.items() if not k.startswith("timing")}
+            for c in _homing(tmp_path, name, ["FollowPersonBrain"], seeds="5").to_pylist()
+            if c["task"] == "homing"
+        ]
+        return c
+
+    a, b = row("a"), row("b")
+    assert a == b and a["status"] == "ok"
+
+
+def test_the_task_summary_measures_the_walk_to_the_person():
+    s = run(
+        "compare-homing",
+        arena=HOMING,
+        brain={"class": "FollowPersonBrain"},
+        protocol={"explore_s": 30, "trials": 2, "timeout_s": 40},
+        progress=False,
+    )
+    assert s["interface"] == "explore,goal,reset" and s["trials"] == 2
+    # The person, the robot's size, covers the goal: the disc grows by its radius.
+    assert s["goal_radius"] == pytest.approx(0.3 + 0.15)
+    assert s["explore_min"] == pytest.approx(0.5) and s["explore_coverage"] > 0.1
+    assert 0.0 <= s["success_rate"] <= 1.0 and s["memory_kb"] > 0
+
+
+def test_the_added_person_and_camera_fit_any_arena():
+    for name in (HOMING, "open-field", "generated:rooms:1:rows=1,cols=2,zones=goal"):
+        arena = resolve_arena(name)
+        out = with_person(arena, np.random.default_rng(0))
+        d = out.to_dict()
+        assert d["person"]["mode"] == "waypoints"
+        assert d["person"]["radius"] == d["robot"]["radius"]
+        assert any(r["name"] == "sonar" for r in d["robot"]["range"])
+        world = animat.World(out)
+        w, h = arena.size
+        for x, y in ((0.01, 0.01), (w - 0.01, h - 0.01), (0.01, h - 0.01), (w / 2, h / 2)):
+            u, v = world.ceiling_project(x, y)
+            cw, ch = world.ceiling_image_size
+            assert 0 <= u < cw and 0 <= v < ch, (name, x, y, u, v)
+        # Seeded: the same stream gives the same person.
+        assert with_person(arena, np.random.default_rng(0)) == out
+    cam = ceiling_camera((7.0, 7.0))
+    assert cam["focal"] / cam["height"] == pytest.approx(200 / 3)
