@@ -87,3 +87,50 @@ def test_the_added_person_and_camera_fit_any_arena():
         assert with_person(arena, np.random.default_rng(0)) == out
     cam = ceiling_camera((7.0, 7.0))
     assert cam["focal"] / cam["height"] == pytest.approx(200 / 3)
+
+
+def test_the_change_tasks_move_the_person_and_put_a_wall_across_its_way():
+    moved = run(
+        "compare-goal-moved",
+        arena=HOMING,
+        brain={"class": "FollowPersonBrain"},
+        sets=[
+            "protocol.explore_s=40",
+            "protocol.trials_before=1",
+            "protocol.trials_after=2",
+            "protocol.timeout_s=40",
+            "protocol.move_distance=1.5",
+            "protocol.min_start_distance=1.0",
+        ],
+        progress=False,
+    )
+    assert moved["trials"] == 2 and 0.0 <= moved["success_rate"] <= 1.0
+    assert np.hypot(*np.subtract(moved["goal"], moved["moved_goal"])) >= 1.5 - 1e-9
+    wall = run(
+        "compare-new-obstacle",
+        arena="open-field",
+        brain={"class": "FollowPersonBrain"},
+        sets=[
+            "protocol.explore_s=60",
+            "protocol.trials_before=1",
+            "protocol.trials_after=1",
+            "protocol.timeout_s=60",
+            "protocol.min_start_distance=2.5",
+            "protocol.obstacle_length=1.0",
+        ],
+        progress=False,
+    )
+    # The wall stands between the robot's start and the person, who stands on the goal.
+    assert wall["detour_m"] >= 0.0 and wall["trials"] == 1
+    assert 0.0 <= wall["success_before"] <= 1.0
+
+
+def test_an_image_size_that_is_not_the_cameras_is_refused_by_name():
+    with pytest.raises(animat.ParameterError, match="^brain.image_size: is the ceiling camera's"):
+        run(
+            "compare-homing",
+            arena=HOMING,
+            brain={"class": "FollowPersonBrain", "image_size": [100, 100]},
+            protocol={"explore_s": 5, "trials": 1, "timeout_s": 5},
+            progress=False,
+        )
