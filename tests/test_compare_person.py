@@ -134,3 +134,15 @@ def test_an_image_size_that_is_not_the_cameras_is_refused_by_name():
             protocol={"explore_s": 5, "trials": 1, "timeout_s": 5},
             progress=False,
         )
+
+
+def test_the_robot_standing_on_the_goal_is_moved_for_the_person():
+    from animat.compare.person import _stand
+
+    world = animat.World(with_person(resolve_arena("open-field"), np.random.default_rng(0)))
+    world.teleport(2.0, 2.0, 0.0)
+    _stand(world, (2.0, 2.0), 0.15)
+    assert world.person_pose[:2] == pytest.approx((2.0, 2.0))
+    assert np.hypot(world.pose[0] - 2.0, world.pose[1] - 2.0) > 0.3
+    with pytest.raises(animat.ArenaError, match="^protocol.goal: the person cannot stand"):
+        _stand(world, (0.05, 0.05), 0.15)

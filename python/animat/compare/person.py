@@ -211,33 +211,32 @@ class FollowPersonAdapter(Adapter):
 
     def set_goal(self, world: World, goal: tuple[float, float], zone: int | None) -> None:
         super().set_goal(world, goal, zone)
-        _stand(world, goal)
+        _stand(world, goal, self.person_radius)
         self.brain.set_mode("approach")
 
     def move_goal(self, world: World, goal: tuple[float, float]) -> None:
         self.set_goal(world, goal, None)
 
 
-def _stand(world: World, goal: tuple[float, float]) -> None:
-    """The person stands on the goal; the robot is moved away first if it is in the way
-    (each trial puts it on its start anyway)."""
+def _stand(world: World, goal: tuple[float, float], radius: float) -> None:
+    """The person (of `radius` m) stands on the goal; the robot is moved out of the way
+    first if it stands there (each trial puts it on its start anyway)."""
+    x, y, _ = world.pose
+    reach = radius + float(world.arena.to_dict()["robot"]["radius"]) + 0.05
+    if np.hypot(x - goal[0], y - goal[1]) < reach:
+        field = world.distance_field(goal, resolution=0.1)
+        iy, ix = np.nonzero(np.isfinite(field) & (field >= reach + 0.5))
+        for i in np.argsort(field[iy, ix]):
+            cx, cy = (ix[i] + 0.5) * 0.1, (iy[i] + 0.5) * 0.1
+            if world.is_free(cx, cy):
+                world.teleport(cx, cy, 0.0)
+                break
     try:
         world.set_person_stand(*goal)
-        return
-    except AnimatError:
-        pass
-    field = world.distance_field(goal, resolution=0.1)
-    iy, ix = np.nonzero(np.isfinite(field) & (field >= 1.0))
-    for i in np.argsort(field[iy, ix]):
-        x, y = (ix[i] + 0.5) * 0.1, (iy[i] + 0.5) * 0.1
-        if world.is_free(x, y):
-            world.teleport(x, y, 0.0)
-            try:
-                world.set_person_stand(*goal)
-                return
-            except AnimatError:
-                continue
-    raise ArenaError(f"protocol.goal: the person cannot stand on the goal {goal}")
+    except AnimatError as e:
+        raise ArenaError(
+            f"protocol.goal: the person cannot stand on the goal {goal}: {e}"
+        ) from None
 
 
 register("FollowPersonBrain", FollowPersonAdapter)
