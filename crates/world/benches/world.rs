@@ -1,18 +1,23 @@
-//! Criterion benches: a world step and a 360 × 48 panorama in `open-field`.
+//! Criterion benches: a world step, and a 360 × 48 panorama from the start pose in
+//! `open-field`, `two-rooms` and `home-lab` (`panorama_360x48` is open-field's).
 
 use animat_world::{ArenaConfig, SenseRequest, World, WorldOptions};
 use criterion::{criterion_group, criterion_main, Criterion};
 
-fn open_field() -> World {
-    let text = include_str!("../../../python/animat/arenas/open-field.toml");
-    let cfg = ArenaConfig::from_toml(text).expect("preset parses");
+fn preset(name: &str) -> World {
+    let path = format!(
+        "{}/../../python/animat/arenas/{name}.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).expect("preset is readable");
+    let cfg = ArenaConfig::from_toml(&text).expect("preset parses");
     World::new(cfg, WorldOptions::default()).expect("world builds")
 }
 
 fn bench(c: &mut Criterion) {
-    let mut w = open_field();
+    let mut w = preset("open-field");
     c.bench_function("world_step", |b| b.iter(|| w.step(0.2, 0.3).unwrap()));
-    let mut w = open_field();
+    let mut w = preset("open-field");
     let range_only = SenseRequest {
         camera: false,
         landmarks: false,
@@ -25,8 +30,14 @@ fn bench(c: &mut Criterion) {
             w.step(0.2, 0.3).unwrap()
         })
     });
-    let w = open_field();
+    let w = preset("open-field");
     c.bench_function("panorama_360x48", |b| b.iter(|| w.render()));
+    for name in ["two-rooms", "home-lab"] {
+        let w = preset(name);
+        c.bench_function(&format!("panorama_360x48_{name}"), |b| {
+            b.iter(|| w.render())
+        });
+    }
 }
 
 criterion_group!(benches, bench);

@@ -10,6 +10,7 @@ use std::ops::Not;
 
 use rapier2d::prelude::*;
 
+use crate::caster::{Caster, Hit, MAX_LAYERS};
 use crate::robot_config::CameraConfig;
 use crate::scene::{EntityKind, Scene};
 
@@ -41,10 +42,6 @@ pub struct Camera {
     /// tan(elevation) of each row.
     rows_tan: Vec<f32>,
 }
-
-/// Up to this many surfaces are composited along one column (a low object in front of a
-/// taller one shows both).
-const MAX_LAYERS: usize = 4;
 
 impl Camera {
     /// Precomputes the rays of `config` (already validated).
@@ -78,16 +75,18 @@ impl Camera {
         s.atan2(c)
     }
 
-    /// Renders the view from `origin` with heading `heading` into `out`.
-    /// `qp` must exclude the carrying robot's own collider.
-    pub fn render(
-        &self,
-        scene: &Scene,
-        qp: &QueryPipeline<'_>,
-        origin: Vector,
-        heading: f32,
-        out: &mut Panorama,
-    ) {
+    /// (cos, sin) of column `j`'s relative azimuth, as its ray is cast: the world
+    /// direction is the heading's (cos, sin) rotated by it.
+    pub fn column_direction(&self, j: usize) -> (f32, f32) {
+        self.columns[j]
+    }
+
+    /// Renders the view from the caster's origin with heading `heading` into `out`. Up
+    /// to [`MAX_LAYERS`] surfaces are composited along one column (a low object in front
+    /// of a taller one shows both). `caster` must leave out the carrying robot's own
+    /// collider.
+    pub fn render(&self, scene: &Scene, caster: &Caster<'_>, heading: f32, out: &mut Panorama) {
+        let origin = caster.origin();
         let (rows, cols) = (self.config.rows, self.config.columns);
         out.rows = rows;
         out.columns = cols;
@@ -100,30 +99,25 @@ impl Camera {
         let mut filled = vec![false; rows];
         // The cards at the hit point of one column and layer.
         let mut covering: Vec<usize> = Vec::new();
+        let mut layers: [Option<Hit>; MAX_LAYERS] = [None; MAX_LAYERS];
         for (j, &(ca, sa)) in self.columns.iter().enumerate() {
             // World direction = heading rotated by the column's azimuth.
             let dir = Vector::new(ch * ca - sh * sa, sh * ca + ch * sa);
             filled.iter_mut().for_each(|f| *f = false);
             let mut remaining = rows;
-            let mut excluded: [Option<ColliderHandle>; MAX_LAYERS] = [None; MAX_LAYERS];
             out.depth[j] = f32::INFINITY;
             out.hit[j] = NO_HIT;
-            for layer in 0..MAX_LAYERS {
-                let ray = Ray::new(origin, dir);
-                let hit = if layer == 0 {
-                    qp.cast_ray(&ray, range, true)
-                } else {
-                    let pred = |h: ColliderHandle, _: &Collider| !excluded.contains(&Some(h));
-                    let mut q = *qp;
-                    q.filter = q.filter.predicate(&pred);
-                    q.cast_ray(&ray, range, true)
-                };
-                let Some((handle, toi)) = hit else { break };
-                let Some(collider) = qp.colliders.get(handle) else {
+            caster.cast_layers(dir, range, &mut layers);
+            for (layer, hit) in layers.iter().enumerate() {
+                let Some(Hit {
+                    entity: id, toi, ..
+                }) = *hit
+                else {
                     break;
                 };
-                let id = collider.user_data as usize;
-                let entity = &scene.entities[id];
+                let Some(entity) = scene.entities.get(id) else {
+                    break;
+                };
                 let p = origin + dir * toi;
                 let (s, side) = scene.surface_coordinate(id, p);
                 let length = scene.surface_length(id);
@@ -200,7 +194,6 @@ impl Camera {
                 if remaining == 0 || entity.height >= scene.max_height || !top_row_free {
                     break;
                 }
-                excluded[layer] = Some(handle);
             }
             // What no surface covers is floor below the horizon and sky above it.
             for (i, &t) in self.rows_tan.iter().enumerate() {

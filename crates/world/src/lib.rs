@@ -7,6 +7,7 @@
 
 mod bounds;
 pub mod camera;
+pub mod caster;
 pub mod ceiling;
 pub mod color;
 pub mod config;

@@ -7,6 +7,7 @@ use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
 use crate::camera::{Camera, Panorama};
+use crate::caster::Caster;
 use crate::ceiling::{CeilingCamera, CeilingDetections};
 use crate::config::{ArenaConfig, WallConfig};
 use crate::error::{finite, Error, Result};
@@ -423,7 +424,8 @@ impl World {
         }
         if request.camera {
             let pano = out.panorama.get_or_insert_with(Panorama::default);
-            self.camera.render(&self.scene, &qp, origin, heading, pano);
+            let caster = Caster::new(&qp, origin);
+            self.camera.render(&self.scene, &caster, heading, pano);
             if noise.camera > 0.0 {
                 for p in pano.pixels.iter_mut() {
                     *p = (*p as f64 + noise.camera * normal(rng))
@@ -461,14 +463,16 @@ impl World {
         let pose = self.pose();
         let mut pano = Panorama::default();
         let origin = Vector::new(pose[0] as f32, pose[1] as f32);
-        self.camera.render(
-            &self.scene,
-            &self.query(),
-            origin,
-            pose[2] as f32,
-            &mut pano,
-        );
+        let caster = self.caster_at(origin);
+        self.camera
+            .render(&self.scene, &caster, pose[2] as f32, &mut pano);
         pano
+    }
+
+    /// The camera's view of the colliders from `origin`, read from the physics now: all
+    /// but the robot's own, those [`World::query`] casts see (see `caster.rs`).
+    pub(crate) fn caster_at(&self, origin: Vector) -> Caster<'_> {
+        Caster::new(&self.query(), origin)
     }
 
     /// The ceiling camera, if the arena has one (its `project` maps floor points to
