@@ -90,7 +90,7 @@ impl Camera {
         let (rows, cols) = (self.config.rows, self.config.columns);
         out.rows = rows;
         out.columns = cols;
-        out.pixels.resize(rows * cols * 3, 0);
+        self.fill_floor_and_sky(scene, &mut out.pixels);
         out.depth.resize(cols, f32::INFINITY);
         out.hit.resize(cols, NO_HIT);
         let (ch, sh) = (heading.cos(), heading.sin());
@@ -100,6 +100,8 @@ impl Camera {
         // The cards at the hit point of one column and layer.
         let mut covering: Vec<usize> = Vec::new();
         let mut layers: [Option<Hit>; MAX_LAYERS] = [None; MAX_LAYERS];
+        // Each layer's run of rows in the last column.
+        let mut runs = [(0, 0); MAX_LAYERS];
         for (j, &(ca, sa)) in self.columns.iter().enumerate() {
             // World direction = heading rotated by the column's azimuth.
             let dir = Vector::new(ch * ca - sh * sa, sh * ca + ch * sa);
@@ -139,9 +141,13 @@ impl Camera {
                 // as the row index falls): shade the run, with what does not depend on
                 // the row (the texture coordinate, the cards at `s`, a colour that
                 // varies only along the surface) worked out once for the column.
+                // Both are searched from where they were in the last column, for the same
+                // layer: neighbouring columns mostly see the same surface.
                 let z_of = |t: f32| cam_h + toi * t;
-                let first = self.rows_tan.partition_point(|&t| z_of(t) > entity.height);
-                let end = self.rows_tan.partition_point(|&t| z_of(t) >= 0.0);
+                let (first, end) = &mut runs[layer];
+                *first = partition_near(&self.rows_tan, *first, |t| z_of(t) > entity.height);
+                *end = partition_near(&self.rows_tan, *end, |t| z_of(t) >= 0.0);
+                let (first, end) = (*first, *end);
                 // Seen from the left of its direction a wall's `s` runs to the viewer's
                 // left: mirror it so that glyphs read the right way round.
                 let s_view = if side > 0 && is_wall { length - s } else { s };
@@ -156,37 +162,44 @@ impl Camera {
                     .not()
                     .then(|| entity.material.sample(s_view, 0.0, length, entity.height));
                 let run = first..end.max(first);
-                for (i, (done, &t)) in filled[run.clone()]
-                    .iter_mut()
-                    .zip(&self.rows_tan[run])
-                    .enumerate()
-                    .map(|(k, x)| (k + first, x))
-                {
-                    if *done {
-                        continue;
-                    }
-                    let z = z_of(t);
-                    let mut color = match flat {
-                        Some(c) => c,
-                        None => entity.material.sample(s_view, z, length, entity.height),
-                    };
-                    // The last card listed that covers the pixel paints it.
-                    for &c in &covering {
-                        let card = &scene.cards[c];
-                        if z >= card.z0 && z <= card.z1 {
-                            let u = if side > 0 { card.s1 - s } else { s - card.s0 };
-                            color = card.material.sample(
-                                u,
-                                z - card.z0,
-                                card.s1 - card.s0,
-                                card.z1 - card.z0,
-                            );
+                if let (Some(color), true) = (flat, covering.is_empty()) {
+                    // One colour for the whole run: no height to work out per row.
+                    for i in run {
+                        if !filled[i] {
+                            let k = (i * cols + j) * 3;
+                            out.pixels[k..k + 3].copy_from_slice(&color.0);
+                            filled[i] = true;
+                            remaining -= 1;
                         }
                     }
-                    let k = (i * cols + j) * 3;
-                    out.pixels[k..k + 3].copy_from_slice(&color.0);
-                    *done = true;
-                    remaining -= 1;
+                } else {
+                    for i in run {
+                        if filled[i] {
+                            continue;
+                        }
+                        let z = z_of(self.rows_tan[i]);
+                        let mut color = match flat {
+                            Some(c) => c,
+                            None => entity.material.sample(s_view, z, length, entity.height),
+                        };
+                        // The last card listed that covers the pixel paints it.
+                        for &c in &covering {
+                            let card = &scene.cards[c];
+                            if z >= card.z0 && z <= card.z1 {
+                                let u = if side > 0 { card.s1 - s } else { s - card.s0 };
+                                color = card.material.sample(
+                                    u,
+                                    z - card.z0,
+                                    card.s1 - card.s0,
+                                    card.z1 - card.z0,
+                                );
+                            }
+                        }
+                        let k = (i * cols + j) * 3;
+                        out.pixels[k..k + 3].copy_from_slice(&color.0);
+                        filled[i] = true;
+                        remaining -= 1;
+                    }
                 }
                 // Something taller may show above this surface only if it is lower than
                 // the tallest surface and some upper row is still empty.
@@ -195,14 +208,82 @@ impl Camera {
                     break;
                 }
             }
-            // What no surface covers is floor below the horizon and sky above it.
-            for (i, &t) in self.rows_tan.iter().enumerate() {
-                if !filled[i] {
-                    let color = if t < 0.0 { scene.floor } else { scene.sky };
-                    let k = (i * cols + j) * 3;
-                    out.pixels[k..k + 3].copy_from_slice(&color.0);
+        }
+    }
+
+    /// Resizes `pixels` to the image and paints every row as if no surface were seen:
+    /// floor below the horizon, sky above it (each row is one colour, so the first row
+    /// of each is painted pixel by pixel and copied into the others).
+    fn fill_floor_and_sky(&self, scene: &Scene, pixels: &mut Vec<u8>) {
+        let width = self.config.columns * 3;
+        pixels.resize(self.config.rows * width, 0);
+        let (mut floor_row, mut sky_row) = (None, None);
+        for (i, &t) in self.rows_tan.iter().enumerate() {
+            let (color, model) = if t < 0.0 {
+                (scene.floor, &mut floor_row)
+            } else {
+                (scene.sky, &mut sky_row)
+            };
+            let row = i * width;
+            match *model {
+                Some(src) => pixels.copy_within(src..src + width, row),
+                None => {
+                    for px in pixels[row..row + width].chunks_exact_mut(3) {
+                        px.copy_from_slice(&color.0);
+                    }
+                    *model = Some(row);
                 }
             }
         }
+    }
+}
+
+/// `ts.partition_point(pred)` for a `pred` true on a prefix of `ts`, looked for first
+/// within a few steps of `guess`: the same index, found in one to three tests when the
+/// guess is near, by bisection of what is left when it is not.
+fn partition_near(ts: &[f32], guess: usize, pred: impl Fn(f32) -> bool) -> usize {
+    const STEPS: usize = 3;
+    let mut i = guess.min(ts.len());
+    if i < ts.len() && pred(ts[i]) {
+        // The point is past `i`.
+        for _ in 0..STEPS {
+            i += 1;
+            if i == ts.len() || !pred(ts[i]) {
+                return i;
+            }
+        }
+        i + 1 + ts[i + 1..].partition_point(|&t| pred(t))
+    } else {
+        // The point is at `i` or before.
+        for _ in 0..STEPS {
+            if i == 0 || pred(ts[i - 1]) {
+                return i;
+            }
+            i -= 1;
+        }
+        ts[..i].partition_point(|&t| pred(t))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::partition_near;
+
+    #[test]
+    fn partition_near_is_partition_point_from_any_guess() {
+        let ts: Vec<f32> = (0..20).map(|i| 1.0 - 0.1 * i as f32).collect();
+        for cut in 0..=ts.len() {
+            let pred = |t: f32| t > ts.get(cut).copied().unwrap_or(f32::NEG_INFINITY);
+            let want = ts.partition_point(|&t| pred(t));
+            assert_eq!(want, cut);
+            for guess in 0..ts.len() + 5 {
+                assert_eq!(
+                    partition_near(&ts, guess, pred),
+                    want,
+                    "cut {cut}, guess {guess}"
+                );
+            }
+        }
+        assert_eq!(partition_near(&[], 3, |_| true), 0);
     }
 }
