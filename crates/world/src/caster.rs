@@ -1,30 +1,31 @@
 //! The camera's own 2-D ray caster: the colliders it sees, read from rapier's collider
 //! set for one frame, and each ray's nearest surfaces found by a plain loop over them.
 //!
-//! Why not rapier's query pipeline: a panorama casts a ray per column and per layer (360
-//! to 1,440 casts a frame), and each cast through the pipeline pays for its generality
-//! (a BVH traversal, a filter closure per collider, a virtual call per shape, the ray
-//! moved into the shape's frame from scratch) on scenes of a few dozen colliders. Here a
-//! frame moves the camera's origin into every collider's frame once, and a ray costs a
-//! few multiplications per collider; one pass gives all the layers of a column.
+//! Why not rapier's query pipeline: a panorama casts a ray per column and layer, and each
+//! cast through the pipeline pays for its generality (a BVH traversal, a filter closure
+//! and a virtual call per collider, the ray moved into each shape's frame from scratch)
+//! on scenes of a few dozen colliders. Here a frame moves the origin into every
+//! collider's frame once; a ray skips the colliders whose bounding circle it passes
+//! (four multiplications) and costs a few more for the others; one pass gives all the
+//! layers of a column.
 //!
 //! Why the hits are rapier's bit for bit: the world makes only cuboids and balls, and for
 //! those the caster repeats parry's arithmetic (`Ray::inverse_transform_by`, the slab
 //! test of `Aabb::cast_local_ray`, `ray_toi_with_ball`) operation for operation, in f32;
-//! any other shape goes through parry's own `cast_ray`. It sees the colliders the
-//! pipeline it is made from sees (enabled, passing that pipeline's filter), and keeps
-//! those strictly nearer than the range, nearest first. The one thing the plain loop
-//! cannot know is the order rapier's BVH gives two colliders at exactly the same distance
-//! (faces that coincide, as where a maze's walls meet end to end, or an origin inside two
-//! overlapping walls): a ray with such a tie among its layers is cast again through the
-//! pipeline, as the camera did before, so that it gets rapier's choice.
+//! other shapes go through parry's own `cast_ray`. It sees the colliders its pipeline
+//! sees (enabled, passing its filter) and keeps those strictly nearer than the range.
+//! Only the order rapier's BVH gives two colliders at exactly the same distance (faces
+//! that coincide, as where a maze's walls meet end to end) is out of its reach: a ray
+//! with such a tie is cast again through the pipeline, so that it gets rapier's choice.
 //!
-//! Why it cannot see stale geometry: it keeps nothing between frames. It is made from
-//! the collider set at the moment of the render, so an obstacle added, the person moved
-//! or a wall anywhere changed is seen by the next frame, whatever code path changed it.
-//! Reading a few dozen colliders costs well under a microsecond a frame.
+//! Why it cannot see stale geometry: it keeps nothing between frames. Made from the
+//! collider set at the moment of the render, it sees an obstacle just added or the
+//! person where it just moved, whatever code path changed them, for well under a
+//! microsecond a frame.
 
 use rapier2d::prelude::*;
+
+use crate::ray_shapes::{ball, slab};
 
 /// Up to this many surfaces are found along one ray by [`Caster::cast_layers`].
 pub const MAX_LAYERS: usize = 4;
@@ -63,6 +64,11 @@ enum Form<'a> {
 struct Part<'a> {
     handle: ColliderHandle,
     entity: usize,
+    /// From the origin to the centre of a circle round the collider, and that circle's
+    /// radius with a margin far above rounding, squared (infinite for other shapes): a
+    /// ray that passes outside it cannot hit, which is cheaper to see than the cast.
+    to_centre: Vector,
+    reach2: f32,
     /// The collider's rotation as the unit complex number (re, im).
     re: f32,
     im: f32,
@@ -93,6 +99,16 @@ impl<'a> Caster<'a> {
                 let d = origin - pose.translation;
                 let local = Vector::new(re * d.x + im * d.y, -im * d.x + re * d.y);
                 let shape = co.shape();
+                let to_centre = pose.translation - origin;
+                let margin = |r: f32| {
+                    let reach = r * (1.0 + 1e-4) + 1e-4 * (1.0 + to_centre.length());
+                    reach * reach
+                };
+                let reach2 = match (shape.as_cuboid(), shape.as_ball()) {
+                    (Some(c), _) => margin(c.half_extents.length()),
+                    (None, Some(b)) => margin(b.radius),
+                    _ => f32::INFINITY,
+                };
                 let form = if let Some(c) = shape.as_cuboid() {
                     let half = c.half_extents;
                     Form::Cuboid {
@@ -110,6 +126,8 @@ impl<'a> Caster<'a> {
                 Part {
                     handle,
                     entity: co.user_data as usize,
+                    to_centre,
+                    reach2,
                     re,
                     im,
                     form,
@@ -153,7 +171,14 @@ impl<'a> Caster<'a> {
         out.iter_mut().for_each(|h| *h = None);
         let cap = out.len();
         let (mut n, mut tied) = (0, false);
+        let dd = dir.length_squared();
         for part in &self.parts {
+            // Past the circle round the part, sideways or behind (scaled by |dir|²).
+            let (v, r2) = (part.to_centre, part.reach2 * dd);
+            let (along, across) = (dir.dot(v), dir.perp_dot(v));
+            if across * across > r2 || (along < 0.0 && along * along > r2) {
+                continue;
+            }
             let Some(toi) = self.toi(part, dir, range) else {
                 continue;
             };
@@ -238,62 +263,4 @@ impl<'a> Caster<'a> {
             }
         }
     }
-}
-
-/// `Aabb::cast_local_ray` for the box `[-half, half]`, solid, with `mins - o` and
-/// `maxs - o` worked out beforehand (the same values it computes).
-#[inline]
-fn slab(
-    o: Vector,
-    half: Vector,
-    to_min: Vector,
-    to_max: Vector,
-    d: Vector,
-    max: f32,
-) -> Option<f32> {
-    let mut tmin: f32 = 0.0;
-    let mut tmax: f32 = max;
-    for (o, h, lo, hi, d) in [
-        (o.x, half.x, to_min.x, to_max.x, d.x),
-        (o.y, half.y, to_min.y, to_max.y, d.y),
-    ] {
-        if d == 0.0 {
-            if o < -h || o > h {
-                return None;
-            }
-        } else {
-            let denom = 1.0 / d;
-            let mut near = lo * denom;
-            let mut far = hi * denom;
-            if near > far {
-                std::mem::swap(&mut near, &mut far);
-            }
-            tmin = tmin.max(near);
-            tmax = tmax.min(far);
-            if tmin > tmax {
-                return None;
-            }
-        }
-    }
-    Some(tmin)
-}
-
-/// `ray_toi_with_ball` for a ball at the origin of its frame, solid, with the ray's
-/// origin `o` and `c = |o|² − r²` worked out beforehand.
-#[inline]
-fn ball(o: Vector, c: f32, d: Vector) -> Option<f32> {
-    let a = d.length_squared();
-    let b = o.dot(d);
-    if a == 0.0 {
-        return if c > 0.0 { None } else { Some(0.0) };
-    }
-    if c > 0.0 && b > 0.0 {
-        return None;
-    }
-    let delta = b * b - a * c;
-    if delta < 0.0 {
-        return None;
-    }
-    let t = (-b - delta.sqrt()) / a;
-    Some(if t <= 0.0 { 0.0 } else { t })
 }

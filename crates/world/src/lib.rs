@@ -29,6 +29,7 @@ mod person_body;
 mod person_check;
 pub mod person_config;
 mod placement;
+mod ray_shapes;
 pub mod reach;
 pub mod rng;
 mod robot_body;

@@ -92,6 +92,12 @@ fn a_disc_head_on_and_grazed() {
         None,
         "just past the tangent"
     );
+    // A direction of length 2 halves the distances, grazing ones too.
+    assert_eq!(c.cast(Vector::new(2.0, 0.0), 30.0).unwrap().toi, 1.5);
+    let a = 0.2499f64.asin();
+    let half = c.cast(unit(a) * 2.0, 30.0).expect("still hits").toi as f64;
+    let want = (4.0 * a.cos() - (1.0 - 16.0 * 0.2499 * 0.2499f64).sqrt()) / 2.0;
+    assert!((half - want).abs() < 1e-3, "{half} vs {want}");
     assert_eq!(c.cast(Vector::new(0.0, 1.0), 30.0), None);
 }
 
