@@ -6,7 +6,8 @@ Run from the repository root with the project's venv, pinned to one core:
     taskset -c 0 .venv/bin/python benchmarks/bench_panorama.py --json /tmp/pano.json
 
 For each arena it times `world.render()` (the numpy array included) from the robot's
-start pose, best of `--repeats` loops of `--renders` calls, then the same with a camera
+start pose, best of `--repeats` loops of `--renders` calls (wall time, and the process's
+CPU time, which a shared core does not inflate), then the same with a camera
 of one row (what is left is the ray casts and the call), and along the poses of a
 RandomWalk path (the `teleport` time subtracted). The machine is shared: the load
 average is printed with the numbers. See docs/performance.md.
@@ -29,12 +30,19 @@ TARGET = 12_000  # panoramas per second per core (issue 15)
 
 def best_time(fn: Callable[[], object], repeats: int) -> float:
     """The shortest wall-clock time (s) of `repeats` calls of `fn`."""
-    best = float("inf")
+    return best_times(fn, repeats)[0]
+
+
+def best_times(fn: Callable[[], object], repeats: int) -> tuple[float, float]:
+    """The shortest wall-clock and CPU times (s) of `repeats` calls of `fn`: on a shared
+    core the CPU time is what the calls cost the core, the wall time includes waiting."""
+    wall, cpu = float("inf"), float("inf")
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+        wall = min(wall, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    return wall, cpu
 
 
 def world(name: str, rows: int | None = None) -> animat.World:
@@ -44,15 +52,16 @@ def world(name: str, rows: int | None = None) -> animat.World:
     return animat.World(animat.Arena.from_dict(data), seed=0, dt=0.05)
 
 
-def per_render(w: animat.World, n: int, repeats: int) -> float:
-    """Seconds per `w.render()` (best of `repeats` loops of `n`)."""
+def per_render(w: animat.World, n: int, repeats: int) -> tuple[float, float]:
+    """Wall and CPU seconds per `w.render()` (best of `repeats` loops of `n`)."""
     w.render()  # warm-up
 
     def loop() -> None:
         for _ in range(n):
             w.render()
 
-    return best_time(loop, repeats) / n
+    wall, cpu = best_times(loop, repeats)
+    return wall / n, cpu / n
 
 
 def per_render_along_path(name: str, n: int, repeats: int) -> float:
@@ -84,14 +93,15 @@ def main() -> None:
     print(f"CPUs allowed: {cpus}; load average before: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
     rows: list[dict[str, Any]] = []
     for name in ARENAS:
-        full = per_render(world(name), args.renders, args.repeats)
-        one_row = per_render(world(name, rows=1), args.renders, args.repeats)
+        full, full_cpu = per_render(world(name), args.renders, args.repeats)
+        one_row = per_render(world(name, rows=1), args.renders, args.repeats)[0]
         path = per_render_along_path(name, args.renders, args.repeats)
         rows.append(
             {
                 "arena": name,
                 "us_per_render": full * 1e6,
                 "renders_per_s": 1.0 / full,
+                "cpu_us_per_render": full_cpu * 1e6,
                 "us_one_row": one_row * 1e6,
                 "us_along_path": path * 1e6,
                 "renders_per_s_along_path": 1.0 / path,
@@ -99,13 +109,13 @@ def main() -> None:
         )
     load_after = os.getloadavg()
     print(f"best of {args.repeats} x {args.renders} renders, 360 x 48")
-    print("| arena | start pose | per second | rows = 1 | along a RandomWalk path |")
-    print("| --- | ---: | ---: | ---: | ---: |")
+    print("| arena | start pose | per second | CPU time | rows = 1 | along a RandomWalk path |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
         print(
             f"| {r['arena']} | {r['us_per_render']:.1f} µs | {r['renders_per_s']:,.0f} "
-            f"| {r['us_one_row']:.1f} µs | {r['us_along_path']:.1f} µs "
-            f"({r['renders_per_s_along_path']:,.0f}/s) |"
+            f"| {r['cpu_us_per_render']:.1f} µs | {r['us_one_row']:.1f} µs "
+            f"| {r['us_along_path']:.1f} µs ({r['renders_per_s_along_path']:,.0f}/s) |"
         )
     met = all(r["renders_per_s"] >= TARGET for r in rows)
     print(f"target {TARGET:,}/s from the start pose in every arena: {'met' if met else 'not met'}")

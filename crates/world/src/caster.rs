@@ -183,7 +183,10 @@ impl<'a> Caster<'a> {
                 continue;
             };
             // Strictly within range (NaN never is), and not farther than the farthest kept.
-            if cap == 0 || !(toi < range) || (n == cap && out[cap - 1].is_some_and(|h| h.toi < toi))
+            if cap == 0
+                || toi.is_nan()
+                || toi >= range
+                || (n == cap && out[cap - 1].is_some_and(|h| h.toi < toi))
             {
                 continue;
             }
