@@ -211,25 +211,26 @@ impl Camera {
         }
     }
 
-    /// Resizes `pixels` to the image and paints every row as if no surface were seen:
-    /// floor below the horizon, sky above it (each row is one colour, so the first row
-    /// of each is painted pixel by pixel and copied into the others).
+    /// Fills `pixels` with the image as if no surface were seen: floor below the
+    /// horizon, sky above it. Each row is one colour, so the first row of each is painted
+    /// pixel by pixel and copied into the others; nothing is zeroed first.
     fn fill_floor_and_sky(&self, scene: &Scene, pixels: &mut Vec<u8>) {
         let width = self.config.columns * 3;
-        pixels.resize(self.config.rows * width, 0);
+        pixels.clear();
+        pixels.reserve(self.config.rows * width);
         let (mut floor_row, mut sky_row) = (None, None);
-        for (i, &t) in self.rows_tan.iter().enumerate() {
+        for &t in &self.rows_tan {
             let (color, model) = if t < 0.0 {
                 (scene.floor, &mut floor_row)
             } else {
                 (scene.sky, &mut sky_row)
             };
-            let row = i * width;
+            let row = pixels.len();
             match *model {
-                Some(src) => pixels.copy_within(src..src + width, row),
+                Some(src) => pixels.extend_from_within(src..src + width),
                 None => {
-                    for px in pixels[row..row + width].chunks_exact_mut(3) {
-                        px.copy_from_slice(&color.0);
+                    for _ in 0..self.config.columns {
+                        pixels.extend_from_slice(&color.0);
                     }
                     *model = Some(row);
                 }
