@@ -9,8 +9,9 @@ For each arena it times `world.render()` (the numpy array included) from the rob
 start pose, best of `--repeats` loops of `--renders` calls (wall time, and the process's
 CPU time, which a shared core does not inflate), then the same with a camera
 of one row (what is left is the ray casts and the call), and along the poses of a
-RandomWalk path (the `teleport` time subtracted). The machine is shared: the load
-average is printed with the numbers. See docs/performance.md.
+RandomWalk path (the `teleport` time subtracted), and the closed loop: `simulate` with a
+RandomWalk and the camera on every step (best of 5 x `--steps`). The machine is shared:
+the load average is printed with the numbers. See docs/performance.md.
 """
 
 from __future__ import annotations
@@ -82,10 +83,23 @@ def per_render_along_path(name: str, n: int, repeats: int) -> float:
     return (best_time(teleport_and_render, repeats) - best_time(teleport_only, repeats)) / n
 
 
+def closed_loop(name: str, steps: int, repeats: int) -> tuple[float, float]:
+    """Wall and CPU seconds per step of `simulate` with a RandomWalk and the camera on
+    every step (every frame kept in the trace), best of `repeats` runs of `steps`."""
+    w = world(name)
+    brain = animat.RandomWalk(seed=0)
+    animat.simulate(w, brain, 300, camera_every=1, progress=False)  # warm-up
+    wall, cpu = best_times(
+        lambda: animat.simulate(w, brain, steps, camera_every=1, progress=False), repeats
+    )
+    return wall / steps, cpu / steps
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--renders", type=int, default=300)
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--steps", type=int, default=2000, help="steps of the closed loop")
     ap.add_argument("--json", help="also write the results here")
     args = ap.parse_args()
     cpus = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else []
@@ -96,6 +110,7 @@ def main() -> None:
         full, full_cpu = per_render(world(name), args.renders, args.repeats)
         one_row = per_render(world(name, rows=1), args.renders, args.repeats)[0]
         path = per_render_along_path(name, args.renders, args.repeats)
+        loop_wall, loop_cpu = closed_loop(name, args.steps, 5)
         rows.append(
             {
                 "arena": name,
@@ -105,6 +120,8 @@ def main() -> None:
                 "us_one_row": one_row * 1e6,
                 "us_along_path": path * 1e6,
                 "renders_per_s_along_path": 1.0 / path,
+                "loop_steps_per_s": 1.0 / loop_wall,
+                "loop_steps_per_cpu_s": 1.0 / loop_cpu,
             }
         )
     load_after = os.getloadavg()
@@ -117,8 +134,16 @@ def main() -> None:
             f"| {r['cpu_us_per_render']:.1f} µs | {r['us_one_row']:.1f} µs "
             f"| {r['us_along_path']:.1f} µs ({r['renders_per_s_along_path']:,.0f}/s) |"
         )
+    print("| arena | closed loop, camera every step | per CPU second |")
+    print("| --- | ---: | ---: |")
+    for r in rows:
+        print(
+            f"| {r['arena']} | {r['loop_steps_per_s']:,.0f} steps/s "
+            f"| {r['loop_steps_per_cpu_s']:,.0f} |"
+        )
     met = all(r["renders_per_s"] >= TARGET for r in rows)
-    print(f"target {TARGET:,}/s from the start pose in every arena: {'met' if met else 'not met'}")
+    verdict = "met" if met else "not met"
+    print(f"target {TARGET:,}/s, render() from the start pose everywhere: {verdict}")
     print(f"load average after: {load_after[0]:.2f} {load_after[1]:.2f} {load_after[2]:.2f}")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
