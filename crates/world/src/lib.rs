@@ -7,6 +7,7 @@
 
 mod bounds;
 pub mod camera;
+pub mod caster;
 pub mod ceiling;
 pub mod color;
 pub mod config;
@@ -28,6 +29,7 @@ mod person_body;
 mod person_check;
 pub mod person_config;
 mod placement;
+mod ray_shapes;
 pub mod reach;
 pub mod rng;
 mod robot_body;
