@@ -81,6 +81,32 @@ def test_explore_is_deterministic():
     assert a["explore.distance_m"] != c["explore.distance_m"]
 
 
+def test_a_walk_scaled_with_the_reachable_area(tmp_path):
+    """`seconds_per_m2` makes the walk last that long per m² of the space the robot can
+    reach: a room sealed off by walls adds nothing; steps and seconds_per_m2 together are
+    refused by name."""
+    from animat.experiments import run
+
+    box = "[arena]\nsize = [3.0, 2.0]\n[robot]\nstart = [0.5, 1.0, 0.0]\n"
+    sealed = box + "[[walls]]\nfrom = [2.0, 0.0]\nto = [2.0, 2.0]\n"
+    open_, closed = tmp_path / "open.toml", tmp_path / "sealed.toml"
+    open_.write_text(box)
+    closed.write_text(sealed)
+    a = run("explore", arena=open_, protocol={"seconds_per_m2": 10.0}, seed=1)
+    b = run("explore", arena=closed, protocol={"seconds_per_m2": 10.0}, seed=1)
+    for s in (a, b):
+        assert s["steps"] == round(10.0 * s["explore.free_area_m2"] / 0.05)
+        assert 0.0 <= s["explore.longest_contact_s"] <= s["explore.sim_time_s"]
+    # The robot's centre keeps its radius (0.15 m) from the walls: (3 - 0.3) x (2 - 0.3)
+    # m² open, (1.95 - 0.3) x 1.7 m² on the start's side of the sealing wall, within a
+    # 10 cm cell along the border.
+    assert a["explore.free_area_m2"] == pytest.approx(2.7 * 1.7, abs=0.1 * 2 * (2.7 + 1.7))
+    assert b["explore.free_area_m2"] == pytest.approx(1.65 * 1.7, abs=0.1 * 2 * (1.65 + 1.7))
+    assert b["explore.free_area_m2"] < 0.7 * a["explore.free_area_m2"]
+    with pytest.raises(animat.ParameterError, match="seconds_per_m2"):
+        run("explore", arena=open_, protocol={"steps": 100, "seconds_per_m2": 1.0})
+
+
 @pytest.mark.parametrize(
     "args", [["--help"], ["run", "--help"], ["show", "--help"], ["arenas", "--help"]]
 )

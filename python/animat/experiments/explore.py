@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat.config import Protocol
+from animat.config import Protocol, parameter_error
 from animat.experiments.registry import experiment
 from animat.plots import panorama_figure, trajectory_figure
 from animat.recording import record
@@ -16,10 +16,48 @@ from animat.recording import record
 __all__ = ["ExploreProtocol", "explore"]
 
 
+#: The grid (m) of the free area that scales a walk, and of the coverage.
+RESOLUTION = 0.1
+
+
 class ExploreProtocol(Protocol):
-    """The walk."""
+    """The walk: `steps` steps, or `seconds_per_m2` simulated seconds per square metre of
+    the reachable free space (a walk scaled with the arena)."""
 
     steps: int = Field(6000, gt=0, le=10**9, description="simulation steps of the walk")
+    seconds_per_m2: float | None = Field(
+        None,
+        gt=0,
+        le=10_000,
+        description="walk this many simulated seconds per m² of reachable free space "
+        "(instead of steps)",
+    )
+
+
+def walk_steps(p: ExploreProtocol, world: Any, dt: float) -> int:
+    """The walk's steps: `p.steps`, or scaled with the reachable free area."""
+    if p.seconds_per_m2 is None:
+        return p.steps
+    if "steps" in p.model_fields_set:
+        raise parameter_error("protocol.seconds_per_m2", "give steps or seconds_per_m2, not both")
+    area = float(world.free_space(resolution=RESOLUTION).sum()) * RESOLUTION**2
+    steps = int(round(p.seconds_per_m2 * area / dt))
+    if not 0 < steps <= 10**9:
+        raise parameter_error(
+            "protocol.seconds_per_m2",
+            f"{p.seconds_per_m2} s per m² of {area:.2f} m² is {steps} steps, not in 1..=10⁹",
+        )
+    return steps
+
+
+def longest_contact(bump: np.ndarray, dt: float) -> float:
+    """The longest unbroken contact (s): a run of steps with the bump sensor on, so the
+    longest contact with any one obstacle is at most this."""
+    best = run = 0
+    for b in np.asarray(bump, bool):
+        run = run + 1 if b else 0
+        best = max(best, run)
+    return best * dt
 
 
 @experiment(
@@ -32,16 +70,18 @@ class ExploreProtocol(Protocol):
     needs="nothing: any arena",
 )
 def explore(run: Any) -> dict[str, Any]:
-    """Walks for `protocol.steps` steps. The summary: steps, simulated time, distance
-    travelled, the fraction of the reachable free space the robot's body swept, the
-    fraction of steps in contact, the mean speed."""
+    """Walks for `protocol.steps` steps (or scaled with the reachable free area). The
+    summary: steps, simulated time, distance travelled, the fraction of the reachable free
+    space the robot's body swept, the fraction of steps in contact and the longest
+    contact, the mean speed."""
     p: ExploreProtocol = run.protocol
     dt = run.config.dt
     world = run.world()
     brain = run.brain()
-    every = run.camera_every(max(1, p.steps // 60))
+    steps = walk_steps(p, world, dt)
+    every = run.camera_every(max(1, steps // 60))
     t0 = time.perf_counter()
-    trace = run.simulate(world, brain, p.steps, phase="explore", camera_every=every)
+    trace = run.simulate(world, brain, steps, phase="explore", camera_every=every)
     wall = time.perf_counter() - t0
     pose = trace.pose
     step_len = np.hypot(np.diff(pose[:, 0]), np.diff(pose[:, 1]))
@@ -49,14 +89,17 @@ def explore(run: Any) -> dict[str, Any]:
         "experiment": "explore",
         "arena": run.arena.name,
         "seed": run.config.seed,
-        "steps": p.steps,
-        "explore.sim_time_s": p.steps * dt,
+        "steps": steps,
+        "explore.sim_time_s": steps * dt,
+        "explore.free_area_m2": float(world.free_space(resolution=RESOLUTION).sum())
+        * RESOLUTION**2,
         "explore.distance_m": float(step_len.sum()),
-        "explore.coverage": world.coverage(pose, resolution=0.1),
+        "explore.coverage": world.coverage(pose, resolution=RESOLUTION),
         "explore.contact_fraction": float(np.mean(trace.bump)),
-        "explore.mean_speed_m_s": float(step_len.sum() / max(1e-9, (p.steps - 1) * dt)),
+        "explore.longest_contact_s": longest_contact(trace.bump, dt),
+        "explore.mean_speed_m_s": float(step_len.sum() / max(1e-9, (steps - 1) * dt)),
         "timing.wall_s": wall,
-        "timing.steps_per_s": p.steps / wall if wall > 0 else float("inf"),
+        "timing.steps_per_s": steps / wall if wall > 0 else float("inf"),
     }
     if run.figures_on:
         run.figure(trajectory_figure(run.arena, trace), "trajectory")
