@@ -7,7 +7,8 @@ Run from the repository root with the project's venv:
 
 For each family (`rooms` of 2-4 rooms in turn, `clutter`, `maze`) and seed it walks
 `RandomWalk` for `--per-m2` simulated seconds per square metre of reachable free space
-(at least `--min-s`), and prints the coverage of that space (10 cm cells) and the
+(at least `--min-s`; `animat run explore --set protocol.seconds_per_m2=S` is the same
+walk), and prints the coverage of that space (10 cm cells) and the
 longest unbroken contact (s; a run of steps with the bump sensor on, so the longest
 contact with any one obstacle is at most that). Issue 13's targets: coverage >= 0.8 and
 no contact with the same obstacle for more than 10 s.
@@ -18,10 +19,9 @@ from __future__ import annotations
 import argparse
 import statistics
 
-import numpy as np
-
 import animat
 from animat.arenas import from_spec
+from animat.experiments.explore import RESOLUTION, longest_contact
 
 ROOMS = {2: "rows=1,cols=2", 3: "rows=1,cols=3,door_at=alternate", 4: "rows=2,cols=2"}
 
@@ -33,19 +33,10 @@ def spec(family: str, seed: int, k: int) -> str:
     return f"generated:{family}:{seed}"
 
 
-def longest_contact(bump: np.ndarray, dt: float) -> float:
-    """The longest run of steps in contact (s)."""
-    best = run = 0
-    for b in bump:
-        run = run + 1 if b else 0
-        best = max(best, run)
-    return best * dt
-
-
 def walk(arena_spec: str, seed: int, per_m2: float, min_s: float) -> dict[str, float]:
     """One walk's coverage and longest contact."""
     world = animat.World(from_spec(arena_spec), seed=seed)
-    res = 0.1
+    res = RESOLUTION
     area = float(world.free_space(resolution=res).sum()) * res * res
     seconds = max(min_s, per_m2 * area)
     steps = int(round(seconds / world.dt))
