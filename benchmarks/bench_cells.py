@@ -1,20 +1,33 @@
 """Cell populations beside RatInABox 1.15, in the same run, on one core.
 
-Run from the repository root with the project's venv (`pip install ratinabox==1.15.0`
-there for the comparison; without it only animat's numbers are printed):
+Run from the repository root with the project's venv (RatInABox is a benchmark-only
+dependency: `.venv/bin/pip install ratinabox==1.15.3`; without it only animat's numbers
+are printed):
 
-    .venv/bin/python benchmarks/bench_cells.py [--quick]
+    .venv/bin/python benchmarks/bench_cells.py [--quick] [--repeat N]
 
-Pins itself to one core and sets RAYON_NUM_THREADS=1 before importing animat. The room
-is 7 × 7 m with four interior walls, in both libraries. Measures:
+Pins itself to one core and sets RAYON_NUM_THREADS=1 before importing animat. Two rooms,
+the same in both libraries:
 
-- the loop with 100 place cells: animat's `simulate` (world, random walk, 100 geodesic
-  Gaussian place cells recorded every step) against RatInABox's `Agent.update()` +
-  `PlaceCells.update()` (its default geodesic geometry), steps per second;
-- the rate map of 100 place cells at 5 cm, and of 100 boundary vector cells (animat;
-  RatInABox's place-cell map with `get_state(evaluate_at="all")`);
+- `box`: the issue's configuration (issue 15's targets are these rows): a plain 7 × 7 m
+  room, its four walls and nothing else; default place cells (`geodesic`, which with no
+  obstacle in the room is the straight distance) and 100 default boundary vector cells;
+- `interior`: the same room with four interior walls (harder: geodesic place fields wrap
+  around them; RatInABox falls back to line of sight, which it prints).
+
+In each it measures:
+
+- the loop with 100 place cells: animat's `simulate` (world, random walk, the cells
+  recorded every step) against RatInABox's `Agent.update()` + `PlaceCells.update()`,
+  steps per second; and animat's world and random walk alone, without cells;
+- the rate maps of 100 place cells and of 100 boundary vector cells at 5 cm
+  (RatInABox's `get_state(evaluate_at="all")` on its grid at 5 cm, its boundary vector
+  cells 1,000 positions at a time, since all at once needs more than 8 GiB; in the box
+  its place map also at its default 1 cm, the issue's reference);
 - the memory of recording 1,000 place cells over 20,000 steps (peak resident growth of a
   fresh process, so it counts every byte the run held).
+
+Times are the best of `--repeat` runs (default 5; RatInABox's slow ones once or twice).
 See docs/performance.md, "Cell populations".
 """
 
@@ -40,10 +53,19 @@ from animat.cells import BoundaryVectorCells, PlaceCells  # noqa: E402
 WALLS = [((1.5, 1.5), (1.5, 4.0)), ((3.5, 5.5), (6.0, 5.5)), ((5.0, 1.0), (5.0, 3.0))]
 WALLS += [((2.5, 3.5), (4.0, 3.5))]
 
+#: The rooms: their interior walls.
+ROOMS = {"box": [], "interior": WALLS}
 
-def room() -> animat.Arena:
+#: What each room is called in the table.
+LABELS = {
+    "box": "plain 7 x 7 m box (issue 15's targets)",
+    "interior": "7 x 7 m room with 4 interior walls (harder; no target)",
+}
+
+
+def room(name: str = "interior") -> animat.Arena:
     walls = "".join(
-        f"[[walls]]\nfrom = [{a[0]}, {a[1]}]\nto = [{b[0]}, {b[1]}]\n" for a, b in WALLS
+        f"[[walls]]\nfrom = [{a[0]}, {a[1]}]\nto = [{b[0]}, {b[1]}]\n" for a, b in ROOMS[name]
     )
     return animat.Arena.parse(
         f"[arena]\nsize = [7.0, 7.0]\n{walls}[robot]\nstart = [3.5, 2.0, 0.0]\n"
@@ -59,16 +81,20 @@ def best(f, repeat: int) -> float:
     return min(times)
 
 
-def animat_numbers(quick: bool) -> dict[str, float]:
-    world = animat.World(room(), seed=0)
+def animat_numbers(name: str, quick: bool, repeat: int) -> dict[str, float]:
+    world = animat.World(room(name), seed=0)
     pc = PlaceCells(world, n=100, seed=0)
     steps = 5_000 if quick else 20_000
     walk = animat.RandomWalk(seed=0)
-    t = best(lambda: animat.simulate(world, walk, steps, cells=[pc], record_range=False), 3)
-    out = {"loop steps/s": steps / t}
-    out["place map ms"] = 1e3 * best(lambda: pc.rate_map(world, 0.05, threads=1), 5)
+
+    def run(cells: list) -> None:
+        animat.simulate(world, walk, steps, cells=cells, record_range=False)
+
+    out = {"loop steps/s": steps / best(lambda: run([pc]), repeat)}
+    out["world alone steps/s (no cells)"] = steps / best(lambda: run([]), repeat)
+    out["place map 5 cm ms"] = 1e3 * best(lambda: pc.rate_map(world, 0.05, threads=1), repeat)
     bvc = BoundaryVectorCells(world, n=100, seed=0)
-    out["bvc map ms"] = 1e3 * best(lambda: bvc.rate_map(world, 0.05, threads=1), 3)
+    out["bvc map 5 cm ms"] = 1e3 * best(lambda: bvc.rate_map(world, 0.05, threads=1), repeat)
     return out
 
 
@@ -99,21 +125,24 @@ def memory_mib() -> float:
     return int(out.stdout.split()[-1]) / 2**20
 
 
-def ratinabox_numbers(quick: bool) -> dict[str, float] | None:
+def ratinabox_numbers(name: str, quick: bool, repeat: int) -> dict[str, float] | None:
     try:
         from ratinabox.Agent import Agent
         from ratinabox.Environment import Environment
+        from ratinabox.Neurons import BoundaryVectorCells as RiabBVCs
         from ratinabox.Neurons import PlaceCells as RiabPlaceCells
     except ImportError:
         return None
-    # Its rate maps are evaluated on the environment's grid: 5 cm, as animat's below (the
-    # default 1 cm grid with four walls' line of sight needs more than 24 GiB).
-    env = Environment(params={"scale": 7.0, "aspect": 1.0, "dx": 0.05})
-    for a, b in WALLS:
-        env.add_wall(np.array([a, b]))
-    agent = Agent(env)
-    agent.pos = np.array([3.5, 2.0])
-    pcs = RiabPlaceCells(agent, params={"n": 100, "widths": 0.2})
+
+    def setup(dx: float):
+        env = Environment(params={"scale": 7.0, "aspect": 1.0, "dx": dx})
+        for a, b in ROOMS[name]:
+            env.add_wall(np.array([a, b]))
+        agent = Agent(env)
+        agent.pos = np.array([3.5, 2.0])
+        return agent, RiabPlaceCells(agent, params={"n": 100, "widths": 0.2})
+
+    agent, pcs = setup(0.05)
     steps = 500 if quick else 2_000
 
     def loop() -> None:
@@ -121,24 +150,45 @@ def ratinabox_numbers(quick: bool) -> dict[str, float] | None:
             agent.update()
             pcs.update()
 
-    out = {"loop steps/s": steps / best(loop, 1)}
-    out["place map ms"] = 1e3 * best(lambda: pcs.get_state(evaluate_at="all"), 1)
+    slow = max(1, min(repeat, 2))
+    out = {"loop steps/s": steps / best(loop, slow)}
+    out["place map 5 cm ms"] = 1e3 * best(lambda: pcs.get_state(evaluate_at="all"), slow)
+    # At 1 cm four interior walls' line of sight needs more than 24 GiB: the box only.
+    if name == "box" and not quick:
+        _, pcs1 = setup(0.01)
+        out["place map 1 cm ms"] = 1e3 * best(lambda: pcs1.get_state(evaluate_at="all"), 1)
+    bvcs = RiabBVCs(agent, params={"n": 100})
+    out["bvc map 5 cm ms"] = 1e3 * best(lambda: in_chunks(bvcs), 1)
     return out
+
+
+def in_chunks(cells, chunk: int = 1000) -> None:
+    """RatInABox's rate map, `chunk` positions at a time: all 19,600 at once needs more than
+    8 GiB for 100 boundary vector cells (arrays of positions x 180 rays x cells)."""
+    coords = cells.Agent.Environment.flattened_discrete_coords
+    for i in range(0, len(coords), chunk):
+        cells.get_state(evaluate_at=None, pos=coords[i : i + chunk])
 
 
 def main() -> None:
     quick = "--quick" in sys.argv
-    ours = animat_numbers(quick)
-    ours["memory MiB (1000 cells x 20000 steps)"] = memory_mib()
-    theirs = ratinabox_numbers(quick)
+    repeat = int(sys.argv[sys.argv.index("--repeat") + 1]) if "--repeat" in sys.argv else 5
+    print(f"load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
     print(f"{'measure':<40} {'animat':>12} {'RatInABox':>12} {'ratio':>8}")
-    for k, v in ours.items():
-        t = theirs.get(k) if theirs else None
-        if t is None:
-            print(f"{k:<40} {v:12.2f} {'-':>12} {'-':>8}")
-        else:
-            ratio = v / t if "steps/s" in k else t / v
-            print(f"{k:<40} {v:12.2f} {t:12.2f} {ratio:7.0f}x")
+    for name in ROOMS:
+        ours = animat_numbers(name, quick, repeat)
+        theirs = ratinabox_numbers(name, quick, repeat) or {}
+        print(f"-- {LABELS[name]}")
+        for k in dict.fromkeys([*ours, *theirs]):
+            v, t = ours.get(k), theirs.get(k)
+            a = "-" if v is None else f"{v:12.2f}"
+            b = "-" if t is None else f"{t:12.2f}"
+            ratio = "-"
+            if v is not None and t is not None:
+                ratio = f"{v / t if 'steps/s' in k else t / v:7.0f}x"
+            print(f"{k:<40} {a:>12} {b:>12} {ratio:>8}")
+    print(f"{'memory MiB (1000 cells x 20000 steps)':<40} {memory_mib():12.2f}")
+    print(f"load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
 
 
 if __name__ == "__main__":
