@@ -6,12 +6,10 @@ use std::time::Instant;
 use animat_cells::*;
 use animat_world::{ArenaConfig, World, WorldOptions};
 
-const ROOM: &str = "[arena]\nsize = [7.0, 7.0]\n\
-    [[walls]]\nfrom = [1.5, 1.5]\nto = [1.5, 4.0]\n\
+const WALLS: &str = "[[walls]]\nfrom = [1.5, 1.5]\nto = [1.5, 4.0]\n\
     [[walls]]\nfrom = [3.5, 5.5]\nto = [6.0, 5.5]\n\
     [[walls]]\nfrom = [5.0, 1.0]\nto = [5.0, 3.0]\n\
-    [[walls]]\nfrom = [2.5, 3.5]\nto = [4.0, 3.5]\n\
-    [robot]\nstart = [3.5, 2.0, 0.0]\n";
+    [[walls]]\nfrom = [2.5, 3.5]\nto = [4.0, 3.5]\n";
 
 fn best<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
     let mut b = f64::INFINITY;
@@ -25,11 +23,24 @@ fn best<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
 
 fn main() {
     micro();
-    let w = World::new(
-        ArenaConfig::from_toml(ROOM).unwrap(),
-        WorldOptions::default(),
-    )
-    .unwrap();
+    let only: Option<String> = std::env::args().nth(1);
+    for (room, walls) in [("box", ""), ("interior", WALLS)] {
+        if only.as_deref().is_some_and(|o| o != room) {
+            continue;
+        }
+        let toml = format!("[arena]\nsize = [7.0, 7.0]\n{walls}[robot]\nstart = [3.5, 2.0, 0.0]\n");
+        let w = World::new(
+            ArenaConfig::from_toml(&toml).unwrap(),
+            WorldOptions::default(),
+        )
+        .unwrap();
+        println!("-- {room}");
+        place(&w);
+        bvc(&w);
+    }
+}
+
+fn place(w: &World) {
     for g in [
         WallGeometry::Euclidean,
         WallGeometry::LineOfSight,
@@ -42,12 +53,12 @@ fn main() {
                 wall_geometry: g,
                 ..Default::default()
             },
-            &w,
+            w,
         )
         .unwrap();
         let build = t0.elapsed().as_secs_f64();
-        let first = best(1, || rate_map(&mut pc, &w, 0.05, 0.0, 1).unwrap());
-        let t = best(5, || rate_map(&mut pc, &w, 0.05, 0.0, 1).unwrap());
+        let first = best(1, || rate_map(&mut pc, w, 0.05, 0.0, 1).unwrap());
+        let t = best(7, || rate_map(&mut pc, w, 0.05, 0.0, 1).unwrap());
         let mut s = Scratch::default();
         let mut out = vec![0.0; 100];
         let step = best(5, || {
@@ -63,15 +74,18 @@ fn main() {
             step * 1e6
         );
     }
+}
+
+fn bvc(w: &World) {
     let mut bvc = BoundaryVectorCells::new(
         BoundaryVectorParams {
             n: 100,
             ..Default::default()
         },
-        &w,
+        w,
     )
     .unwrap();
-    let t = best(3, || rate_map(&mut bvc, &w, 0.05, 0.0, 1).unwrap());
+    let t = best(5, || rate_map(&mut bvc, w, 0.05, 0.0, 1).unwrap());
     let mut s = Scratch::default();
     let mut out = vec![0.0; 100];
     let step = best(3, || {
@@ -79,14 +93,9 @@ fn main() {
             bvc.rates_at([3.5, 2.0, 0.0], &mut s, &mut out);
         }
     }) / 1000.0;
-    println!(
-        "bvc: map {:.2} ms, step {:.2} us (reach {:.2})",
-        t * 1e3,
-        step * 1e6,
-        0.0
-    );
+    println!("bvc: map {:.2} ms, step {:.2} us", t * 1e3, step * 1e6);
     let grid = MapGrid::new(bvc.surroundings(), [3.5, 2.0], 0.05).unwrap();
-    let tg = best(3, || {
+    let tg = best(5, || {
         MapGrid::new(bvc.surroundings(), [3.5, 2.0], 0.05).unwrap()
     });
     println!(

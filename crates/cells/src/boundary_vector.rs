@@ -8,7 +8,9 @@
 //! preferred distance in every direction, scaled to `[min_fr, max_fr]`. Egocentric cells
 //! turn the fan with the robot. A ray's terms are skipped when the boundary is so far
 //! that every cell's Gaussian is below e^−40 of its peak (beyond μ + √80 σ_d), which is
-//! what makes a rate map of many cells cheap.
+//! what makes a rate map of many cells cheap. In a rate map the row of every cell's term
+//! for one (ray, distance) is computed once and added wherever it comes back (`terms.rs`):
+//! along a row of points a wall parallel to it is at the same distance along each ray.
 
 use std::f64::consts::TAU;
 
@@ -202,6 +204,19 @@ impl BoundaryVectorCells {
     }
 }
 
+impl BoundaryVectorCells {
+    /// Every cell's term for ray `k` meeting a boundary at `d` (m), into `row`: the
+    /// same arithmetic as the sum in `rates_at`, so a cached row adds the same bits.
+    fn terms(&self, k: usize, d: f32, row: &mut [f32]) {
+        let n = self.mu.len();
+        let angular = &self.angular[k * n..(k + 1) * n];
+        for (((t, &m), &inv), &lv) in row.iter_mut().zip(&self.mu).zip(&self.inv).zip(angular) {
+            let e = d - m;
+            *t = exp(lv - e * e * inv);
+        }
+    }
+}
+
 impl Population for BoundaryVectorCells {
     fn name(&self) -> &str {
         &self.params.name
@@ -224,14 +239,41 @@ impl Population for BoundaryVectorCells {
     }
 
     fn rates_at(&self, pose: [f64; 3], s: &mut Scratch, out: &mut [f32]) {
+        bvc_rates(self, pose, s, out)
+    }
+}
+
+crate::wide_fn!(
+    fn bvc_rates(cells: &BoundaryVectorCells, pose: [f64; 3], s: &mut Scratch, out: &mut [f32])
+        => rates_body
+);
+
+#[inline(always)]
+fn rates_body(cells: &BoundaryVectorCells, pose: [f64; 3], s: &mut Scratch, out: &mut [f32]) {
+    cells.rates_in(pose, s, out)
+}
+
+impl BoundaryVectorCells {
+    #[inline(always)]
+    fn rates_in(&self, pose: [f64; 3], s: &mut Scratch, out: &mut [f32]) {
         let n = self.mu.len();
         let mut rays = std::mem::take(&mut s.rays);
         let mut fan = std::mem::take(&mut s.fan);
+        let mut terms = s.terms.take();
         self.boundary_distances(pose, &mut fan, &mut rays);
         s.acc.clear();
         s.acc.resize(n, 0.0);
+        // In a rate map the kernel's address names it in the cache: one map, one kernel.
+        let owner = self.angular.as_ptr() as u64;
         for (k, &d) in rays.iter().enumerate() {
             if !d.is_finite() {
+                continue;
+            }
+            if let Some(cache) = &mut terms {
+                let row = cache.row(owner, n, k, d, |row| self.terms(k, d, row));
+                for (a, &t) in s.acc.iter_mut().zip(row) {
+                    *a += t;
+                }
                 continue;
             }
             let row = &self.angular[k * n..(k + 1) * n];
@@ -246,5 +288,6 @@ impl Population for BoundaryVectorCells {
         }
         s.rays = rays;
         s.fan = fan;
+        s.terms = terms;
     }
 }

@@ -4,9 +4,10 @@
 //! traced obstacle by obstacle: each edge facing the point, and each disc, covers a
 //! range of ray directions, found from its two endpoints' angles, and only those rays
 //! are intersected with it. So a point costs the rays its near obstacles cover, not
-//! rays × obstacles, and obstacles farther than `reach` are never looked at.
+//! rays × obstacles, and obstacles farther than `reach` are never looked at; of an
+//! edge, only the rays that meet it within `reach` are cast.
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use crate::shapes::{cross, dist, dot, sub, Shapes, P2};
 
@@ -89,11 +90,14 @@ impl Fan {
                     continue;
                 }
                 let (pa, pb) = (sub(a, p), sub(b, p));
-                // Seen from outside, a counter-clockwise polygon's facing edge runs
-                // clockwise: from b's direction counter-clockwise to a's.
-                let (ta, tb) = (pa[1].atan2(pa[0]), pb[1].atan2(pb[0]));
                 let denom_base = cross(pa, e);
-                for k in self.arc(offset, tb, ta) {
+                // Seen from outside, a counter-clockwise polygon's facing edge runs
+                // clockwise: from b's direction counter-clockwise to a's; only the rays
+                // that meet its line within reach are cast.
+                let Some((from, to)) = within(pa, pb, e, denom_base, reach) else {
+                    continue;
+                };
+                for k in self.arc(offset, from, to) {
                     let d = [rays.cos[k], rays.sin[k]];
                     let den = cross(d, e);
                     if den == 0.0 {
@@ -135,6 +139,39 @@ impl Fan {
         );
         rays.best = best;
     }
+}
+
+/// The arc of directions (from, counter-clockwise to) from p in which rays meet the
+/// facing edge `e` (its ends `pa` and `pb` relative to p, `cross_pa_e` = `cross(pa, e)`)
+/// at most `reach` away, a hair wider; `None` when no ray does. A ray at an angle δ
+/// from the edge line's normal meets the line at `h / cos δ`, h the line's distance, so
+/// the arc is the edge's own clipped to δ ≤ acos(h / reach). Rays left out would have
+/// met the edge beyond reach, where the cast reports nothing anyway: the distances
+/// are the same bits as with the whole arc.
+fn within(pa: P2, pb: P2, e: P2, cross_pa_e: f64, reach: f64) -> Option<(f64, f64)> {
+    let (ta, tb) = (pa[1].atan2(pa[0]), pb[1].atan2(pb[0]));
+    if !reach.is_finite() {
+        return Some((tb, ta));
+    }
+    // A relative margin far above the angles' rounding (1e-16), far below a ray step.
+    let reach = reach * (1.0 + 1e-6) + 1e-9;
+    let len2 = dot(e, e);
+    let h = cross_pa_e.abs() / len2.sqrt();
+    if !(h <= reach) {
+        return if h.is_nan() { Some((tb, ta)) } else { None };
+    }
+    let half = (h / reach).acos();
+    let s = dot(pa, e) / len2;
+    let foot = [pa[0] - s * e[0], pa[1] - s * e[1]];
+    let normal = foot[1].atan2(foot[0]);
+    // The edge subtends less than π (p is strictly outside its line), and the normal
+    // lies within π/2 of the edge's directions: measured from the arc's middle it is
+    // within (−π, π), where it does not wrap.
+    let span = (ta - tb).rem_euclid(TAU);
+    let mid = tb + 0.5 * span;
+    let u = (normal - mid + PI).rem_euclid(TAU) - PI + 0.5 * span;
+    let (lo, hi) = ((u - half).max(0.0), (u + half).min(span));
+    (lo <= hi).then_some((tb + lo, tb + hi))
 }
 
 #[cfg(test)]
@@ -179,5 +216,63 @@ mod tests {
             (d[0] - 1.0).abs() < 1e-6 && (d[6] - 0.4).abs() < 1e-6,
             "{d:?}"
         );
+    }
+
+    #[test]
+    fn casting_within_reach_keeps_the_bits_of_the_whole_fan() {
+        // A 4 × 3 room, a slanted wall, a square block and a pillar.
+        let rect = |x0: f64, y0: f64, x1: f64, y1: f64| {
+            Polygon::new(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+        };
+        let s = Shapes {
+            size: [4.0, 3.0],
+            robot_radius: 0.1,
+            outer: vec![
+                rect(-1.0, -1.0, 5.0, 0.0),
+                rect(4.0, -1.0, 5.0, 4.0),
+                rect(-1.0, 3.0, 5.0, 4.0),
+                rect(-1.0, -1.0, 0.0, 4.0),
+            ],
+            polygons: vec![
+                Polygon::new(vec![[1.0, 1.0], [2.0, 2.0], [1.95, 2.05], [0.95, 1.05]]),
+                rect(3.0, 0.5, 3.4, 0.9),
+            ],
+            discs: vec![Disc {
+                centre: [2.5, 2.2],
+                radius: 0.15,
+            }],
+            ..Shapes::default()
+        };
+        let fan = Fan::new(180);
+        let mut rays = Rays::default();
+        let (mut near, mut all) = (Vec::new(), Vec::new());
+        let mut cut = 0;
+        for i in 0..37 {
+            for j in 0..29 {
+                let p = [0.05 + 0.107 * i as f64, 0.05 + 0.1 * j as f64];
+                let inside = s
+                    .polygons
+                    .iter()
+                    .any(|q| q.distance(p) < 0.01 || q.contains(p))
+                    || dist(p, [2.5, 2.2]) < 0.16;
+                if inside {
+                    continue;
+                }
+                for (turn, reach) in [(0.0, 0.7), (0.3, 1.3), (-2.0, 0.25)] {
+                    fan.turn(turn, &mut rays);
+                    fan.cast(&s, p, reach, &mut rays, &mut near);
+                    fan.cast(&s, p, f64::INFINITY, &mut rays, &mut all);
+                    for (k, (&a, &b)) in near.iter().zip(&all).enumerate() {
+                        if a.is_finite() {
+                            assert_eq!(a.to_bits(), b.to_bits(), "{p:?} ray {k}");
+                        } else {
+                            assert!(b as f64 > reach - 1e-6, "{p:?} ray {k}: {b} within {reach}");
+                            cut += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(cut > 10_000, "only {cut} rays beyond reach");
     }
 }

@@ -8,7 +8,11 @@
 //! polygons' vertices, so the visibility graph of the vertices holds every shortest path:
 //! a centre's distance field is its distance to each vertex (Dijkstra from the vertices
 //! it sees), computed once per cell; the distance from a point p is then |p − c| if p
-//! sees c, else the least |p − v| + field(v) over the vertices v that p sees.
+//! sees c, else the least |p − v| + field(v) over the vertices v that p sees. Only the
+//! vertices where the line from p touches its obstacle without entering it (a tangent:
+//! both neighbours on one side) can be a shortest path's first bend, so a rate map
+//! takes the least over those ([`Geodesic::tangents`]): two per obstacle instead of all
+//! the vertices p sees.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -37,7 +41,13 @@ pub struct Geodesic {
     pub vertices: Vec<P2>,
     /// For each vertex, the vertices it sees and their distance.
     links: Vec<Vec<(u32, f64)>>,
+    /// Per obstacle, per vertex: its index in `vertices`, or [`NOT_FREE`].
+    index: Vec<Vec<u32>>,
 }
+
+/// The index of an obstacle's vertex that is not a path vertex (inside another
+/// obstacle or outside the room).
+const NOT_FREE: u32 = u32::MAX;
 
 /// `p` grown by `r` (circumscribed).
 fn grow(p: &Polygon, r: f64) -> Polygon {
@@ -110,6 +120,10 @@ impl Geodesic {
         let [w, h] = shapes.size;
         let mut vertices = Vec::new();
         let mut owner = Vec::new();
+        let mut index: Vec<Vec<u32>> = obstacles
+            .iter()
+            .map(|q| vec![NOT_FREE; q.vertices.len()])
+            .collect();
         for (j, q) in obstacles.iter().enumerate() {
             for (m, &v) in q.vertices.iter().enumerate() {
                 let inside = v[0] >= r && v[1] >= r && v[0] <= w - r && v[1] <= h - r;
@@ -119,6 +133,7 @@ impl Geodesic {
                         .enumerate()
                         .all(|(i, o)| i == j || !o.contains(v));
                 if free {
+                    index[j][m] = vertices.len() as u32;
                     vertices.push(v);
                     owner.push((j, m));
                 }
@@ -158,6 +173,7 @@ impl Geodesic {
             obstacles,
             vertices,
             links,
+            index,
         })
     }
 
@@ -172,6 +188,40 @@ impl Geodesic {
                 out.push((i as u32, dist(p, v) as f32));
             }
         }
+    }
+
+    /// The vertices seen from `p` where the line from `p` is tangent to their obstacle
+    /// (both neighbours on one side of it, or on it), with their distance, into `out`;
+    /// `sight` is left looking from `p`. A shortest path from `p` that bends first bends
+    /// at one of these (at any other vertex it could be shortened by cutting the
+    /// corner), so the least of `|p − v| + field(v)` over them is the least over all of
+    /// [`Geodesic::visible`], a subset of it, found without testing every vertex against
+    /// every shadow. Returns false (and `out` is to be ignored) when `p` is inside or on
+    /// an obstacle, where the tangents are not defined: use [`Geodesic::visible`].
+    pub fn tangents(&self, p: P2, sight: &mut Sight, out: &mut Vec<(u32, f32)>) -> bool {
+        sight.look(p, &self.obstacles, &[], f64::INFINITY, None);
+        out.clear();
+        if sight.shadows() != self.obstacles.len() {
+            return false;
+        }
+        for (q, index) in self.obstacles.iter().zip(&self.index) {
+            let n = q.vertices.len();
+            for (m, (&v, &i)) in q.vertices.iter().zip(index).enumerate() {
+                if i == NOT_FREE {
+                    continue;
+                }
+                let d = sub(v, p);
+                let prev = cross(d, sub(q.vertices[(m + n - 1) % n], v));
+                let next = cross(d, sub(q.vertices[(m + 1) % n], v));
+                if (prev < 0.0 && next > 0.0) || (prev > 0.0 && next < 0.0) {
+                    continue;
+                }
+                if !sight.hides(d[0] as f32, d[1] as f32) {
+                    out.push((i, dist(p, v) as f32));
+                }
+            }
+        }
+        true
     }
 
     /// The distance field of centre `c`: its shortest free path to every vertex (m;

@@ -37,7 +37,9 @@ pub mod rate_map;
 pub mod shadow;
 pub mod shapes;
 pub mod spikes;
+pub mod terms;
 pub mod vector;
+pub mod wide;
 
 pub use boundary_vector::{BoundaryVectorCells, BoundaryVectorParams};
 pub use distribution::Distribution;

@@ -206,60 +206,76 @@ impl PlaceCells {
     /// The distance (m) from `p` to every centre under the wall geometry, into
     /// `s.d` (infinite where there is none: no line of sight, or no path).
     pub fn distances(&self, p: P2, s: &mut Scratch) {
-        let n = self.centres.len();
-        let (px, py) = (p[0] as f32, p[1] as f32);
-        s.dx.clear();
-        s.dx.extend(self.cx.iter().map(|&x| x - px));
-        s.dy.clear();
-        s.dy.extend(self.cy.iter().map(|&y| y - py));
-        s.d.clear();
-        s.d.extend(s.dx.iter().zip(&s.dy).map(|(x, y)| (x * x + y * y).sqrt()));
-        let shapes = &self.surroundings.shapes;
-        match (&self.params.wall_geometry, &self.geodesic) {
-            (WallGeometry::Euclidean, _) => {}
-            (WallGeometry::LineOfSight, _) => {
-                s.sight
-                    .look(p, &shapes.polygons, &shapes.discs, f64::INFINITY, None);
-                if !s.sight.is_clear() {
-                    s.visible.clear();
-                    s.visible.resize(n, true);
-                    s.sight.mask(&s.dx, &s.dy, &mut s.visible);
-                    for (d, &v) in s.d.iter_mut().zip(&s.visible) {
-                        if !v {
-                            *d = f32::INFINITY;
-                        }
-                    }
-                }
-            }
-            (WallGeometry::Geodesic, Some((g, table))) => {
-                if g.obstacles.is_empty() {
-                    return;
-                }
-                g.visible(p, &mut s.sight, &mut s.seen);
+        distances(self, p, s)
+    }
+}
+
+crate::wide_fn!(fn distances(cells: &PlaceCells, p: P2, s: &mut Scratch) => distances_in);
+
+#[inline(always)]
+fn distances_in(cells: &PlaceCells, p: P2, s: &mut Scratch) {
+    let n = cells.centres.len();
+    let (px, py) = (p[0] as f32, p[1] as f32);
+    s.dx.clear();
+    s.dx.extend(cells.cx.iter().map(|&x| x - px));
+    s.dy.clear();
+    s.dy.extend(cells.cy.iter().map(|&y| y - py));
+    s.d.clear();
+    s.d.extend(s.dx.iter().zip(&s.dy).map(|(x, y)| (x * x + y * y).sqrt()));
+    let shapes = &cells.surroundings.shapes;
+    match (&cells.params.wall_geometry, &cells.geodesic) {
+        (WallGeometry::Euclidean, _) => {}
+        (WallGeometry::LineOfSight, _) => {
+            s.sight
+                .look(p, &shapes.polygons, &shapes.discs, f64::INFINITY, None);
+            if !s.sight.is_clear() {
                 s.visible.clear();
                 s.visible.resize(n, true);
                 s.sight.mask(&s.dx, &s.dy, &mut s.visible);
-                s.acc.clear();
-                s.acc.resize(n, f32::INFINITY);
-                for &(k, l) in &s.seen {
-                    let row = &table[k as usize * n..(k as usize + 1) * n];
-                    for (a, &t) in s.acc.iter_mut().zip(row) {
-                        *a = a.min(l + t);
-                    }
-                }
-                for ((d, &v), &a) in s.d.iter_mut().zip(&s.visible).zip(&s.acc) {
+                for (d, &v) in s.d.iter_mut().zip(&s.visible) {
                     if !v {
-                        *d = a;
+                        *d = f32::INFINITY;
                     }
                 }
             }
-            (WallGeometry::Geodesic, None) => {}
         }
+        (WallGeometry::Geodesic, Some((g, table))) => {
+            if g.obstacles.is_empty() {
+                return;
+            }
+            if !g.tangents(p, &mut s.sight, &mut s.seen) {
+                g.visible(p, &mut s.sight, &mut s.seen);
+            }
+            s.visible.clear();
+            s.visible.resize(n, true);
+            s.sight.mask(&s.dx, &s.dy, &mut s.visible);
+            s.acc.clear();
+            s.acc.resize(n, f32::INFINITY);
+            for &(k, l) in &s.seen {
+                let row = &table[k as usize * n..(k as usize + 1) * n];
+                for (a, &t) in s.acc.iter_mut().zip(row) {
+                    *a = a.min(l + t);
+                }
+            }
+            for ((d, &v), &a) in s.d.iter_mut().zip(&s.visible).zip(&s.acc) {
+                if !v {
+                    *d = a;
+                }
+            }
+        }
+        (WallGeometry::Geodesic, None) => {}
     }
 }
 
 /// The tuning curve at distances `d` (m) into `out`, scaled to the rate range.
 pub fn tune(p: &PlaceCellParams, d: &[f32], out: &mut [f32]) {
+    tune_wide(p, d, out)
+}
+
+crate::wide_fn!(fn tune_wide(p: &PlaceCellParams, d: &[f32], out: &mut [f32]) => tune_in);
+
+#[inline(always)]
+fn tune_in(p: &PlaceCellParams, d: &[f32], out: &mut [f32]) {
     let w = p.widths as f32;
     let k = -1.0 / (2.0 * w * w);
     match p.description {

@@ -3,22 +3,35 @@
 //! per geometry (`prepare`) and then evaluates at any pose (`rates_at`), from many
 //! threads at once (rate maps).
 
-use std::sync::OnceLock;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use animat_world::World;
 
 use crate::error::{CellError, Checked};
 use crate::free_space::FreeSpace;
+use crate::rate_map::MapGrid;
 use crate::shadow::Sight;
-use crate::shapes::Shapes;
+use crate::shapes::{Shapes, P2};
 
-/// The obstacles a population was prepared with, and their free space (labelled on
-/// first use: only sampling and rate maps need it).
-#[derive(Clone, Debug, Default)]
+/// The obstacles a population was prepared with, their free space (labelled on first
+/// use: only sampling and rate maps need it) and the grid of its last rate map (made
+/// again only for another resolution or another region).
+#[derive(Debug, Default)]
 pub struct Surroundings {
     /// The world's static obstacles.
     pub shapes: Shapes,
     free: OnceLock<FreeSpace>,
+    grid: Mutex<Option<(u64, u32, Arc<MapGrid>)>>,
+}
+
+impl Clone for Surroundings {
+    fn clone(&self) -> Self {
+        Self {
+            shapes: self.shapes.clone(),
+            free: self.free.clone(),
+            grid: Mutex::new(None),
+        }
+    }
 }
 
 impl PartialEq for Surroundings {
@@ -38,12 +51,30 @@ impl Surroundings {
         Self {
             shapes,
             free: OnceLock::new(),
+            grid: Mutex::new(None),
         }
     }
 
     /// The free space, labelled by connected region.
     pub fn free(&self) -> &FreeSpace {
         self.free.get_or_init(|| FreeSpace::new(&self.shapes))
+    }
+
+    /// The grid of a rate map at `resolution` (m) over the free space connected to
+    /// `from` ([`MapGrid::new`]), kept for the next map at the same resolution in the
+    /// same region.
+    pub fn grid(&self, from: P2, resolution: f64) -> Result<Arc<MapGrid>, CellError> {
+        let region = self.free().region(from);
+        let key = resolution.to_bits();
+        let mut kept = self.grid.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((k, r, g)) = kept.as_ref() {
+            if *k == key && *r == region {
+                return Ok(g.clone());
+            }
+        }
+        let g = Arc::new(MapGrid::new(self, from, resolution)?);
+        *kept = Some((key, region, g.clone()));
+        Ok(g)
     }
 
     /// Replaces these surroundings by `world`'s if its obstacles changed; returns
@@ -79,6 +110,19 @@ pub struct Scratch {
     pub fan: crate::fan::Rays,
     /// Per-cell accumulators.
     pub acc: Vec<f32>,
+    /// Term rows kept between the points of a rate map (`None` at a single pose, where
+    /// nothing comes back; see `terms.rs`).
+    pub terms: Option<crate::terms::TermCache>,
+}
+
+impl Scratch {
+    /// Buffers for the points of one population's rate map: with a term cache.
+    pub fn for_maps() -> Self {
+        Self {
+            terms: Some(crate::terms::TermCache::new()),
+            ..Self::default()
+        }
+    }
 }
 
 /// A population of cells.

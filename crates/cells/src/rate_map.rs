@@ -172,13 +172,15 @@ pub fn rate_map(
     check_heading(heading)?;
     population.prepare(world)?;
     let pose = world.pose();
-    let grid = MapGrid::new(population.surroundings(), [pose[0], pose[1]], resolution)?;
+    let grid = population
+        .surroundings()
+        .grid([pose[0], pose[1]], resolution)?;
     let pop: &dyn Population = population;
     grid.evaluate(
         pop.len(),
         heading,
         threads,
-        Scratch::default,
+        Scratch::for_maps,
         |s, p, out| pop.rates_at([p[0], p[1], heading], s, out),
     )
 }

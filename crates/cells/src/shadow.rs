@@ -54,12 +54,13 @@ impl Shadow {
     /// near side, or touching a silhouette ray, is seen.
     #[inline(always)]
     pub fn hides(&self, x: f32, y: f32) -> bool {
-        let in_cone = self.right[0] * y - self.right[1] * x > 0.0
-            && x * self.left[1] - y * self.left[0] > 0.0;
+        // `&`, not `&&`: no branch, so that loops over targets vectorise.
+        let in_cone = (self.right[0] * y - self.right[1] * x > 0.0)
+            & (x * self.left[1] - y * self.left[0] > 0.0);
         // The viewpoint (the origin) is on the negative side of right → left.
         let beyond = self.chord[0] * (y - self.right[1]) - self.chord[1] * (x - self.right[0]);
         let origin = self.chord[0] * (-self.right[1]) - self.chord[1] * (-self.right[0]);
-        in_cone && beyond * origin < 0.0
+        in_cone & (beyond * origin < 0.0)
     }
 }
 
@@ -131,6 +132,12 @@ impl Sight {
         }
     }
 
+    /// How many polygons cast a shadow (those within reach that the viewpoint is not
+    /// inside or on).
+    pub fn shadows(&self) -> usize {
+        self.shadows.len()
+    }
+
     /// Whether nothing occludes.
     pub fn is_clear(&self) -> bool {
         self.shadows.is_empty() && self.rounds.is_empty()
@@ -145,6 +152,11 @@ impl Sight {
     /// Clears `visible[i]` for every target `(dx[i], dy[i])` (relative to the viewpoint)
     /// that is hidden: one pass per occluder, each a loop over the targets.
     pub fn mask(&self, dx: &[f32], dy: &[f32], visible: &mut [bool]) {
+        mask(self, dx, dy, visible)
+    }
+
+    #[inline(always)]
+    fn mask_in(&self, dx: &[f32], dy: &[f32], visible: &mut [bool]) {
         for s in &self.shadows {
             for ((v, &x), &y) in visible.iter_mut().zip(dx).zip(dy) {
                 *v &= !s.hides(x, y);
@@ -156,6 +168,13 @@ impl Sight {
             }
         }
     }
+}
+
+crate::wide_fn!(fn mask(sight: &Sight, dx: &[f32], dy: &[f32], visible: &mut [bool]) => mask_body);
+
+#[inline(always)]
+fn mask_body(sight: &Sight, dx: &[f32], dy: &[f32], visible: &mut [bool]) {
+    sight.mask_in(dx, dy, visible)
 }
 
 #[cfg(test)]

@@ -302,3 +302,39 @@ fn vector_cell_parameters_are_named() {
         "world"
     );
 }
+
+#[test]
+fn bvc_maps_with_their_term_cache_are_the_rates_at_every_point() {
+    // Walls parallel to the grid (rows of points share their distances, the cache hits)
+    // and a pillar (it does not): every inside point of the map, on 1 and 2 threads, is
+    // the rate evaluated on its own without the cache, to the bit.
+    let w = world(PILLAR_ROOM);
+    for frame in [ReferenceFrame::Allocentric, ReferenceFrame::Egocentric] {
+        let p = BoundaryVectorParams {
+            n: 40,
+            seed: 9,
+            reference_frame: frame,
+            ..BoundaryVectorParams::default()
+        };
+        let mut cells = BoundaryVectorCells::new(p, &w).unwrap();
+        let heading = 0.7;
+        let one = animat_cells::rate_map(&mut cells, &w, 0.05, heading, 1).unwrap();
+        let two = animat_cells::rate_map(&mut cells, &w, 0.05, heading, 2).unwrap();
+        let mut checked = 0;
+        for iy in 0..one.ny {
+            for ix in 0..one.nx {
+                if one.at(0, iy, ix).is_nan() {
+                    continue;
+                }
+                let pose = [(ix as f64 + 0.5) * 0.05, (iy as f64 + 0.5) * 0.05, heading];
+                let want = rate_at(&cells, pose);
+                for (u, r) in want.iter().enumerate() {
+                    assert_eq!(one.at(u, iy, ix).to_bits(), r.to_bits(), "{pose:?} {u}");
+                    assert_eq!(two.at(u, iy, ix).to_bits(), r.to_bits(), "{pose:?} {u}");
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 5000, "{checked} points");
+    }
+}

@@ -171,15 +171,19 @@ pub fn run_with_cells(
             trace.odometry_pose.push(percept.odometry.pose);
             trace.bump.push(percept.bump);
             for r in &percept.range {
-                let e = trace
-                    .range
-                    .entry(r.name.clone())
-                    .or_insert_with(|| RangeTrace {
-                        angles: r.angles.clone(),
-                        max_range: r.max_range,
-                        values: Vec::new(),
-                    });
-                e.values.extend_from_slice(&r.values);
+                // Looked up by reference: `entry` would clone the name at every row.
+                if let Some(e) = trace.range.get_mut(&r.name) {
+                    e.values.extend_from_slice(&r.values);
+                } else {
+                    trace.range.insert(
+                        r.name.clone(),
+                        RangeTrace {
+                            angles: r.angles.clone(),
+                            max_range: r.max_range,
+                            values: r.values.clone(),
+                        },
+                    );
+                }
             }
             for (name, v) in &exports.values {
                 trace.push_channel(name, step, v);
