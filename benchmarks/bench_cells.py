@@ -95,7 +95,23 @@ def animat_numbers(name: str, quick: bool, repeat: int) -> dict[str, float]:
     out["place map 5 cm ms"] = 1e3 * best(lambda: pc.rate_map(world, 0.05, threads=1), repeat)
     bvc = BoundaryVectorCells(world, n=100, seed=0)
     out["bvc map 5 cm ms"] = 1e3 * best(lambda: bvc.rate_map(world, 0.05, threads=1), repeat)
+    # A population's first map also finds the grid's reachable points (kept for the next).
+    fresh_pc = lambda: PlaceCells(world, n=100, seed=1)  # noqa: E731
+    fresh_bvc = lambda: BoundaryVectorCells(world, n=100)  # noqa: E731
+    out["first place map 5 cm ms"] = 1e3 * first_map(world, fresh_pc)
+    out["first bvc map 5 cm ms"] = 1e3 * first_map(world, fresh_bvc)
     return out
+
+
+def first_map(world: animat.World, make) -> float:
+    """The best over three fresh populations of the time of their first rate map."""
+    times = []
+    for _ in range(3):
+        cells = make()
+        t0 = time.perf_counter()
+        cells.rate_map(world, 0.05, threads=1)
+        times.append(time.perf_counter() - t0)
+    return min(times)
 
 
 MEMORY_CHILD = """
