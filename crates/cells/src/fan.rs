@@ -157,8 +157,11 @@ fn within(pa: P2, pb: P2, e: P2, cross_pa_e: f64, reach: f64) -> Option<(f64, f6
     let reach = reach * (1.0 + 1e-6) + 1e-9;
     let len2 = dot(e, e);
     let h = cross_pa_e.abs() / len2.sqrt();
-    if !(h <= reach) {
-        return if h.is_nan() { Some((tb, ta)) } else { None };
+    if h.is_nan() {
+        return Some((tb, ta));
+    }
+    if h > reach {
+        return None;
     }
     let half = (h / reach).acos();
     let s = dot(pa, e) / len2;

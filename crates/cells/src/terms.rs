@@ -34,11 +34,7 @@ impl TermCache {
 
     /// How many rows it holds.
     pub fn len(&self) -> usize {
-        if self.width == 0 {
-            0
-        } else {
-            self.rows.len() / self.width
-        }
+        self.rows.len().checked_div(self.width).unwrap_or(0)
     }
 
     /// Whether it holds no row.

@@ -231,3 +231,20 @@ fn bad_parameters_are_named() {
     let e = PlaceCells::with_centres(d(), vec![[1.0, 1.0], [f64::INFINITY, 0.0]], &w).unwrap_err();
     assert_eq!(e.field, "place_cell_centres[1][0]");
 }
+
+#[test]
+fn a_maps_grid_is_kept_for_the_next_map_at_its_resolution() {
+    let w = world(SPLIT_ROOM);
+    let cells = PlaceCells::new(PlaceCellParams::default(), &w).unwrap();
+    let s = cells.surroundings();
+    let a = s.grid([1.0, 0.5], 0.1).unwrap();
+    // The same region from another point: the same grid, not made again.
+    let b = s.grid([1.5, 1.0], 0.1).unwrap();
+    assert!(std::sync::Arc::ptr_eq(&a, &b));
+    assert_eq!(*a, animat_cells::MapGrid::new(s, [1.0, 0.5], 0.1).unwrap());
+    // Another resolution, or the other side of the wall (connected over its top end, so
+    // the same region here), gives the grid of its own.
+    let c = s.grid([1.0, 0.5], 0.2).unwrap();
+    assert_eq!((c.nx, c.ny), (20, 10));
+    assert_eq!(*s.grid([3.0, 0.5], 0.1).unwrap(), *a);
+}
