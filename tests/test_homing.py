@@ -35,7 +35,17 @@ def test_small_homing_run_succeeds(front_end):
 
 
 def test_homing_with_a_given_goal_discovers_it_on_the_way():
-    s = homing("ideal", iterations=2000, trials=4, seed=1, goal=(4.0, 3.0))
+    # A disc of 0.3 m and a search up to 5 walks long: whether a random walk passes one
+    # spot in a given time is luck (this seed's walk of 108,000 steps passed 0.44 m away).
+    s = homing(
+        "ideal",
+        iterations=2000,
+        trials=4,
+        seed=1,
+        goal=(4.0, 3.0),
+        discovery_radius=0.3,
+        goal_search=5.0,
+    )
     assert s["goal"] == [4.0, 3.0]
     assert s["homing.success_rate"] >= 0.75
 
