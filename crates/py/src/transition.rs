@@ -19,8 +19,10 @@ use crate::world::World;
 /// units of the Rust fields: `period` (s), `vigilance`, `max_places`, `ideal_sigma` (m),
 /// `product` (`bins`, `sigma` in rad), `theta_r`, `lambda_t`, `s_b`, `map` (`gamma_t`,
 /// `gamma0`, `gamma1`, `gamma2`), `drives`, `n_m`, `motor_rate`, `speed` (m/s),
-/// `heading_gain` (1/s), `reflex_distance` (m), `reflex_turn` (rad/s), `patience` and
-/// `wander` (iterations), `cosine`. `TransitionBrain(**b.params)` builds `b` untrained.
+/// `heading_gain` (1/s), `obstacle` (`"avoidance"` or `"reflex"`), `avoid` (`distance`
+/// and `margin` in m, `turn` in rad/s, `escape`, ...), `patience`, `wander` and `confirm`
+/// (iterations), `vision` (`dog`, `focus`, `view`, `landmarks`: the visual system),
+/// `cosine`. `TransitionBrain(**b.params)` builds `b` untrained.
 ///
 /// Args:
 ///     seed: The exploration's random headings; None means 0.
