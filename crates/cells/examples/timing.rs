@@ -94,9 +94,21 @@ fn bvc(w: &World) {
         }
     }) / 1000.0;
     println!("bvc: map {:.2} ms, step {:.2} us", t * 1e3, step * 1e6);
-    let grid = MapGrid::new(bvc.surroundings(), [3.5, 2.0], 0.05).unwrap();
+    let grid = MapGrid::new(
+        &bvc.surroundings().shapes,
+        bvc.surroundings().free(),
+        [3.5, 2.0],
+        0.05,
+    )
+    .unwrap();
     let tg = best(5, || {
-        MapGrid::new(bvc.surroundings(), [3.5, 2.0], 0.05).unwrap()
+        MapGrid::new(
+            &bvc.surroundings().shapes,
+            bvc.surroundings().free(),
+            [3.5, 2.0],
+            0.05,
+        )
+        .unwrap()
     });
     println!(
         "grid {} x {}, inside {}, {:.2} ms",

@@ -28,6 +28,7 @@ pub mod free_space;
 pub mod geodesic;
 pub mod grid;
 pub mod head_direction;
+pub mod map_grid;
 pub mod math;
 pub mod object_vector;
 pub mod place;

@@ -9,7 +9,7 @@ use animat_world::World;
 
 use crate::error::{CellError, Checked};
 use crate::free_space::FreeSpace;
-use crate::rate_map::MapGrid;
+use crate::map_grid::MapGrid;
 use crate::shadow::Sight;
 use crate::shapes::{Shapes, P2};
 
@@ -72,7 +72,7 @@ impl Surroundings {
                 return Ok(g.clone());
             }
         }
-        let g = Arc::new(MapGrid::new(self, from, resolution)?);
+        let g = Arc::new(MapGrid::new(&self.shapes, self.free(), from, resolution)?);
         *kept = Some((key, region, g.clone()));
         Ok(g)
     }

@@ -241,7 +241,10 @@ fn a_maps_grid_is_kept_for_the_next_map_at_its_resolution() {
     // The same region from another point: the same grid, not made again.
     let b = s.grid([1.5, 1.0], 0.1).unwrap();
     assert!(std::sync::Arc::ptr_eq(&a, &b));
-    assert_eq!(*a, animat_cells::MapGrid::new(s, [1.0, 0.5], 0.1).unwrap());
+    assert_eq!(
+        *a,
+        animat_cells::MapGrid::new(&s.shapes, s.free(), [1.0, 0.5], 0.1).unwrap()
+    );
     // Another resolution, or the other side of the wall (connected over its top end, so
     // the same region here), gives the grid of its own.
     let c = s.grid([1.0, 0.5], 0.2).unwrap();

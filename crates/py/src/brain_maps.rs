@@ -22,7 +22,12 @@ fn brain_map(
     animat_cells::rate_map::check_heading(heading)?;
     let surroundings = Surroundings::of(w)?;
     let pose = w.pose();
-    let grid = MapGrid::new(&surroundings, [pose[0], pose[1]], resolution)?;
+    let grid = MapGrid::new(
+        &surroundings.shapes,
+        surroundings.free(),
+        [pose[0], pose[1]],
+        resolution,
+    )?;
     let needs = brain.place_needs();
     let request = SenseRequest {
         camera: needs.camera,
