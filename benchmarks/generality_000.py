@@ -59,6 +59,11 @@ def _seeds(text: str) -> list[int]:
 
 
 def _spread(values: list[float]) -> str:
+    """Mean ± standard deviation (min) of the values that are numbers (a run that failed
+    has no coverage)."""
+    values = [v for v in values if v == v]
+    if not values:
+        return "–"
     mean = statistics.fmean(values)
     sd = statistics.pstdev(values) if len(values) > 1 else 0.0
     return f"{mean:.2f} ± {sd:.2f} (min {min(values):.2f})"
