@@ -3,6 +3,7 @@
 use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
+use crate::caster::Caster;
 use crate::config::{ZoneConfig, ZoneKind};
 use crate::geometry::wrap_angle_f32;
 use crate::rng::normal;
@@ -33,11 +34,11 @@ pub struct LandmarkSighting {
     pub distance: f32,
 }
 
-/// Casts every ray of `reading` from `origin` (a body of `radius` m) with `heading`.
-#[allow(clippy::too_many_arguments)]
+/// Casts every ray of `reading` from the caster's origin (a body of `radius` m) with
+/// `heading`. The caster (`caster.rs`) gives the distances rapier's query pipeline
+/// gives bit for bit (`tests/caster_rapier.rs`), for a fraction of the cost.
 pub fn range_fan(
-    qp: &QueryPipeline<'_>,
-    origin: Vector,
+    caster: &Caster<'_>,
     heading: f32,
     radius: f32,
     noise: f32,
@@ -49,9 +50,9 @@ pub fn range_fan(
         .resize(reading.angles.len(), reading.max_range);
     for (k, &a) in reading.angles.iter().enumerate() {
         let th = heading + a;
-        let ray = Ray::new(origin, Vector::new(th.cos(), th.sin()));
-        let mut d = match qp.cast_ray(&ray, radius + reading.max_range, true) {
-            Some((_, toi)) => (toi - radius).max(0.0),
+        let dir = Vector::new(th.cos(), th.sin());
+        let mut d = match caster.cast(dir, radius + reading.max_range) {
+            Some(hit) => (hit.toi - radius).max(0.0),
             None => reading.max_range,
         };
         if noise > 0.0 {

@@ -396,12 +396,14 @@ impl World {
             out.compass = wrap_angle(pose[2] + noise.compass.to_radians() * normal(rng));
         }
         out.odometry = self.odometry;
-        if request.range {
+        // The range fans and the camera cast through one caster (see `caster.rs`).
+        let caster = (request.range || request.camera).then(|| Caster::new(&qp, origin));
+        if let (true, Some(caster)) = (request.range, &caster) {
             if out.range.len() != self.range_template.len() {
                 out.range = self.range_template.clone();
             }
             for g in out.range.iter_mut() {
-                sensors::range_fan(&qp, origin, heading, radius, noise.range as f32, rng, g);
+                sensors::range_fan(caster, heading, radius, noise.range as f32, rng, g);
             }
         } else {
             out.range.clear();
@@ -422,10 +424,9 @@ impl World {
         } else {
             out.landmarks.clear();
         }
-        if request.camera {
+        if let (true, Some(caster)) = (request.camera, &caster) {
             let pano = out.panorama.get_or_insert_with(Panorama::default);
-            let caster = Caster::new(&qp, origin);
-            self.camera.render(&self.scene, &caster, heading, pano);
+            self.camera.render(&self.scene, caster, heading, pano);
             if noise.camera > 0.0 {
                 for p in pano.pixels.iter_mut() {
                     *p = (*p as f64 + noise.camera * normal(rng))
