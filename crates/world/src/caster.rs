@@ -88,6 +88,14 @@ impl<'a> Caster<'a> {
     /// the camera's leaves out the carrying robot), and moves `origin` into each one's
     /// frame. `query`'s BVH must be current, as for any of its casts.
     pub fn new(query: &QueryPipeline<'a>, origin: Vector) -> Self {
+        Self::near(query, origin, f32::INFINITY)
+    }
+
+    /// Like [`Caster::new`], reading only the colliders that may lie within `reach` of
+    /// `origin` (those whose bounding circle, with its margin, comes that near, and any
+    /// shape it has no circle for): for rays no longer than `reach`, the same hits, from
+    /// fewer colliders. The range fans' rays are short.
+    pub fn near(query: &QueryPipeline<'a>, origin: Vector, reach: f32) -> Self {
         let parts = query
             .colliders
             .iter()
@@ -132,6 +140,13 @@ impl<'a> Caster<'a> {
                     im,
                     form,
                 }
+            })
+            // Every point of a part lies within sqrt(reach2) of its centre; one farther
+            // than `reach` from the origin (by a margin far above rounding) is out of
+            // reach of every ray of that length.
+            .filter(|p| {
+                let far = p.to_centre.length() - p.reach2.sqrt();
+                !(far > reach * (1.0 + 1e-4) + 1e-4)
             })
             .collect();
         Self {

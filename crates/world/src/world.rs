@@ -95,6 +95,8 @@ pub struct World {
     steps: u64,
     last_command: [f64; 2],
     range_template: Vec<RangeReading>,
+    /// The longest range of the fans (m), from the body's surface.
+    range_reach: f32,
     /// The walking person, if the arena has one.
     pub(crate) person: Option<PersonBody>,
     /// The ceiling camera and its noise stream, if the arena has one.
@@ -178,7 +180,13 @@ impl World {
                 max_range: g.max_range as f32,
             })
             .collect();
+        let range_reach = r
+            .range
+            .iter()
+            .map(|g| g.max_range as f32)
+            .fold(0.0, f32::max);
         let mut world = Self {
+            range_reach,
             camera: Camera::new(r.camera),
             rng: stream(options.seed, Stream::World),
             odometry: Odometry::default(),
@@ -396,14 +404,16 @@ impl World {
             out.compass = wrap_angle(pose[2] + noise.compass.to_radians() * normal(rng));
         }
         out.odometry = self.odometry;
-        // The range fans and the camera cast through one caster (see `caster.rs`).
-        let caster = (request.range || request.camera).then(|| Caster::new(&qp, origin));
-        if let (true, Some(caster)) = (request.range, &caster) {
+        if request.range {
             if out.range.len() != self.range_template.len() {
                 out.range = self.range_template.clone();
             }
+            // The fans cast through the camera's caster (see `caster.rs`), reading only
+            // the colliders within their reach.
+            let reach = radius + self.range_reach;
+            let caster = Caster::near(&qp, origin, reach);
             for g in out.range.iter_mut() {
-                sensors::range_fan(caster, heading, radius, noise.range as f32, rng, g);
+                sensors::range_fan(&caster, heading, radius, noise.range as f32, rng, g);
             }
         } else {
             out.range.clear();
@@ -424,9 +434,10 @@ impl World {
         } else {
             out.landmarks.clear();
         }
-        if let (true, Some(caster)) = (request.camera, &caster) {
+        if request.camera {
             let pano = out.panorama.get_or_insert_with(Panorama::default);
-            self.camera.render(&self.scene, caster, heading, pano);
+            let caster = Caster::new(&qp, origin);
+            self.camera.render(&self.scene, &caster, heading, pano);
             if noise.camera > 0.0 {
                 for p in pano.pixels.iter_mut() {
                     *p = (*p as f64 + noise.camera * normal(rng))
