@@ -118,12 +118,7 @@ impl Trace {
     fn frame_steps<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
         PyArray1::from_vec(
             py,
-            self.inner
-                .frames
-                .steps()
-                .iter()
-                .map(|&s| s as i64)
-                .collect(),
+            self.inner.frames.iter().map(|(s, _)| *s as i64).collect(),
         )
     }
 
@@ -131,9 +126,14 @@ impl Trace {
     #[getter]
     fn frames<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let f = &self.inner.frames;
-        let (rows, cols) = f.shape();
-        let mut data = Vec::with_capacity(f.len() * rows * cols * 3);
-        f.pixel_chunks().for_each(|c| data.extend_from_slice(c));
+        let (rows, cols) = f
+            .first()
+            .map(|(_, i)| (i.rows, i.columns))
+            .unwrap_or((0, 0));
+        let data: Vec<u8> = f
+            .iter()
+            .flat_map(|(_, i)| i.pixels.iter().copied())
+            .collect();
         let a = Array4::from_shape_vec((f.len(), rows, cols, 3), data).map_err(shape_err)?;
         Ok(a.into_pyarray(py).into_any())
     }

@@ -7,7 +7,6 @@
 
 pub mod batch;
 pub mod cells;
-pub mod frames;
 pub mod memory;
 pub mod navigate;
 pub mod policy;
@@ -18,7 +17,6 @@ pub mod trace;
 
 pub use animat_brain::{ArenaInfo, Brain, BrainError, Exports, Motor, Needs, Senses};
 pub use batch::{batch_threads, panic_text, run_batch, Job};
-pub use frames::{FrameRef, Frames};
 pub use policy::decide;
 pub use run::{arena_info, run, run_into, run_with_cells, to_senses};
 pub use run_error::RunError;

@@ -171,18 +171,15 @@ pub fn run_with_cells(
             trace.odometry_pose.push(percept.odometry.pose);
             trace.bump.push(percept.bump);
             for r in &percept.range {
-                // Looked up by reference: no name is copied but the first time.
-                match trace.range.get_mut(&r.name) {
-                    Some(e) => e.values.extend_from_slice(&r.values),
-                    None => {
-                        let e = RangeTrace {
-                            angles: r.angles.clone(),
-                            max_range: r.max_range,
-                            values: r.values.clone(),
-                        };
-                        trace.range.insert(r.name.clone(), e);
-                    }
-                }
+                let e = trace
+                    .range
+                    .entry(r.name.clone())
+                    .or_insert_with(|| RangeTrace {
+                        angles: r.angles.clone(),
+                        max_range: r.max_range,
+                        values: Vec::new(),
+                    });
+                e.values.extend_from_slice(&r.values);
             }
             for (name, v) in &exports.values {
                 trace.push_channel(name, step, v);
@@ -192,21 +189,18 @@ pub fn run_with_cells(
             }
         }
         if frame {
-            let kept = match (&frame_only, &senses.camera) {
-                (Some(p), _) => Some(((p.rows, p.columns), &p.pixels, &p.depth, &p.hit)),
-                (None, Some(i)) => Some(((i.rows, i.columns), &i.pixels, &i.depth, &i.hit)),
-                (None, None) => None,
-            };
-            if let Some((shape, pixels, depth, hit)) = kept {
-                trace
-                    .frames
-                    .push(step, shape, pixels, depth, hit)
-                    .map_err(RunError::Memory)?;
+            if let Some(p) = frame_only {
+                let img = Image {
+                    rows: p.rows,
+                    columns: p.columns,
+                    pixels: p.pixels,
+                    depth: p.depth,
+                    hit: p.hit,
+                };
+                trace.frames.push((step, img));
+            } else if let Some(img) = &senses.camera {
+                trace.frames.push((step, img.clone()));
             }
-        }
-        // The panorama's buffers are rendered into again at the next frame.
-        if frame_only.is_some() {
-            percept.panorama = frame_only;
         }
         let events = options.record_every > 0;
         for (name, value) in exports.events.iter().filter(|_| events) {

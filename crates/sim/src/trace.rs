@@ -2,7 +2,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::frames::Frames;
+use animat_brain::Image;
 
 /// A named per-step vector exported by a brain; its width may change between steps
 /// (a brain that recruits cells exports a growing vector).
@@ -85,8 +85,8 @@ pub struct Trace {
     pub bump: Vec<bool>,
     /// Range fans by name (recorded when sensed).
     pub range: BTreeMap<String, RangeTrace>,
-    /// Camera frames with their steps, in one buffer ([`Frames`]).
-    pub frames: Frames,
+    /// Camera frames with their step.
+    pub frames: Vec<(u64, Image)>,
     /// Brain exports.
     pub channels: BTreeMap<String, Channel>,
     /// Events: zone entries and exits, and the brain's own.
