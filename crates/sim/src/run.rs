@@ -171,15 +171,18 @@ pub fn run_with_cells(
             trace.odometry_pose.push(percept.odometry.pose);
             trace.bump.push(percept.bump);
             for r in &percept.range {
-                let e = trace
-                    .range
-                    .entry(r.name.clone())
-                    .or_insert_with(|| RangeTrace {
-                        angles: r.angles.clone(),
-                        max_range: r.max_range,
-                        values: Vec::new(),
-                    });
-                e.values.extend_from_slice(&r.values);
+                // Looked up by reference: no name is copied but the first time.
+                match trace.range.get_mut(&r.name) {
+                    Some(e) => e.values.extend_from_slice(&r.values),
+                    None => {
+                        let e = RangeTrace {
+                            angles: r.angles.clone(),
+                            max_range: r.max_range,
+                            values: r.values.clone(),
+                        };
+                        trace.range.insert(r.name.clone(), e);
+                    }
+                }
             }
             for (name, v) in &exports.values {
                 trace.push_channel(name, step, v);
