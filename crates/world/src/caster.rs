@@ -146,7 +146,7 @@ impl<'a> Caster<'a> {
             // reach of every ray of that length.
             .filter(|p| {
                 let far = p.to_centre.length() - p.reach2.sqrt();
-                !(far > reach * (1.0 + 1e-4) + 1e-4)
+                far.is_nan() || far <= reach * (1.0 + 1e-4) + 1e-4
             })
             .collect();
         Self {
