@@ -95,6 +95,8 @@ pub struct World {
     steps: u64,
     last_command: [f64; 2],
     range_template: Vec<RangeReading>,
+    /// The longest range of the fans (m), from the body's surface.
+    range_reach: f32,
     /// The walking person, if the arena has one.
     pub(crate) person: Option<PersonBody>,
     /// The ceiling camera and its noise stream, if the arena has one.
@@ -178,7 +180,13 @@ impl World {
                 max_range: g.max_range as f32,
             })
             .collect();
+        let range_reach = r
+            .range
+            .iter()
+            .map(|g| g.max_range as f32)
+            .fold(0.0, f32::max);
         let mut world = Self {
+            range_reach,
             camera: Camera::new(r.camera),
             rng: stream(options.seed, Stream::World),
             odometry: Odometry::default(),
@@ -400,8 +408,12 @@ impl World {
             if out.range.len() != self.range_template.len() {
                 out.range = self.range_template.clone();
             }
+            // The fans cast through the camera's caster (see `caster.rs`), reading only
+            // the colliders within their reach.
+            let reach = radius + self.range_reach;
+            let caster = Caster::near(&qp, origin, reach);
             for g in out.range.iter_mut() {
-                sensors::range_fan(&qp, origin, heading, radius, noise.range as f32, rng, g);
+                sensors::range_fan(&caster, heading, radius, noise.range as f32, rng, g);
             }
         } else {
             out.range.clear();
