@@ -412,3 +412,14 @@ def test_a_wall_through_a_pillar_is_cut_around_it_for_training():
         if 0.2 < x < 6.8 and 0.2 < y < 6.8 and np.hypot(x - cx, y - cy) > r + 0.5
     ]
     assert [mine.is_free(x, y) for x, y in points] == [theirs.is_free(x, y) for x, y in points]
+
+
+def test_every_task_runs_distinct_arenas():
+    """A task's arenas, default and full, are each run once (a repeated arena would count
+    twice in the means)."""
+    from animat.compare.tasks import TASKS
+
+    for task in TASKS.values():
+        for arenas in (task.arenas, task.full):
+            assert len(set(arenas)) == len(arenas), (task.name, arenas)
+        assert set(task.arenas) <= set(task.full), task.name

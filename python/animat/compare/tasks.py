@@ -324,6 +324,13 @@ def homing(run: Any) -> dict[str, Any]:
     return _episode(run, "homing", zone_goal=None, starts=starts, timeout_s=p.timeout_s)
 
 
+def _reseeded(spec: str, by: int) -> str:
+    """A generated arena's spec with its seed `by` more (`generated:KIND:SEED:...`)."""
+    parts = spec.split(":")
+    parts[2] = str(int(parts[2]) + by)
+    return ":".join(parts)
+
+
 ROOMS = (
     "generated:rooms:1:rows=1,cols=2,zones=goal",
     "generated:rooms:2:rows=1,cols=3,zones=goal",
@@ -338,7 +345,7 @@ ROOMS = (
     arena=ROOMS[0],
     needs="a goal zone (protocol.goal: its name or kind)",
     arenas=ROOMS[:1],
-    full=ROOMS + tuple(r.replace(":1:", ":4:", 1) for r in ROOMS),
+    full=ROOMS + tuple(_reseeded(r, 3) for r in ROOMS),
 )
 def rooms(run: Any) -> dict[str, Any]:
     """Walk, the goal zone, trials from starts far from it along the free path."""
