@@ -204,24 +204,6 @@ class TransitionAdapter(Adapter):
             extra += n
         return parts
 
-    def walked(self, parts: list[Trace]) -> np.ndarray:
-        """The positions (N, 2) the walk visited (`parts`: the traces `explore` returned):
-        the robot's."""
-        if not parts:
-            return np.zeros((0, 2))
-        return np.concatenate([t.pose[:, :2] for t in parts])
-
-    def walk_end(self, world: World) -> tuple[float, float]:
-        """Where the walk ended (the goal of the tasks whose goal it is): the robot's
-        position."""
-        x, y, _ = world.pose
-        return (float(x), float(y))
-
-    def goal_radius(self, radius: float) -> float:
-        """A trial's success radius round the goal's point for this brain, given the
-        task's `radius` (a person standing on the goal covers it: paper 002)."""
-        return radius
-
     def learned_goal(self) -> bool:
         return not self.brain.goal_pending
 
