@@ -5,6 +5,9 @@
 //! range), over random poses and along walks that rub the walls, in the presets, an
 //! outline arena with slanted walls, with obstacles added, and with the person walking.
 
+mod common;
+use common::OUTLINE;
+
 use animat_world::{
     ArenaConfig, RangeConfig, RangeReading, SenseRequest, WallConfig, World, WorldOptions,
 };
@@ -31,11 +34,7 @@ fn world(text: &str) -> World {
 }
 
 fn preset(name: &str) -> World {
-    let path = format!(
-        "{}/../../python/animat/arenas/{name}.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    world(&std::fs::read_to_string(path).unwrap())
+    world(&common::preset_text(name))
 }
 
 /// What one fan read when its rays went through rapier's pipeline (noise off).
@@ -126,35 +125,6 @@ fn the_presets_read_as_rapier_reads_them() {
         assert!(hits > rays / 5, "{name}: {hits} hits of {rays} rays");
     }
 }
-
-/// An L-shaped outline room with slanted interior walls, a low box and pillars.
-const OUTLINE: &str = r##"
-[arena]
-size = [6.0, 5.0]
-outline = [[0.0, 0.0], [6.0, 0.0], [6.0, 2.0], [3.5, 2.6], [3.0, 5.0], [0.0, 5.0]]
-[[walls]]
-from = [0.8, 0.7]
-to = [2.3, 1.9]
-thickness = 0.12
-[[walls]]
-from = [1.0, 3.9]
-to = [2.1, 3.3]
-thickness = 0.3
-height = 0.4
-[[landmarks]]
-kind = "pillar"
-at = [4.5, 1.0]
-radius = 0.2
-height = 0.5
-color = "#2040d0"
-[[landmarks]]
-kind = "pillar"
-at = [0.7, 2.6]
-radius = 0.35
-color = "#d02020"
-[robot]
-start = [2.5, 0.6, 0.0]
-"##;
 
 #[test]
 fn an_outline_arena_and_added_obstacles_read_as_rapier_reads_them() {
