@@ -21,7 +21,7 @@ import statistics
 
 import animat
 from animat.arenas import from_spec
-from animat.experiments.explore import RESOLUTION, longest_contact
+from animat.experiments.explore import RESOLUTION, free_area, longest_contact
 
 ROOMS = {2: "rows=1,cols=2", 3: "rows=1,cols=3,door_at=alternate", 4: "rows=2,cols=2"}
 
@@ -37,7 +37,7 @@ def walk(arena_spec: str, seed: int, per_m2: float, min_s: float) -> dict[str, f
     """One walk's coverage and longest contact."""
     world = animat.World(from_spec(arena_spec), seed=seed)
     res = RESOLUTION
-    area = float(world.free_space(resolution=res).sum()) * res * res
+    area = free_area(world)
     seconds = max(min_s, per_m2 * area)
     steps = int(round(seconds / world.dt))
     trace = animat.simulate(world, animat.RandomWalk(seed=seed), steps, record_range=False)

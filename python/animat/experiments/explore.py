@@ -34,13 +34,17 @@ class ExploreProtocol(Protocol):
     )
 
 
-def walk_steps(p: ExploreProtocol, world: Any, dt: float) -> int:
-    """The walk's steps: `p.steps`, or scaled with the reachable free area."""
+def free_area(world: Any) -> float:
+    """The reachable free space's area (m², on the coverage's grid)."""
+    return float(world.free_space(resolution=RESOLUTION).sum()) * RESOLUTION**2
+
+
+def walk_steps(p: ExploreProtocol, area: float, dt: float) -> int:
+    """The walk's steps: `p.steps`, or scaled with the reachable free `area` (m²)."""
     if p.seconds_per_m2 is None:
         return p.steps
     if "steps" in p.model_fields_set:
         raise parameter_error("protocol.seconds_per_m2", "give steps or seconds_per_m2, not both")
-    area = float(world.free_space(resolution=RESOLUTION).sum()) * RESOLUTION**2
     steps = int(round(p.seconds_per_m2 * area / dt))
     if not 0 < steps <= 10**9:
         raise parameter_error(
@@ -78,7 +82,8 @@ def explore(run: Any) -> dict[str, Any]:
     dt = run.config.dt
     world = run.world()
     brain = run.brain()
-    steps = walk_steps(p, world, dt)
+    area = free_area(world)
+    steps = walk_steps(p, area, dt)
     every = run.camera_every(max(1, steps // 60))
     t0 = time.perf_counter()
     trace = run.simulate(world, brain, steps, phase="explore", camera_every=every)
@@ -91,8 +96,7 @@ def explore(run: Any) -> dict[str, Any]:
         "seed": run.config.seed,
         "steps": steps,
         "explore.sim_time_s": steps * dt,
-        "explore.free_area_m2": float(world.free_space(resolution=RESOLUTION).sum())
-        * RESOLUTION**2,
+        "explore.free_area_m2": area,
         "explore.distance_m": float(step_len.sum()),
         "explore.coverage": world.coverage(pose, resolution=RESOLUTION),
         "explore.contact_fraction": float(np.mean(trace.bump)),
