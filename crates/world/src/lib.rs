@@ -12,6 +12,7 @@ pub mod ceiling;
 pub mod color;
 pub mod config;
 pub mod error;
+pub mod free_flight;
 pub mod geodesic;
 pub mod geometry;
 pub mod glyph;
@@ -40,6 +41,7 @@ pub mod sensors;
 mod substep;
 pub mod validate;
 pub mod world;
+pub mod world_free_flight;
 pub mod world_person;
 
 pub use camera::{Camera, Panorama, NO_HIT};

@@ -147,6 +147,7 @@ impl World {
         // Rapier refreshes its query structure only in a step: refresh it now, without
         // moving anything, so that the very next ray cast sees the obstacle.
         self.physics.detect_collisions(&(), &());
+        self.free.forget();
         if blocks_person {
             if let Some(radius) = self.person().map(|w| w.config().radius) {
                 let size = self.config.arena.size;

@@ -36,9 +36,6 @@ pub(crate) fn substep(
 ) -> ([f64; 3], f64) {
     let params = physics.integration_parameters;
     physics.integration_parameters.dt = (dt / n as f64) as f32;
-    // Recycled contacts may be 5 cm stale: short sub-steps would sink into a wall
-    // before its contact is refreshed.
-    physics.integration_parameters.contact_recycling = false;
     let (mut last, mut turned) = (before, 0.0);
     for _ in 0..n {
         physics.step();

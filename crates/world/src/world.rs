@@ -110,6 +110,8 @@ pub struct World {
     pub(crate) start: [f64; 2],
     /// The reachable free space, filled on first use and emptied when obstacles change.
     pub(crate) reach: std::sync::OnceLock<std::sync::Arc<crate::reach::Reach>>,
+    /// The steps far from every obstacle that skip rapier's pipeline (`free_flight.rs`).
+    pub(crate) free: crate::free_flight::FreeFlight,
 }
 
 impl World {
@@ -121,6 +123,9 @@ impl World {
         let mut physics = PhysicsWorld::new();
         physics.gravity = Vector::ZERO;
         physics.integration_parameters.dt = options.dt as f32;
+        // Contacts computed afresh at every step: recycled ones may be 5 cm stale, and
+        // depend on the steps before, which free flight (`free_flight.rs`) skips.
+        physics.integration_parameters.contact_recycling = false;
         let mut scene = build(&config, &mut physics);
         let r = &config.robot;
         let start =
@@ -205,6 +210,7 @@ impl World {
             thinnest: 0.0,
             start: [start[0], start[1]],
             reach: std::sync::OnceLock::new(),
+            free: Default::default(),
         };
         world.thinnest = substep::thinnest(&world.config);
         world.odometry = Odometry::at(world.pose());
@@ -293,12 +299,17 @@ impl World {
         }
         let noise = self.config.robot.noise;
         if n == 1 {
-            self.physics.step();
-            substep::depenetrate(&mut self.physics, self.robot, radius);
+            let free = self.person.is_none()
+                && self.free.step(&mut self.physics, self.robot, radius as f32);
+            if !free {
+                self.physics.step();
+                substep::depenetrate(&mut self.physics, self.robot, radius);
+            }
             let after = self.pose();
             self.odometry
                 .integrate(before, after, &noise, &mut self.rng);
         } else {
+            self.free.forget();
             let dt = self.options.dt;
             let (after, turned) =
                 substep::substep(&mut self.physics, self.robot, radius, dt, n, before);
@@ -382,6 +393,7 @@ impl World {
         body.set_angvel(0.0, true);
         // Refresh contacts and the query BVH at the new place without moving anything.
         self.physics.detect_collisions(&(), &());
+        self.free.forget();
         self.odometry = Odometry::at(self.pose());
         Ok(())
     }

@@ -1,6 +1,9 @@
 //! Arenas without a person or a ceiling camera step, sense and render bit for bit as
-//! they did before those were added: the fingerprints below were computed by this very
-//! test on the commit before them (8421895).
+//! they did before those were added, with free flight and without it. The fingerprints
+//! below were computed by this very test on the commit before the person and the ceiling
+//! camera (8421895), and again when contact recycling was turned off for free flight
+//! (rapier reused contacts up to 5 cm stale, which made the contacts depend on the
+//! steps before: see `free_flight.rs`).
 
 use animat_world::{ArenaConfig, SenseRequest, World, WorldOptions};
 
@@ -19,6 +22,16 @@ impl Fnv {
 }
 
 fn fingerprint(preset: &str, noise: &str) -> u64 {
+    let with = fingerprint_with(preset, noise, true);
+    assert_eq!(
+        with,
+        fingerprint_with(preset, noise, false),
+        "{preset}: free flight"
+    );
+    with
+}
+
+fn fingerprint_with(preset: &str, noise: &str, free: bool) -> u64 {
     let text = std::fs::read_to_string(format!(
         "{}/../../python/animat/arenas/{preset}.toml",
         env!("CARGO_MANIFEST_DIR")
@@ -27,6 +40,7 @@ fn fingerprint(preset: &str, noise: &str) -> u64 {
     let text = text + noise;
     let cfg = ArenaConfig::from_toml(&text).unwrap();
     let mut w = World::new(cfg, WorldOptions { seed: 7, dt: 0.05 }).unwrap();
+    w.set_free_flight(free);
     let mut h = Fnv(0xcbf2_9ce4_8422_2325);
     for k in 0..600 {
         let turn = if (k / 50) % 2 == 0 { 0.6 } else { -0.9 };
@@ -83,8 +97,8 @@ fn noisy_worlds_without_a_person_are_unchanged() {
 }
 
 const EXPECTED: [u64; 3] = [
-    0x9034_fb0d_39c8_11ab,
-    0xc9f0_91a9_5d15_1163,
-    0xc756_e594_5012_88cc,
+    0x0bdb_56a5_1d22_81f3,
+    0x9217_9936_f10c_096d,
+    0x5072_cb42_0837_17bf,
 ];
-const EXPECTED_NOISY: u64 = 0xc4a0_9aea_de53_c885;
+const EXPECTED_NOISY: u64 = 0x1dd7_3c8c_8f3a_d10f;
