@@ -11,8 +11,9 @@ use std::ops::Not;
 use rapier2d::prelude::*;
 
 use crate::caster::{Caster, Hit, MAX_LAYERS};
+use crate::material::ColumnSample;
 use crate::robot_config::CameraConfig;
-use crate::scene::{EntityKind, Scene};
+use crate::scene::{Card, EntityKind, Scene};
 
 /// No entity was hit by a column's ray within the camera's range.
 pub const NO_HIT: i32 = -1;
@@ -98,7 +99,7 @@ impl Camera {
         let cam_h = self.config.height as f32;
         let mut filled = vec![false; rows];
         // The cards at the hit point of one column and layer.
-        let mut covering: Vec<usize> = Vec::new();
+        let mut covering: Vec<(&Card, ColumnSample)> = Vec::new();
         let mut layers: [Option<Hit>; MAX_LAYERS] = [None; MAX_LAYERS];
         // Each layer's run of rows in the last column.
         let mut runs = [(0, 0); MAX_LAYERS];
@@ -152,47 +153,59 @@ impl Camera {
                 // left: mirror it so that glyphs read the right way round.
                 let s_view = if side > 0 && is_wall { length - s } else { s };
                 covering.clear();
-                covering.extend(entity.cards.iter().copied().filter(|&c| {
+                covering.extend(entity.cards.iter().filter_map(|&c| {
                     let card = &scene.cards[c];
-                    s >= card.s0 && s <= card.s1 && (card.side == 0 || card.side == side)
+                    let seen =
+                        s >= card.s0 && s <= card.s1 && (card.side == 0 || card.side == side);
+                    seen.then(|| {
+                        let u = if side > 0 { card.s1 - s } else { s - card.s0 };
+                        let (length, height) = (card.s1 - card.s0, card.z1 - card.z0);
+                        (card, card.material.column(u, length, height))
+                    })
                 }));
+                let column = entity.material.column(s_view, length, entity.height);
                 let flat = entity
                     .material
                     .varies_with_height()
                     .not()
-                    .then(|| entity.material.sample(s_view, 0.0, length, entity.height));
+                    .then(|| column.at(0.0));
                 let run = first..end.max(first);
+                // The first layer finds every row empty.
+                let fresh = layer == 0;
                 if let (Some(color), true) = (flat, covering.is_empty()) {
                     // One colour for the whole run: no height to work out per row.
-                    for i in run {
-                        if !filled[i] {
-                            let k = (i * cols + j) * 3;
-                            out.pixels[k..k + 3].copy_from_slice(&color.0);
-                            filled[i] = true;
-                            remaining -= 1;
+                    if fresh && !run.is_empty() {
+                        let stride = cols * 3;
+                        let column = out.pixels[(run.start * cols + j) * 3..].chunks_mut(stride);
+                        for px in column.take(run.len()) {
+                            px[..3].copy_from_slice(&color.0);
+                        }
+                        filled[run.clone()].fill(true);
+                        remaining -= run.len();
+                    } else if !fresh {
+                        for i in run {
+                            if !filled[i] {
+                                let k = (i * cols + j) * 3;
+                                out.pixels[k..k + 3].copy_from_slice(&color.0);
+                                filled[i] = true;
+                                remaining -= 1;
+                            }
                         }
                     }
                 } else {
                     for i in run {
-                        if filled[i] {
+                        if !fresh && filled[i] {
                             continue;
                         }
                         let z = z_of(self.rows_tan[i]);
                         let mut color = match flat {
                             Some(c) => c,
-                            None => entity.material.sample(s_view, z, length, entity.height),
+                            None => column.at(z),
                         };
                         // The last card listed that covers the pixel paints it.
-                        for &c in &covering {
-                            let card = &scene.cards[c];
+                        for (card, card_column) in &covering {
                             if z >= card.z0 && z <= card.z1 {
-                                let u = if side > 0 { card.s1 - s } else { s - card.s0 };
-                                color = card.material.sample(
-                                    u,
-                                    z - card.z0,
-                                    card.s1 - card.s0,
-                                    card.z1 - card.z0,
-                                );
+                                color = card_column.at(z - card.z0);
                             }
                         }
                         let k = (i * cols + j) * 3;

@@ -31,7 +31,16 @@ const GLYPH_FILL: f32 = 0.7;
 /// Whether `floor(x)` is even (NaN and out-of-range values count as even).
 #[inline]
 fn even(x: f32) -> bool {
-    (x.floor() as i64) & 1 == 0
+    // `x.floor() as i64` without libm's `floorf` (a call on baseline x86-64): the
+    // truncation, one less where it rounded up. The same for every f32, NaN and the
+    // saturating ends included.
+    let t = x as i64;
+    let floor = if (t as f32) > x {
+        t.saturating_sub(1)
+    } else {
+        t
+    };
+    floor & 1 == 0
 }
 
 impl Material {
@@ -100,9 +109,143 @@ impl Material {
     }
 }
 
+/// A material's colours down one column of a surface, at one `s`: [`Material::sample`]
+/// at every height, with what depends on `s` alone (a stripe's parity, a glyph's `u`)
+/// worked out once. The same operations in the same order: the same bits.
+#[derive(Clone, Copy, Debug)]
+pub struct ColumnSample {
+    material: Material,
+    height: f32,
+    /// The side of a glyph's box.
+    side: f32,
+    /// A glyph's horizontal coordinate in its box.
+    u: f32,
+    /// Whether the stripe or checker column at `s` is even.
+    s_even: bool,
+}
+
+impl Material {
+    /// The column at `s` metres along a surface of `length` × `height` m.
+    #[inline]
+    pub fn column(&self, s: f32, length: f32, height: f32) -> ColumnSample {
+        let side = GLYPH_FILL * length.min(height);
+        let (u, s_even) = match self.pattern {
+            Pattern::Glyph => ((s - 0.5 * length) / side + 0.5, true),
+            Pattern::Stripes | Pattern::Checker => (0.0, even(s / self.period)),
+            Pattern::Solid => (0.0, true),
+        };
+        ColumnSample {
+            material: *self,
+            height,
+            side,
+            u,
+            s_even,
+        }
+    }
+}
+
+impl ColumnSample {
+    /// The colour `z` metres above the floor: `sample(s, z, length, height)`.
+    #[inline]
+    pub fn at(&self, z: f32) -> Rgb {
+        let m = &self.material;
+        match m.pattern {
+            Pattern::Solid => m.color,
+            Pattern::Stripes => {
+                if self.s_even {
+                    m.color
+                } else {
+                    m.color2
+                }
+            }
+            Pattern::Checker => {
+                if self.s_even == even(z / m.period) {
+                    m.color
+                } else {
+                    m.color2
+                }
+            }
+            Pattern::Glyph => match m.glyph {
+                Some(g) => {
+                    let v = (z - 0.5 * self.height) / self.side + 0.5;
+                    if g.covers(self.u, v) {
+                        m.color2
+                    } else {
+                        m.color
+                    }
+                }
+                None => m.color,
+            },
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_column_samples_the_bits_of_sample() {
+        let glyphs = [
+            None,
+            Some(Glyph::Char('K')),
+            Some(Glyph::Circle),
+            Some(Glyph::Cross),
+        ];
+        for pattern in [
+            Pattern::Solid,
+            Pattern::Stripes,
+            Pattern::Checker,
+            Pattern::Glyph,
+        ] {
+            for glyph in glyphs {
+                let m = Material {
+                    pattern,
+                    period: 0.13,
+                    glyph,
+                    ..Material::solid(RED)
+                };
+                for (length, height) in [(0.5, 0.4), (2.3, 0.9), (0.31, 1.7)] {
+                    for i in 0..=40 {
+                        let s = length * i as f32 / 40.0;
+                        let col = m.column(s, length, height);
+                        for k in 0..=60 {
+                            let z = height * (k as f32 / 60.0) * 1.1 - 0.02;
+                            assert_eq!(col.at(z), m.sample(s, z, length, height));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn even_is_the_parity_of_the_floor() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.999,
+            -2.999,
+            1e7 + 1.0,
+            -8388609.0,
+        ];
+        xs.extend([
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+            1e-40,
+        ]);
+        xs.extend((0..2000).map(|k| (k as f32 - 1000.0) * 0.0137));
+        for x in xs {
+            assert_eq!(even(x), (x.floor() as i64) & 1 == 0, "{x}");
+        }
+    }
 
     const RED: Rgb = Rgb([200, 30, 30]);
     const BLUE: Rgb = Rgb([20, 40, 220]);
