@@ -66,13 +66,13 @@ def run_000(spec: str, seed: int, front_end: str, trials: int) -> dict[str, Any]
 
 def run_001(spec: str, seed: int) -> dict[str, Any]:
     """Paper 001's exploration: the detour protocol's walk, through `explore`."""
-    period = float(animat.build_brain("MapBrain").params["period"])
+    period = float(animat.MapBrain().params["period"])
     per_m2 = DetourProtocol().explore_per_m2 * period
     s = animat.run(
         "explore",
         arena=spec,
         seed=seed,
-        brain="MapBrain",
+        brain={"class": "MapBrain"},
         protocol={"seconds_per_m2": per_m2},
         progress=False,
     )

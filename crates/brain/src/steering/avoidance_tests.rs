@@ -169,3 +169,62 @@ fn head_on_near_a_corner_it_turns_away_from_the_corner() {
         None
     );
 }
+
+#[test]
+fn the_first_reflex_pinned_in_a_pocket_escapes_too() {
+    // Paper 001's reflex (`Obstacle::Reflex`) in a pocket: it turns at every step and
+    // the robot does not move. The stall escape guards it.
+    let p = crate::steering::paper_avoid();
+    let mut a = Avoidance::default();
+    let mut t = 0.0;
+    let mut turns = Vec::new();
+    loop {
+        let (left, right) = if turns.len() % 2 == 0 {
+            (0.05, 0.15)
+        } else {
+            (0.15, 0.05)
+        };
+        let mut s = senses(t, 0.0, 0.5, left, 0.5);
+        s.range[0].values[2] = right;
+        let (m, overriding) = crate::steering::obstacle(
+            crate::steering::Obstacle::Reflex,
+            &mut a,
+            &p,
+            &s,
+            GO,
+            0.2,
+            0.15,
+            2.0,
+        );
+        assert!(overriding);
+        if a.is_escaping() {
+            assert_eq!(m.forward, -p.back_speed);
+            break;
+        }
+        turns.push(m.turn.signum());
+        t += 0.05;
+        assert!(t < p.stall_window + 0.2, "no escape after {t} s");
+    }
+    assert!(
+        turns.windows(2).any(|w| w[0] != w[1]),
+        "the reflex flipped sides"
+    );
+    assert_eq!(a.escapes(), 1);
+    // Switched off, the reflex stays pinned.
+    let off = AvoidParams { escape: false, ..p };
+    let mut a = Avoidance::default();
+    for k in 0..200 {
+        let s = senses(k as f64 * 0.05, 0.0, 0.15, 0.1, 0.5);
+        crate::steering::obstacle(
+            crate::steering::Obstacle::Reflex,
+            &mut a,
+            &off,
+            &s,
+            GO,
+            0.2,
+            0.15,
+            2.0,
+        );
+    }
+    assert_eq!(a.escapes(), 0);
+}

@@ -26,7 +26,8 @@ pub enum Obstacle {
 /// The obstacle behaviour's command for this step and whether it, not the brain, set
 /// it: with [`Obstacle::Avoidance`] the shared behaviour (`state`, `avoid`) over the
 /// brain's `wanted` command, with [`Obstacle::Reflex`] the [`reflex`] at `distance`
-/// and `turn` (slowing from `speed`) when something is close ahead, else `wanted`.
+/// and `turn` (slowing from `speed`) when something is close ahead, else `wanted`. The
+/// stall escape of `avoid` (`avoid.escape`) guards both.
 #[allow(clippy::too_many_arguments)]
 pub fn obstacle(
     kind: Obstacle,
@@ -43,10 +44,13 @@ pub fn obstacle(
             let m = state.step(avoid, senses, wanted);
             (m, state.is_avoiding())
         }
-        Obstacle::Reflex => match reflex(&senses.range, distance, speed, turn) {
-            Some(m) => (m, true),
-            None => (wanted, false),
-        },
+        Obstacle::Reflex => {
+            // The stall escape guards the reflex too (`avoid.escape`): a pocket narrower
+            // than the robot makes the reflex flip sides with the robot pressed in it.
+            let r = reflex(&senses.range, distance, speed, turn);
+            let m = state.guard(avoid, senses, r.unwrap_or(wanted));
+            (m, r.is_some() || state.is_escaping())
+        }
     }
 }
 

@@ -16,6 +16,7 @@ use crate::brain::{ArenaInfo, Brain, BrainError, Exports};
 use crate::check::{in_range, Checked, FieldError, Validate};
 use crate::place_map::{MapBrain, MapBrainParams, Navigation};
 use crate::senses::{Motor, Needs, Senses};
+use crate::steering::AvoidParams;
 
 /// Parameters of the survival brain, the arena's zones of each kind included.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -94,6 +95,13 @@ impl Default for SurvivalParams {
                 patience: 20,
                 wander: 20,
                 stall_radius: 0.5,
+                // Section 6's animat rests pressed against its sources and its nest: a
+                // stall there is its behaviour, and the stall escape (on for the map
+                // brain alone) turned t-maze lives away from them.
+                avoid: AvoidParams {
+                    escape: false,
+                    ..crate::steering::paper_avoid()
+                },
                 ..MapBrainParams::default()
             },
             essentials: EssentialParams::default(),
