@@ -9,10 +9,10 @@ For each family (`clutter`, `maze`) and seed it runs each brain's standard explo
 on `generated:FAMILY:SEED` and measures the coverage of the reachable free space (10 cm
 cells) and the longest unbroken contact (s, a run of steps with the bump sensor on):
 
-- paper 000: `animat run homing` with each front end (`landmarks`, `visual`), the goal
-  at the reachable point farthest from the start along the free path (these families
-  have no goal zone), `--trials` homing trials after the walk (their success is printed
-  too, beside the coverage of the walk before them);
+- paper 000: `homing`'s walk (3,000 iterations of `brain.period` = 0.9 s, the paper's
+  45 minutes; the protocol does not scale it with the area unless asked) through
+  `animat run explore --brain TransitionBrain`, with each front end (`landmarks`,
+  `visual`);
 - paper 001: `animat run explore --brain MapBrain` for the detour protocol's walk,
   `explore_per_m2` (240) iterations per square metre of reachable free space, one every
   `brain.period` s.
@@ -31,37 +31,24 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
-import numpy as np
-
 import animat
-from animat.arenas import from_spec
+from animat.experiments.paper000.homing import HomingProtocol
 from animat.experiments.paper001.detour import DetourProtocol
 
-RES = 0.1
 
-
-def farthest_point(spec: str) -> list[float]:
-    """The centre of the reachable 10 cm cell farthest from the start along the free path."""
-    world = animat.World(from_spec(spec), seed=0)
-    x, y, _ = world.pose
-    field = world.distance_field((x, y), resolution=RES)
-    field = np.where(np.isfinite(field), field, -1.0)
-    iy, ix = np.unravel_index(int(np.argmax(field)), field.shape)
-    return [(ix + 0.5) * RES, (iy + 0.5) * RES]
-
-
-def run_000(spec: str, seed: int, front_end: str, trials: int) -> dict[str, Any]:
-    """Paper 000's walk and homing to the farthest point."""
-    goal = farthest_point(spec)
+def run_000(spec: str, seed: int, front_end: str) -> dict[str, Any]:
+    """Paper 000's standard walk (homing's 3,000 iterations of 0.9 s), through `explore`."""
+    period = float(animat.TransitionBrain().params["period"])
+    steps = int(round(HomingProtocol().iterations * period / 0.05))
     s = animat.run(
-        "homing",
+        "explore",
         arena=spec,
         seed=seed,
-        brain={"front_end": front_end},
-        protocol={"goal": goal, "trials": trials},
+        brain={"class": "TransitionBrain", "front_end": front_end},
+        protocol={"steps": steps},
         progress=False,
     )
-    return {"coverage": s["explore.coverage"], "success": s["homing.success_rate"]}
+    return {"coverage": s["explore.coverage"], "contact_s": s["explore.longest_contact_s"]}
 
 
 def run_001(spec: str, seed: int) -> dict[str, Any]:
@@ -76,29 +63,25 @@ def run_001(spec: str, seed: int) -> dict[str, Any]:
         protocol={"seconds_per_m2": per_m2},
         progress=False,
     )
-    return {
-        "coverage": s["explore.coverage"],
-        "contact_s": s["explore.longest_contact_s"],
-        "success": None,
-    }
+    return {"coverage": s["explore.coverage"], "contact_s": s["explore.longest_contact_s"]}
 
 
-def one(job: tuple[str, int, str, int]) -> dict[str, Any]:
-    family, seed, brain, trials = job
+def one(job: tuple[str, int, str]) -> dict[str, Any]:
+    family, seed, brain = job
     spec = f"generated:{family}:{seed}"
     t0 = time.perf_counter()
     try:
         if brain == "MapBrain":
             r = run_001(spec, seed)
         else:
-            r = run_000(spec, seed, brain, trials)
+            r = run_000(spec, seed, brain)
     except animat.AnimatError as e:
         print(f"{spec} {brain}: {e}", file=sys.stderr)
-        r = {"coverage": float("nan"), "success": None, "error": str(e)}
+        r = {"coverage": float("nan"), "contact_s": float("nan"), "error": str(e)}
     r.update(family=family, seed=seed, brain=brain, wall_s=time.perf_counter() - t0)
     print(
         f"{family:8s} {seed:4d} {brain:10s} coverage {r['coverage']:.2f}  "
-        f"success {r.get('success')}  ({r['wall_s']:.0f} s)",
+        f"longest contact {r['contact_s']:.1f} s  ({r['wall_s']:.0f} s)",
         file=sys.stderr,
         flush=True,
     )
@@ -118,21 +101,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", default="100:110", help="A:B (half-open) or one seed")
     ap.add_argument("--families", default="clutter,maze")
     ap.add_argument("--brains", default="landmarks,visual,MapBrain")
-    ap.add_argument("--trials", type=int, default=8, help="paper 000's homing trials")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--json", help="also write every row here")
     args = ap.parse_args(argv)
     a, _, b = args.seeds.partition(":")
     seeds = list(range(int(a), int(b))) if b else [int(a)]
     jobs = [
-        (f, s, br, args.trials)
-        for f in args.families.split(",")
-        for s in seeds
-        for br in args.brains.split(",")
+        (f, s, br) for f in args.families.split(",") for s in seeds for br in args.brains.split(",")
     ]
     with ProcessPoolExecutor(args.workers) as pool:
         rows = list(pool.map(one, jobs))
-    print("| family | brain | arenas | coverage | homing success |")
+    print("| family | exploration | arenas | coverage | longest contact (s) |")
     print("| --- | --- | ---: | --- | --- |")
     for f in args.families.split(","):
         for br in args.brains.split(","):
@@ -140,7 +119,7 @@ def main(argv: list[str] | None = None) -> int:
             name = "001 MapBrain" if br == "MapBrain" else f"000 {br}"
             print(
                 f"| {f} | {name} | {len(mine)} | {_spread([r['coverage'] for r in mine])} | "
-                f"{_spread([r['success'] for r in mine])} |"
+                f"{max((r['contact_s'] for r in mine), default=float('nan')):.1f} |"
             )
     if args.json:
         with open(args.json, "w") as fh:

@@ -63,11 +63,11 @@ class DetourProtocol(Protocol):
         "explore_per_m2 per m² of reachable free space)",
     )
     explore_per_m2: float = Field(
-        240.0,
+        480.0,
         gt=0,
         le=10**5,
         description="exploration iterations per m² of reachable free space, when "
-        "explore_iterations is not given (about 8,100 on two-rooms: 33.9 m²)",
+        "explore_iterations is not given (about 16,300 on two-rooms: 33.9 m²)",
     )
     timeout_s: float = Field(400.0, gt=0, le=10**6, description="the longest trial (s)")
     goal_radius: float = Field(
