@@ -43,6 +43,7 @@ pub mod validate;
 pub mod world;
 pub mod world_free_flight;
 pub mod world_person;
+pub mod world_sense;
 
 pub use camera::{Camera, Panorama, NO_HIT};
 pub use ceiling::{CeilingCamera, CeilingCameraConfig, CeilingDetections};
@@ -59,4 +60,5 @@ pub use person_config::{PersonConfig, PersonModeKind};
 pub use robot_config::{CameraConfig, NoiseConfig, RangeConfig, RobotConfig};
 pub use scene::{EntityKind, Scene};
 pub use sensors::{LandmarkSighting, RangeReading};
-pub use world::{Percept, SenseRequest, World, WorldOptions};
+pub use world::{World, WorldOptions};
+pub use world_sense::{Percept, SenseRequest};

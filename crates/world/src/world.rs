@@ -1,70 +1,24 @@
 //! The world: an arena in rapier2d with one differential-drive robot and its senses,
 //! optionally a walking person (`person_body.rs`, its controls in `world_person.rs`) and
 //! a ceiling camera. The robot's body is in `robot_body.rs`, its sub-steps in
-//! `substep.rs`.
+//! `substep.rs`, its senses in `world_sense.rs`.
 
 use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
-use crate::camera::{Camera, Panorama};
-use crate::caster::Caster;
-use crate::ceiling::{CeilingCamera, CeilingDetections};
+use crate::camera::Camera;
+use crate::ceiling::CeilingCamera;
 use crate::config::{ArenaConfig, WallConfig};
 use crate::error::{finite, Error, Result};
-use crate::geometry::{degrees_to_radians, reduce_angle, wrap_angle};
+use crate::geometry::{degrees_to_radians, reduce_angle};
 use crate::limits::{CONTACT_TOLERANCE, MAX_DT, MIN_DT};
 use crate::odometry::Odometry;
 use crate::person_body::{self, PersonBody};
-use crate::rng::{normal, stream, Stream};
+use crate::rng::{stream, Stream};
 use crate::robot_body;
 use crate::scene::{build, Scene};
-use crate::sensors::{self, LandmarkSighting, RangeReading};
+use crate::sensors::RangeReading;
 use crate::substep;
-
-/// Which senses to compute on a `sense` call (the camera is by far the dearest).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SenseRequest {
-    /// Render the panoramic camera.
-    pub camera: bool,
-    /// Run the landmark sensor.
-    pub landmarks: bool,
-    /// Cast the range fans.
-    pub range: bool,
-}
-
-impl Default for SenseRequest {
-    fn default() -> Self {
-        Self {
-            camera: true,
-            landmarks: true,
-            range: true,
-        }
-    }
-}
-
-/// Everything the robot senses at one instant.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Percept {
-    /// Simulated time (s).
-    pub time: f64,
-    /// Compass heading (rad, in (−π, π]), with noise.
-    pub compass: f64,
-    /// Odometry.
-    pub odometry: Odometry,
-    /// Range fans, in the order of `robot.range`.
-    pub range: Vec<RangeReading>,
-    /// Landmarks in line of sight.
-    pub landmarks: Vec<LandmarkSighting>,
-    /// The panorama, when requested.
-    pub panorama: Option<Panorama>,
-    /// Touching an obstacle now.
-    pub bump: bool,
-    /// Indices of the zones the robot's centre is in.
-    pub zones: Vec<u32>,
-    /// The ceiling camera's detections, on every `sense` of an arena that has a
-    /// `[ceiling_camera]` (it is cheap and draws from its own stream); `None` otherwise.
-    pub ceiling: Option<CeilingDetections>,
-}
 
 /// Physics and sensing parameters of a world.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,19 +42,19 @@ pub struct World {
     pub(crate) physics: PhysicsWorld,
     pub(crate) scene: Scene,
     pub(crate) robot: RigidBodyHandle,
-    camera: Camera,
-    rng: ChaCha8Rng,
-    odometry: Odometry,
-    time: f64,
+    pub(crate) camera: Camera,
+    pub(crate) rng: ChaCha8Rng,
+    pub(crate) odometry: Odometry,
+    pub(crate) time: f64,
     steps: u64,
     last_command: [f64; 2],
-    range_template: Vec<RangeReading>,
+    pub(crate) range_template: Vec<RangeReading>,
     /// The longest range of the fans (m), from the body's surface.
-    range_reach: f32,
+    pub(crate) range_reach: f32,
     /// The walking person, if the arena has one.
     pub(crate) person: Option<PersonBody>,
     /// The ceiling camera and its noise stream, if the arena has one.
-    ceiling: Option<(CeilingCamera, ChaCha8Rng)>,
+    pub(crate) ceiling: Option<(CeilingCamera, ChaCha8Rng)>,
     /// Obstacles added by `add_obstacle`, in order.
     pub(crate) added: Vec<WallConfig>,
     /// The smaller of the robot's radius and the thinnest obstacle (m): what one
@@ -309,7 +263,6 @@ impl World {
             self.odometry
                 .integrate(before, after, &noise, &mut self.rng);
         } else {
-            self.free.forget();
             let dt = self.options.dt;
             let (after, turned) =
                 substep::substep(&mut self.physics, self.robot, radius, dt, n, before);
@@ -393,110 +346,8 @@ impl World {
         body.set_angvel(0.0, true);
         // Refresh contacts and the query BVH at the new place without moving anything.
         self.physics.detect_collisions(&(), &());
-        self.free.forget();
         self.odometry = Odometry::at(self.pose());
         Ok(())
-    }
-
-    /// Senses the world now, into `out` (its buffers are reused).
-    pub fn sense_into(&mut self, request: SenseRequest, out: &mut Percept) {
-        let pose = self.pose();
-        let origin = Vector::new(pose[0] as f32, pose[1] as f32);
-        let heading = pose[2] as f32;
-        let noise = self.config.robot.noise;
-        let radius = self.config.robot.radius as f32;
-        // Borrow the physics immutably and the generator mutably at the same time.
-        let qp = self
-            .physics
-            .query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(self.robot));
-        let rng = &mut self.rng;
-        out.time = self.time;
-        out.compass = pose[2];
-        if noise.compass > 0.0 {
-            out.compass = wrap_angle(pose[2] + noise.compass.to_radians() * normal(rng));
-        }
-        out.odometry = self.odometry;
-        if request.range {
-            if out.range.len() != self.range_template.len() {
-                out.range = self.range_template.clone();
-            }
-            // The fans cast through the camera's caster (see `caster.rs`), reading only
-            // the colliders within their reach.
-            let reach = radius + self.range_reach;
-            let caster = Caster::near(&qp, origin, reach);
-            for g in out.range.iter_mut() {
-                sensors::range_fan(&caster, heading, radius, noise.range as f32, rng, g);
-            }
-        } else {
-            out.range.clear();
-        }
-        if request.landmarks {
-            let range = self.config.robot.camera.range as f32;
-            let az_noise = noise.landmark_azimuth.to_radians() as f32;
-            sensors::landmarks(
-                &self.scene,
-                &qp,
-                origin,
-                heading,
-                range,
-                az_noise,
-                rng,
-                &mut out.landmarks,
-            );
-        } else {
-            out.landmarks.clear();
-        }
-        if request.camera {
-            let pano = out.panorama.get_or_insert_with(Panorama::default);
-            let caster = Caster::new(&qp, origin);
-            self.camera.render(&self.scene, &caster, heading, pano);
-            if noise.camera > 0.0 {
-                for p in pano.pixels.iter_mut() {
-                    *p = (*p as f64 + noise.camera * normal(rng))
-                        .round()
-                        .clamp(0.0, 255.0) as u8;
-                }
-            }
-        } else {
-            out.panorama = None;
-        }
-        out.bump = sensors::bump(&qp, origin, radius);
-        sensors::zones_at(&self.config.zones, [pose[0], pose[1]], &mut out.zones);
-        out.ceiling = match &mut self.ceiling {
-            Some((cam, rng)) => {
-                let person = self.person.as_ref().map(|p| p.walker.position());
-                Some(CeilingDetections {
-                    person: cam.detect(person, rng),
-                    robot: cam.detect(Some([pose[0], pose[1]]), rng),
-                    image_size: cam.config().image_size,
-                })
-            }
-            None => None,
-        };
-    }
-
-    /// Senses the world now.
-    pub fn sense(&mut self, request: SenseRequest) -> Percept {
-        let mut p = Percept::default();
-        self.sense_into(request, &mut p);
-        p
-    }
-
-    /// Renders the robot's camera without touching any noise stream.
-    pub fn render(&self) -> Panorama {
-        let pose = self.pose();
-        let mut pano = Panorama::default();
-        let origin = Vector::new(pose[0] as f32, pose[1] as f32);
-        let caster = self.caster_at(origin);
-        self.camera
-            .render(&self.scene, &caster, pose[2] as f32, &mut pano);
-        pano
-    }
-
-    /// The camera's view of the colliders from `origin`, read from the physics now: all
-    /// but the robot's own, those [`World::query`] casts see (see `caster.rs`).
-    pub(crate) fn caster_at(&self, origin: Vector) -> Caster<'_> {
-        Caster::new(&self.query(), origin)
     }
 
     /// The ceiling camera, if the arena has one (its `project` maps floor points to
