@@ -25,11 +25,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
+
+from generality_000 import _spread  # benchmarks/ is on the path of a script run from it
 
 import animat
 from animat.experiments.paper000.homing import HomingProtocol
@@ -86,14 +87,6 @@ def one(job: tuple[str, int, str]) -> dict[str, Any]:
         flush=True,
     )
     return r
-
-
-def _spread(values: list[float]) -> str:
-    values = [v for v in values if v is not None and v == v]
-    if not values:
-        return "–"
-    sd = statistics.pstdev(values) if len(values) > 1 else 0.0
-    return f"{statistics.fmean(values):.2f} ± {sd:.2f} (min {min(values):.2f})"
 
 
 def main(argv: list[str] | None = None) -> int:

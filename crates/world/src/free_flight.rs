@@ -45,7 +45,8 @@ impl FreeFlight {
         }
     }
 
-    /// Forgets the disc: the obstacles or the robot were moved by hand.
+    /// Forgets the disc: the obstacles changed. (A robot moved by hand or by a
+    /// sub-stepped step needs nothing: every step checks where it is against the disc.)
     pub(crate) fn forget(&mut self) {
         self.disc = None;
     }
@@ -60,7 +61,6 @@ impl FreeFlight {
         radius: f32,
     ) -> bool {
         if self.disabled || !free_of_pairs(physics, robot) {
-            self.disc = None;
             return false;
         }
         let params = physics.integration_parameters;

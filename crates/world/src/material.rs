@@ -74,44 +74,17 @@ impl Material {
     /// Checkers use `floor(s / period) + floor(z / period)`. A glyph is drawn in `color2`
     /// on `color`, in a square box of side `0.7 · min(length, height)` centred on the
     /// surface.
+    /// A renderer walking down one column at `s` takes [`Material::column`] once and
+    /// asks it for each height.
     #[inline]
     pub fn sample(&self, s: f32, z: f32, length: f32, height: f32) -> Rgb {
-        match self.pattern {
-            Pattern::Solid => self.color,
-            Pattern::Stripes => {
-                if even(s / self.period) {
-                    self.color
-                } else {
-                    self.color2
-                }
-            }
-            Pattern::Checker => {
-                if even(s / self.period) == even(z / self.period) {
-                    self.color
-                } else {
-                    self.color2
-                }
-            }
-            Pattern::Glyph => match self.glyph {
-                Some(g) => {
-                    let side = GLYPH_FILL * length.min(height);
-                    let u = (s - 0.5 * length) / side + 0.5;
-                    let v = (z - 0.5 * height) / side + 0.5;
-                    if g.covers(u, v) {
-                        self.color2
-                    } else {
-                        self.color
-                    }
-                }
-                None => self.color,
-            },
-        }
+        self.column(s, length, height).at(z)
     }
 }
 
-/// A material's colours down one column of a surface, at one `s`: [`Material::sample`]
-/// at every height, with what depends on `s` alone (a stripe's parity, a glyph's `u`)
-/// worked out once. The same operations in the same order: the same bits.
+/// A material's colours down one column of a surface, at one `s`: what depends on `s`
+/// alone (a stripe's parity, a glyph's `u`) worked out once, the rest per height.
+/// [`Material::sample`] is one column asked once.
 #[derive(Clone, Copy, Debug)]
 pub struct ColumnSample {
     material: Material,
@@ -183,41 +156,6 @@ impl ColumnSample {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_column_samples_the_bits_of_sample() {
-        let glyphs = [
-            None,
-            Some(Glyph::Char('K')),
-            Some(Glyph::Circle),
-            Some(Glyph::Cross),
-        ];
-        for pattern in [
-            Pattern::Solid,
-            Pattern::Stripes,
-            Pattern::Checker,
-            Pattern::Glyph,
-        ] {
-            for glyph in glyphs {
-                let m = Material {
-                    pattern,
-                    period: 0.13,
-                    glyph,
-                    ..Material::solid(RED)
-                };
-                for (length, height) in [(0.5, 0.4), (2.3, 0.9), (0.31, 1.7)] {
-                    for i in 0..=40 {
-                        let s = length * i as f32 / 40.0;
-                        let col = m.column(s, length, height);
-                        for k in 0..=60 {
-                            let z = height * (k as f32 / 60.0) * 1.1 - 0.02;
-                            assert_eq!(col.at(z), m.sample(s, z, length, height));
-                        }
-                    }
-                }
-            }
-        }
-    }
 
     #[test]
     fn even_is_the_parity_of_the_floor() {
