@@ -23,6 +23,8 @@ import json
 import statistics
 import sys
 import time
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import animat
@@ -41,14 +43,17 @@ def arena_spec(seed: int, k: int) -> tuple[int, str]:
     return rooms, f"generated:rooms:{seed}:{LAYOUTS[rooms]},zones=goal"
 
 
-def run_one(spec: str, seed: int, front_end: str, trials: int) -> dict[str, Any]:
-    """One homing run's summary."""
+def run_one(
+    spec: str, seed: int, front_end: str, trials: int, sets: Sequence[str] = ()
+) -> dict[str, Any]:
+    """One homing run's summary; `sets` are `animat run --set` overrides."""
     return animat.run(
         "homing",
         arena=spec,
         seed=seed,
         brain={"front_end": front_end},
         protocol={"goal": "goal", "trials": trials},
+        sets=sets,
         progress=False,
     )
 
@@ -69,50 +74,65 @@ def _spread(values: list[float]) -> str:
     return f"{mean:.2f} ± {sd:.2f} (min {min(values):.2f})"
 
 
+def _job(job: tuple[int, int, str, int, tuple[str, ...]]) -> dict[str, Any]:
+    """One run of the table: its row (success 0 if the walk never passed the goal)."""
+    seed, k, fe, trials, sets = job
+    rooms, spec = arena_spec(seed, k)
+    t0 = time.perf_counter()
+    try:
+        s = run_one(spec, seed, fe, trials, sets)
+    except animat.ParameterError as e:  # the walk never passed the goal
+        print(f"seed {seed}: {fe}: {e}", file=sys.stderr)
+        s = {
+            "homing.success_rate": 0.0,
+            "explore.coverage": float("nan"),
+            "homing.path_ratio_median": None,
+            "place_cells": None,
+        }
+    r = {
+        "seed": seed,
+        "rooms": rooms,
+        "front_end": fe,
+        "arena": spec,
+        "success": s["homing.success_rate"],
+        "coverage": s["explore.coverage"],
+        "path_ratio": s["homing.path_ratio_median"],
+        "place_cells": s["place_cells"],
+        "wall_s": time.perf_counter() - t0,
+    }
+    print(
+        f"seed {seed:4d}  {rooms} rooms  {fe:9s}  success {r['success']:.2f}  "
+        f"coverage {r['coverage']:.2f}  ratio {r['path_ratio'] or float('nan'):.2f}  "
+        f"places {r['place_cells']}  ({r['wall_s']:.0f} s)",
+        file=sys.stderr,
+        flush=True,
+    )
+    return r
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", default="100:110", help="A:B (half-open) or one seed")
     ap.add_argument("--front-ends", default="landmarks,visual")
     ap.add_argument("--trials", type=int, default=16)
     ap.add_argument("--json", help="also write every run's summary here")
+    ap.add_argument("--workers", type=int, default=2, help="runs in parallel (processes)")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an `animat run --set` override for every run (brain.confirm=2), repeatable",
+    )
     args = ap.parse_args(argv)
     front_ends = args.front_ends.split(",")
-    rows: list[dict[str, Any]] = []
-    for k, seed in enumerate(_seeds(args.seeds)):
-        rooms, spec = arena_spec(seed, k)
-        for fe in front_ends:
-            t0 = time.perf_counter()
-            try:
-                s = run_one(spec, seed, fe, args.trials)
-            except animat.ParameterError as e:  # the walk never passed the goal
-                print(f"seed {seed}: {fe}: {e}", file=sys.stderr)
-                s = {
-                    "homing.success_rate": 0.0,
-                    "explore.coverage": float("nan"),
-                    "homing.path_ratio_median": None,
-                    "place_cells": None,
-                }
-            rows.append(
-                {
-                    "seed": seed,
-                    "rooms": rooms,
-                    "front_end": fe,
-                    "arena": spec,
-                    "success": s["homing.success_rate"],
-                    "coverage": s["explore.coverage"],
-                    "path_ratio": s["homing.path_ratio_median"],
-                    "place_cells": s["place_cells"],
-                    "wall_s": time.perf_counter() - t0,
-                }
-            )
-            r = rows[-1]
-            print(
-                f"seed {seed:4d}  {rooms} rooms  {fe:9s}  success {r['success']:.2f}  "
-                f"coverage {r['coverage']:.2f}  ratio {r['path_ratio'] or float('nan'):.2f}  "
-                f"places {r['place_cells']}  ({r['wall_s']:.0f} s)",
-                file=sys.stderr,
-                flush=True,
-            )
+    jobs = [
+        (seed, k, fe, args.trials, tuple(args.set))
+        for k, seed in enumerate(_seeds(args.seeds))
+        for fe in front_ends
+    ]
+    with ProcessPoolExecutor(args.workers) as pool:
+        rows = list(pool.map(_job, jobs))
     print("| experiment | family | front end | arenas | success | coverage |")
     print("| --- | --- | --- | ---: | --- | --- |")
     for fe in front_ends:

@@ -14,7 +14,7 @@ cells) and the longest unbroken contact (s, a run of steps with the bump sensor 
   `animat run explore --brain TransitionBrain`, with each front end (`landmarks`,
   `visual`);
 - paper 001: `animat run explore --brain MapBrain` for the detour protocol's walk,
-  `explore_per_m2` (240) iterations per square metre of reachable free space, one every
+  `explore_per_m2` (480) iterations per square metre of reachable free space, one every
   `brain.period` s.
 
 Issue 13's targets: coverage >= 0.8 and no contact with one obstacle over 10 s.
@@ -27,6 +27,7 @@ import argparse
 import json
 import sys
 import time
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
@@ -37,8 +38,9 @@ from animat.experiments.paper000.homing import HomingProtocol
 from animat.experiments.paper001.detour import DetourProtocol
 
 
-def run_000(spec: str, seed: int, front_end: str) -> dict[str, Any]:
-    """Paper 000's standard walk (homing's 3,000 iterations of 0.9 s), through `explore`."""
+def run_000(spec: str, seed: int, front_end: str, sets: Sequence[str] = ()) -> dict[str, Any]:
+    """Paper 000's standard walk (homing's 3,000 iterations of 0.9 s), through `explore`;
+    `sets` are `brain.*` overrides (`brain.explore_turn=1.0`)."""
     period = float(animat.TransitionBrain().params["period"])
     steps = int(round(HomingProtocol().iterations * period / 0.05))
     s = animat.run(
@@ -47,6 +49,7 @@ def run_000(spec: str, seed: int, front_end: str) -> dict[str, Any]:
         seed=seed,
         brain={"class": "TransitionBrain", "front_end": front_end},
         protocol={"steps": steps},
+        sets=sets,
         progress=False,
     )
     return {"coverage": s["explore.coverage"], "contact_s": s["explore.longest_contact_s"]}
@@ -67,15 +70,15 @@ def run_001(spec: str, seed: int) -> dict[str, Any]:
     return {"coverage": s["explore.coverage"], "contact_s": s["explore.longest_contact_s"]}
 
 
-def one(job: tuple[str, int, str]) -> dict[str, Any]:
-    family, seed, brain = job
+def one(job: tuple[str, int, str, tuple[str, ...]]) -> dict[str, Any]:
+    family, seed, brain, sets = job
     spec = f"generated:{family}:{seed}"
     t0 = time.perf_counter()
     try:
         if brain == "MapBrain":
             r = run_001(spec, seed)
         else:
-            r = run_000(spec, seed, brain)
+            r = run_000(spec, seed, brain, sets)
     except animat.AnimatError as e:
         print(f"{spec} {brain}: {e}", file=sys.stderr)
         r = {"coverage": float("nan"), "contact_s": float("nan"), "error": str(e)}
@@ -96,11 +99,21 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--brains", default="landmarks,visual,MapBrain")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--json", help="also write every row here")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a `brain.*` override for paper 000's runs (brain.explore_turn=1.0), repeatable",
+    )
     args = ap.parse_args(argv)
     a, _, b = args.seeds.partition(":")
     seeds = list(range(int(a), int(b))) if b else [int(a)]
     jobs = [
-        (f, s, br) for f in args.families.split(",") for s in seeds for br in args.brains.split(",")
+        (f, s, br, tuple(args.set))
+        for f in args.families.split(",")
+        for s in seeds
+        for br in args.brains.split(",")
     ]
     with ProcessPoolExecutor(args.workers) as pool:
         rows = list(pool.map(one, jobs))

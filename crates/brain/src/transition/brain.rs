@@ -314,11 +314,22 @@ impl TransitionBrain {
         }
         // Exploration (Section IV): a new random direction on entering a new place.
         if changed || self.target.is_none() {
-            self.target = Some(
-                self.rng
-                    .random_range(-std::f32::consts::PI..std::f32::consts::PI),
-            );
+            let held = self.target.unwrap_or(senses.compass as f32);
+            self.target = Some(self.explore_direction(held));
         }
+    }
+
+    /// The exploration's next direction: uniform over the circle (the paper's
+    /// pseudo-random walk) or, with `explore_turn` under π (ours), within that many
+    /// radians of the held direction.
+    fn explore_direction(&mut self, held: f32) -> f32 {
+        use std::f32::consts::PI;
+        let w = self.params.explore_turn;
+        if w >= PI {
+            return self.rng.random_range(-PI..PI);
+        }
+        let a = held + self.rng.random_range(-w..w);
+        (a + PI).rem_euclid(std::f32::consts::TAU) - PI
     }
 }
 
@@ -399,6 +410,12 @@ impl Brain for TransitionBrain {
                 p.heading_gain,
                 p.speed,
             ));
+        }
+        if senses.bump && p.contact_heading {
+            // Grazing a wall the held heading leads into (the nudge away from a flank
+            // and the heading controller balance at contact): hold the heading the
+            // contact leaves instead, as after the obstacle behaviour (ours).
+            self.target = Some(senses.compass as f32);
         }
         Ok(m)
     }

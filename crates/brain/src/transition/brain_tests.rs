@@ -189,3 +189,72 @@ fn a_new_winner_is_the_place_after_confirm_wins_in_a_row() {
         "confirm"
     );
 }
+
+#[test]
+fn a_new_exploration_direction_stays_within_explore_turn_of_the_held_one() {
+    use std::f32::consts::PI;
+    let mut p = TransitionParams::for_front_end(FrontEndKind::Ideal);
+    p.explore_turn = 0.5;
+    let mut b = TransitionBrain::new(p, 7);
+    // Near the wrap: held at 3.0 rad, so a turn of up to 0.5 may cross ±π.
+    let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+    for _ in 0..2000 {
+        let a = b.explore_direction(3.0);
+        assert!((-PI..=PI).contains(&a), "{a} wrapped into [-π, π]");
+        let turn = (a - 3.0 + PI).rem_euclid(std::f32::consts::TAU) - PI;
+        assert!(turn.abs() <= 0.5 + 1e-5, "turn {turn}");
+        lo = lo.min(turn);
+        hi = hi.max(turn);
+    }
+    assert!(
+        lo < -0.45 && hi > 0.45,
+        "the whole range is drawn: {lo}..{hi}"
+    );
+    // π: uniform over the circle whatever the held direction, the paper's walk: the
+    // same draws as the generator's own.
+    p.explore_turn = PI;
+    let mut b = TransitionBrain::new(p, 7);
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for held in [0.0, 3.0, -2.0] {
+        let want: f32 = rng.random_range(-PI..PI);
+        assert_eq!(b.explore_direction(held), want);
+    }
+    for bad in [0.0, -0.1, 3.2, f32::NAN] {
+        let p = TransitionParams {
+            explore_turn: bad,
+            ..TransitionParams::default()
+        };
+        assert_eq!(
+            crate::check::Validate::validate(&p).unwrap_err().field,
+            "explore_turn",
+            "{bad}"
+        );
+    }
+}
+
+#[test]
+fn touching_a_wall_the_held_heading_becomes_the_robots_unless_switched_off() {
+    // Grazing a wall on its left (a ray across reads 1 cm) with a held heading at a
+    // shallow angle into it: the bump sensor on.
+    for on in [true, false] {
+        let mut p = TransitionParams::for_front_end(FrontEndKind::Ideal);
+        p.contact_heading = on;
+        let mut b = TransitionBrain::new(p, 1);
+        let mut s = senses_at(1.0, 1.0, 0.0);
+        s.body_radius = 0.15;
+        s.range[0].angles = vec![0.0, 1.5];
+        s.range[0].values = vec![0.5, 0.01];
+        b.step(&s).unwrap();
+        b.target = Some(1.0);
+        s.time = 0.05;
+        s.bump = true;
+        b.step(&s).unwrap();
+        let want = if on { s.compass as f32 } else { 1.0 };
+        assert_eq!(b.target, Some(want), "contact_heading {on}");
+        // The next step steers away from the wall (right) only with the heading let go.
+        s.time = 0.1;
+        s.bump = false;
+        let m = b.step(&s).unwrap();
+        assert_eq!(m.turn < 0.0, on, "{m:?}");
+    }
+}

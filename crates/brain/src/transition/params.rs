@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::cognitive_map::MapParams;
 use super::place_cells::ProductSpace;
-use crate::check::{above_up_to, count, inside, nested, positive, Checked, Validate};
+use crate::check::{above_up_to, count, inside, nested, positive, Checked, FieldError, Validate};
 use crate::steering::{AvoidParams, Obstacle};
 use crate::vision::VisualParams;
 
@@ -122,6 +122,25 @@ pub struct TransitionParams {
     /// transition between the two and planned through as a shortcut.
     #[serde(default = "one")]
     pub confirm: u32,
+    /// The largest turn (rad) from the held direction when the exploration enters a new
+    /// place, in (0, π]; the new direction is uniform within it. π draws it uniformly
+    /// over the circle; the default, 1.2 (ours, chosen on generated arenas), keeps the
+    /// walk going on along corridors and through doors. The paper fixes only that the
+    /// direction changes on entering a new place (Section IV). A save without the field
+    /// is given π, what it was built with.
+    #[serde(default = "half_turn")]
+    pub explore_turn: f32,
+    /// Touching something (the bump sensor) while the network drives, the held
+    /// direction becomes the robot's heading (ours): a heading into a wall at a shallow
+    /// angle, which the obstacle behaviour does not block, would otherwise keep the body
+    /// sliding along the wall until the next place. On by default; a save without the
+    /// field is given `false`, what it was built with.
+    #[serde(default)]
+    pub contact_heading: bool,
+}
+
+fn half_turn() -> f32 {
+    std::f32::consts::PI
 }
 
 fn one() -> u32 {
@@ -153,7 +172,15 @@ impl Validate for TransitionParams {
         nested("avoid", &self.avoid)?;
         count("patience", self.patience, 1, MAX_ITERATIONS as u64)?;
         count("wander", self.wander, 0, MAX_ITERATIONS as u64)?;
-        count("confirm", self.confirm, 1, MAX_ITERATIONS as u64)
+        count("confirm", self.confirm, 1, MAX_ITERATIONS as u64)?;
+        let w = self.explore_turn;
+        if !(w > 0.0 && w <= std::f32::consts::PI) {
+            return Err(FieldError::new(
+                "explore_turn",
+                format!("must be in (0, π] rad (π: a direction uniform over the circle), got {w}"),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -192,6 +219,8 @@ impl TransitionParams {
             patience: 20,
             wander: 8,
             confirm: 1,
+            explore_turn: 1.2,
+            contact_heading: true,
         }
     }
 }
