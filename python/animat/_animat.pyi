@@ -645,7 +645,8 @@ class TransitionBrain:
     `heading_gain` (1/s), `obstacle` (`"avoidance"` or `"reflex"`), `avoid` (`distance`
     and `margin` in m, `turn` in rad/s, `escape`, ...), `patience`, `wander` and `confirm`
     (iterations), `explore_turn` (rad), `contact_heading`, `vision` (`dog`, `focus`,
-    `view`, `landmarks`: the visual system), `cosine`. `TransitionBrain(**b.params)` builds `b` untrained.
+    `view`, `landmarks`: the visual system), `cosine`. `TransitionBrain(**b.params)`
+    builds `b` untrained.
 
     Args:
         seed: The exploration's random headings; None means 0.
