@@ -231,6 +231,32 @@ def test_the_exploration_is_not_pinned_in_pockets():
     assert moved.max() > 0.3 and np.mean(moved < 0.1) < 0.05
 
 
+def test_the_exploration_backs_out_of_a_nook_the_way_it_came():
+    """`generated:clutter:101` has a nook between obstacles that paper 000's walk enters at
+    an angle. From inside, the way out looks blocked on both flanks and the most open rays
+    lead through gaps narrower than the body, so an escape that turns towards the most open
+    ray lets the robot cycle there for the rest of the walk. Retracing its trail gets it
+    out."""
+
+    def coverage(retrace: bool) -> float:
+        s = animat.run(
+            "explore",
+            arena="generated:clutter:101",
+            seed=101,
+            brain={
+                "class": "TransitionBrain",
+                "front_end": "landmarks",
+                "avoid": {"retrace": retrace},
+            },
+            protocol={"steps": 54_000},
+            progress=False,
+        )
+        return s["explore.coverage"]
+
+    assert coverage(True) > 0.9  # measured 0.97
+    assert coverage(False) < 0.6  # measured 0.47: in the nook from about 5,000 steps on
+
+
 def test_brain_exports_to_the_trace():
     w = animat.World(animat.Arena.preset("open-field"), seed=0)
     b = animat.TransitionBrain(front_end="landmarks", seed=0)

@@ -2,7 +2,9 @@
 //! keep that side until the way is clear (so the turn never flips sign between two
 //! headings in a corner), and escape when stalled: when the robot, told to go forward,
 //! has moved less than `stall_distance` over `stall_window`, it backs off, turns in place
-//! towards the most open direction of its range fans (135° without any), and goes on.
+//! towards the most open direction of its range fans (135° without any), and goes on; a
+//! stall again where the last one was turns it instead towards the way it came and
+//! drives back along it (`retrace`, [`super::trail`]).
 //!
 //! No paper prescribes the stall escape: it is animat's addition, switchable
 //! (`escape = false`), documented in `docs/reproduction.md`. Without it a robot pressed
@@ -12,6 +14,7 @@ use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
+use super::trail::Trail;
 use super::wrap;
 use crate::check::{above_up_to, finite, in_range, Checked, FieldError, Validate};
 use crate::senses::{Motor, Range, Senses};
@@ -55,6 +58,24 @@ pub struct AvoidParams {
     pub escape_turn: f64,
     /// The longest turn of an escape (s).
     pub turn_time: f64,
+    /// When a stall comes within `retrace_distance` of the last one (turning towards
+    /// the most open ray did not free the body), the escape, after backing off, turns
+    /// towards the way the body came (the newest point of its trail at least
+    /// `retrace_distance` away) and drives there (ours; `false`: always the most open
+    /// ray).
+    #[serde(default = "yes")]
+    pub retrace: bool,
+    /// How far back along its trail the escape drives (m).
+    #[serde(default = "half_metre")]
+    pub retrace_distance: f64,
+}
+
+fn yes() -> bool {
+    true
+}
+
+fn half_metre() -> f64 {
+    0.5
 }
 
 impl Default for AvoidParams {
@@ -71,6 +92,8 @@ impl Default for AvoidParams {
             back_time: 1.0,
             escape_turn: 2.0,
             turn_time: 4.0,
+            retrace: true,
+            retrace_distance: 0.5,
         }
     }
 }
@@ -86,7 +109,8 @@ impl Validate for AvoidParams {
         in_range("back_speed", self.back_speed, 0.0, 100.0)?;
         in_range("back_time", self.back_time, 0.0, 3600.0)?;
         above_up_to("escape_turn", self.escape_turn, 0.0, 1000.0)?;
-        above_up_to("turn_time", self.turn_time, 0.0, 3600.0)
+        above_up_to("turn_time", self.turn_time, 0.0, 3600.0)?;
+        above_up_to("retrace_distance", self.retrace_distance, 0.0, 6.0)
     }
 }
 
@@ -97,11 +121,25 @@ pub enum Escape {
     Back {
         /// End of the phase (s).
         until: f64,
+        /// Whether to back out along the trail next (a stall again where the last one
+        /// was) rather than turn towards the most open ray.
+        #[serde(default)]
+        retrace: bool,
     },
     /// Turning in place towards `target` (rad, world frame) until reached or `until`.
     Turn {
         /// The heading to reach.
         target: f64,
+        /// End of the phase (s).
+        until: f64,
+        /// The point of the trail to drive to next, if retracing.
+        #[serde(default)]
+        then: Option<(f64, f64)>,
+    },
+    /// Driving to a point of the trail (odometry frame) until within reach or `until`.
+    Retrace {
+        /// The point.
+        to: (f64, f64),
         /// End of the phase (s).
         until: f64,
     },
@@ -121,6 +159,12 @@ pub struct Avoidance {
     escapes: u64,
     /// Whether the last command was the brain's own.
     free: bool,
+    /// The way the body came, for the escape to back out along.
+    #[serde(default)]
+    trail: Trail,
+    /// Where the last stall was (odometry frame).
+    #[serde(default)]
+    last_stall: Option<(f64, f64)>,
 }
 
 impl Validate for Avoidance {
@@ -137,10 +181,28 @@ impl Validate for Avoidance {
                 finite(&format!("recent[{k}].{name}"), v)?;
             }
         }
+        self.trail.validate()?;
+        if let Some((x, y)) = self.last_stall {
+            finite("last_stall.x", x)?;
+            finite("last_stall.y", y)?;
+        }
         match self.escape {
-            Some(Escape::Back { until }) => finite("escape.until", until),
-            Some(Escape::Turn { target, until }) => {
+            Some(Escape::Back { until, .. }) => finite("escape.until", until),
+            Some(Escape::Turn {
+                target,
+                until,
+                then,
+            }) => {
                 finite("escape.target", target)?;
+                if let Some((x, y)) = then {
+                    finite("escape.then.x", x)?;
+                    finite("escape.then.y", y)?;
+                }
+                finite("escape.until", until)
+            }
+            Some(Escape::Retrace { to, until }) => {
+                finite("escape.to.x", to.0)?;
+                finite("escape.to.y", to.1)?;
                 finite("escape.until", until)
             }
             None => Ok(()),
@@ -289,6 +351,7 @@ impl Avoidance {
         };
         self.free = m == wanted;
         self.recent.push_back((t, x, y, m.forward > 0.0));
+        self.trail.pass(x, y);
         m
     }
 
@@ -302,6 +365,7 @@ impl Avoidance {
         let [x, y, _] = senses.odometry_pose;
         self.free = true;
         self.recent.push_back((senses.time, x, y, m.forward > 0.0));
+        self.trail.pass(x, y);
         m
     }
 
@@ -314,8 +378,15 @@ impl Avoidance {
             return Some(m);
         }
         if p.escape && self.stalled(p, t, x, y) {
+            // A stall within `retrace_distance` of the last one: turning towards the most
+            // open ray did not get the body out, so it backs out the way it came.
+            let again = self
+                .last_stall
+                .is_some_and(|(sx, sy)| (x - sx).hypot(y - sy) < p.retrace_distance);
+            self.last_stall = Some((x, y));
             self.escape = Some(Escape::Back {
                 until: t + p.back_time,
+                retrace: p.retrace && again,
             });
             self.escapes += 1;
             self.recent.clear();
@@ -361,23 +432,40 @@ impl Avoidance {
         let t = senses.time;
         loop {
             match self.escape? {
-                Escape::Back { until } => {
+                Escape::Back { until, retrace } => {
                     if t < until && behind(&senses.range) > 0.05 {
                         return Some(Motor {
                             forward: -p.back_speed,
                             turn: 0.0,
                         });
                     }
-                    // Without range rays, turn 135°: repeated escapes then do not retrace
-                    // one line.
-                    let turn = most_open(&senses.range).unwrap_or(0.75 * std::f64::consts::PI);
-                    let target = wrap(senses.compass + turn);
+                    let [x, y, heading] = senses.odometry_pose;
+                    let back = if retrace {
+                        self.trail.back_out(x, y, p.retrace_distance)
+                    } else {
+                        None
+                    };
+                    let target = match back {
+                        // The odometry's frame: its heading error is the compass's too.
+                        Some((bx, by)) => wrap(senses.compass + (by - y).atan2(bx - x) - heading),
+                        // Without range rays, turn 135°: repeated escapes then do not
+                        // retrace one line.
+                        None => wrap(
+                            senses.compass
+                                + most_open(&senses.range).unwrap_or(0.75 * std::f64::consts::PI),
+                        ),
+                    };
                     self.escape = Some(Escape::Turn {
                         target,
                         until: t + p.turn_time,
+                        then: back,
                     });
                 }
-                Escape::Turn { target, until } => {
+                Escape::Turn {
+                    target,
+                    until,
+                    then,
+                } => {
                     let err = wrap(target - senses.compass);
                     if t < until && err.abs() > 0.15 {
                         return Some(Motor {
@@ -385,13 +473,40 @@ impl Avoidance {
                             turn: p.escape_turn * err.signum(),
                         });
                     }
-                    self.escape = None;
-                    self.side = 0.0;
-                    self.recent.clear();
-                    return None;
+                    match then {
+                        Some(to) => {
+                            let [x, y, _] = senses.odometry_pose;
+                            let d = (to.0 - x).hypot(to.1 - y);
+                            self.escape = Some(Escape::Retrace {
+                                to,
+                                until: t + 2.0 * d / p.back_speed + 1.0,
+                            });
+                        }
+                        None => return self.finish(),
+                    }
+                }
+                Escape::Retrace { to, until } => {
+                    let [x, y, heading] = senses.odometry_pose;
+                    let (dx, dy) = (to.0 - x, to.1 - y);
+                    if t < until && dx.hypot(dy) > 0.1 {
+                        let err = wrap(dy.atan2(dx) - heading);
+                        return Some(Motor {
+                            forward: if err.abs() < 0.5 { p.back_speed } else { 0.0 },
+                            turn: (2.0 * err).clamp(-p.escape_turn, p.escape_turn),
+                        });
+                    }
+                    return self.finish();
                 }
             }
         }
+    }
+
+    /// Ends the escape: no side, a fresh stall window.
+    fn finish(&mut self) -> Option<Motor> {
+        self.escape = None;
+        self.side = 0.0;
+        self.recent.clear();
+        None
     }
 
     /// Whether the robot, told to go forward, moved too little over the window.

@@ -228,3 +228,90 @@ fn the_first_reflex_pinned_in_a_pocket_escapes_too() {
     }
     assert_eq!(a.escapes(), 0);
 }
+
+#[test]
+fn a_stall_backs_out_along_the_way_it_came() {
+    let p = AvoidParams::default();
+    let mut a = Avoidance::default();
+    let at = |t: f64, x: f64, heading: f64| {
+        let mut s = senses(t, x, 0.5, 0.45, 0.5);
+        s.odometry_pose = [x, 0.0, heading];
+        s.compass = heading;
+        s
+    };
+    // In along +x from x = -1 m to 0, then pinned there, still told to go forward.
+    let mut t = 0.0;
+    for k in 0..=20 {
+        a.step(&p, &at(t, -1.0 + 0.05 * k as f64, 0.0), GO);
+        t += 0.05;
+    }
+    // The first stall: backing off, turning towards the most open ray (whose turn never
+    // ends here: the compass does not move), then the brain's command again.
+    while !a.is_escaping() {
+        a.step(&p, &at(t, 0.0, 0.0), GO);
+        t += 0.05;
+        assert!(t < 10.0, "no escape");
+    }
+    while a.is_escaping() {
+        a.step(&p, &at(t, 0.0, 0.0), GO);
+        t += 0.05;
+    }
+    // Stalled again at the same place: this escape backs out along the trail.
+    while !a.is_escaping() {
+        a.step(&p, &at(t, 0.0, 0.0), GO);
+        t += 0.05;
+        assert!(t < 30.0, "no second escape");
+    }
+    assert_eq!(a.escapes(), 2);
+    // Backing off, then turning towards the trail's point 0.5-0.6 m back, behind (at π).
+    t += p.back_time + 0.05;
+    let m = a.step(&p, &at(t, 0.0, 0.0), GO);
+    assert_eq!((m.forward, m.turn.abs()), (0.0, p.escape_turn), "{m:?}");
+    // Facing the way back: it drives there, steering onto the line.
+    let m = a.step(&p, &at(t + 0.05, 0.0, 3.1), GO);
+    assert_eq!(m.forward, p.back_speed);
+    assert!(m.turn > 0.0, "towards π from 3.1: {m:?}");
+    let m = a.step(&p, &at(t + 0.1, -0.2, std::f64::consts::PI), GO);
+    assert_eq!(m.forward, p.back_speed);
+    assert!(a.is_escaping());
+    // Within 0.1 m of the point (a crumb 0.5-0.6 m back, 0.1 m apart): done, the
+    // brain's command again.
+    let m = a.step(&p, &at(t + 0.15, -0.55, std::f64::consts::PI), GO);
+    assert!(!a.is_escaping());
+    assert_eq!(m, GO);
+    // Without `retrace`, a stall again at the same place turns towards the most open ray
+    // too and stops there.
+    let p = AvoidParams {
+        retrace: false,
+        ..p
+    };
+    let mut a = Avoidance::default();
+    let mut t = 0.0;
+    for k in 0..=20 {
+        a.step(&p, &at(t, -1.0 + 0.05 * k as f64, 0.0), GO);
+        t += 0.05;
+    }
+    for _ in 0..2 {
+        while !a.is_escaping() {
+            a.step(&p, &at(t, 0.0, 0.0), GO);
+            t += 0.05;
+        }
+        t += p.back_time + 0.05;
+        a.step(&p, &at(t, 0.0, 0.0), GO);
+        let m = a.step(&p, &at(t + 0.05, 0.0, std::f64::consts::PI), GO);
+        assert!(!a.is_escaping(), "turned to the most open ray: done");
+        assert_eq!(m, GO);
+        t += 0.1;
+    }
+}
+
+#[test]
+fn retrace_distance_is_checked() {
+    for bad in [0.0, -1.0, 7.0, f64::NAN] {
+        let p = AvoidParams {
+            retrace_distance: bad,
+            ..AvoidParams::default()
+        };
+        assert_eq!(p.validate().unwrap_err().field, "retrace_distance", "{bad}");
+    }
+}

@@ -3,6 +3,7 @@
 //! brain (`Obstacle`, `obstacle`), and a heading controller.
 
 pub mod avoidance;
+pub mod trail;
 
 pub use avoidance::{AvoidParams, Avoidance};
 
