@@ -382,14 +382,18 @@ impl Brain for TransitionBrain {
         let target = self.target.unwrap_or(senses.compass as f32) as f64;
         let wanted = steering::heading(target, senses.compass, p.heading_gain, p.speed);
         let before = self.avoidance.escapes();
+        // Homing, the way the robot came is the way it planned to leave: the escape turns
+        // to the most open ray (the stall recovery's wander does the rest).
+        let mut avoid = p.avoid;
+        avoid.retrace &= !self.motivation.iter().any(|&m| m > 0.0);
         let (m, overriding) = match p.obstacle {
             Obstacle::Avoidance => {
-                let m = self.avoidance.step(&p.avoid, senses, wanted);
+                let m = self.avoidance.step(&avoid, senses, wanted);
                 (m, self.avoidance.is_avoiding())
             }
             Obstacle::Reflex => {
                 let r = steering::reflex(&senses.range, p.avoid.distance, p.speed, p.avoid.turn);
-                let m = self.avoidance.guard(&p.avoid, senses, r.unwrap_or(wanted));
+                let m = self.avoidance.guard(&avoid, senses, r.unwrap_or(wanted));
                 (m, r.is_some() || self.avoidance.is_escaping())
             }
         };
