@@ -93,6 +93,45 @@ impl Reach {
         })
     }
 
+    /// Whether (x, y), where the robot fits but no reached cell is near enough for
+    /// [`Reach::contains`], lies in a sliver of the reached space: a reached cell centre
+    /// within `radius` m that the body slides to in a straight line, fitting
+    /// (`fits`) at every 5 mm of the way. A wedge between two walls narrower at its tip
+    /// than the body less the contact tolerance has no free cell centres for the last
+    /// centimetres the physics lets the body into.
+    pub fn joins_sliver(
+        &self,
+        x: f64,
+        y: f64,
+        radius: f64,
+        fits: impl Fn(f64, f64) -> bool,
+    ) -> bool {
+        let r = self.grid.resolution;
+        let k = (radius / r).ceil() as i64;
+        let (ix, iy) = ((x / r).floor() as i64, (y / r).floor() as i64);
+        let mut near: Vec<(f64, [f64; 2])> = Vec::new();
+        for jy in (iy - k).max(0)..=(iy + k).min(self.grid.ny as i64 - 1) {
+            for jx in (ix - k).max(0)..=(ix + k).min(self.grid.nx as i64 - 1) {
+                let c = jy as usize * self.grid.nx + jx as usize;
+                if self.reached[c] {
+                    let q = self.grid.centre(c);
+                    let d = (q[0] - x).hypot(q[1] - y);
+                    if d <= radius {
+                        near.push((d, q));
+                    }
+                }
+            }
+        }
+        near.sort_by(|a, b| a.0.total_cmp(&b.0));
+        near.iter().take(8).any(|&(d, q)| {
+            let n = (d / 0.005).ceil().max(1.0) as usize;
+            (1..n).all(|i| {
+                let t = i as f64 / n as f64;
+                fits(x + t * (q[0] - x), y + t * (q[1] - y))
+            })
+        })
+    }
+
     /// The number of reached cells and the cell side (m).
     pub fn cells(&self) -> (usize, f64) {
         (

@@ -290,7 +290,14 @@ impl World {
     /// room is never free), forgiving [`CONTACT_TOLERANCE`]: the robot's own pose, even
     /// pushed against a wall, is free.
     pub fn is_free(&self, x: f64, y: f64) -> bool {
-        self.robot_fits(x, y, true, CONTACT_TOLERANCE) && self.reach().contains(x, y)
+        if !self.robot_fits(x, y, true, CONTACT_TOLERANCE) {
+            return false;
+        }
+        let reach = self.reach();
+        reach.contains(x, y)
+            || reach.joins_sliver(x, y, self.config.robot.radius, |x, y| {
+                self.robot_fits(x, y, false, CONTACT_TOLERANCE)
+            })
     }
 
     /// Whether a disc of the robot's radius less `slack` at (x, y) is clear of the

@@ -133,3 +133,20 @@ fn bad_obstacles_name_their_field() {
     }
     assert!(w.added_obstacles().is_empty(), "nothing was added");
 }
+
+/// Found by `parser_properties`: a fast robot driven into the tip of a wedge between a
+/// slanted wall and the boundary rests there within the contact tolerance, in a sliver
+/// too narrow for any cell centre of the reachable grid; it is still free.
+#[test]
+fn the_tip_of_a_wedge_the_robot_was_pushed_into_is_free() {
+    let text = "[arena]\nsize = [4.170962459767007, 3.04193208912628]\nwall_thickness = 0.02\n\
+        [robot]\nradius = 0.14743925301637054\nstart = [1.133734390245348, 0.17517639281993114, 0.0]\n\
+        [[walls]]\nfrom = [0.0, 0.5757463890450284]\nto = [3.729741937509554, 0.1765004229486455]\n\
+        thickness = 0.15384164861563354\n";
+    let cfg = ArenaConfig::from_toml(text).unwrap();
+    let w = World::new(cfg, WorldOptions { seed: 0, dt: 0.05 }).unwrap();
+    // 1.0 mm into the wall and 0.4 mm below the floor's edge: within the 5 mm tolerance.
+    assert!(w.is_free(1.9068788290023804, 0.1470111906528473));
+    // Deeper into the tip the body does not fit at all.
+    assert!(!w.is_free(2.2, 0.147));
+}
