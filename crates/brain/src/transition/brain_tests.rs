@@ -25,6 +25,16 @@ fn senses_at(x: f64, y: f64, t: f64) -> Senses {
     }
 }
 
+/// A body of 0.15 m with a wall 1 cm off its left flank (a ray across) and the way ahead
+/// clear.
+fn along_a_wall_on_the_left() -> Senses {
+    let mut s = senses_at(1.0, 1.0, 0.0);
+    s.body_radius = 0.15;
+    s.range[0].angles = vec![0.0, 1.5];
+    s.range[0].values = vec![0.5, 0.01];
+    s
+}
+
 fn walk(b: &mut TransitionBrain, n: usize) {
     for k in 0..n {
         let t = k as f64 * 0.05;
@@ -88,10 +98,7 @@ fn a_wall_alongside_nudges_but_keeps_the_held_heading() {
     // nudge away must not replace the heading (it did, and the robot, turning in
     // place between the network and the avoidance, never moved again).
     let mut b = TransitionBrain::new(TransitionParams::for_front_end(FrontEndKind::Ideal), 1);
-    let mut s = senses_at(1.0, 1.0, 0.0);
-    s.body_radius = 0.15;
-    s.range[0].angles = vec![0.0, 1.5];
-    s.range[0].values = vec![0.5, 0.01];
+    let mut s = along_a_wall_on_the_left();
     b.step(&s).unwrap();
     b.target = Some(1.8);
     s.time = 0.05;
@@ -240,10 +247,7 @@ fn touching_a_wall_the_held_heading_becomes_the_robots_unless_switched_off() {
         let mut p = TransitionParams::for_front_end(FrontEndKind::Ideal);
         p.contact_heading = on;
         let mut b = TransitionBrain::new(p, 1);
-        let mut s = senses_at(1.0, 1.0, 0.0);
-        s.body_radius = 0.15;
-        s.range[0].angles = vec![0.0, 1.5];
-        s.range[0].values = vec![0.5, 0.01];
+        let mut s = along_a_wall_on_the_left();
         b.step(&s).unwrap();
         b.target = Some(1.0);
         s.time = 0.05;
