@@ -4,6 +4,7 @@ Run from the repository root with the project's venv:
 
     .venv/bin/python benchmarks/generality_walk.py                 # seeds 100-109
     .venv/bin/python benchmarks/generality_walk.py --seeds 0:10 --per-m2 60
+    .venv/bin/python benchmarks/generality_walk.py --per-m2 120 --json walk.json
 
 For each family (`rooms` of 2-4 rooms in turn, `clutter`, `maze`) and seed it walks
 `RandomWalk` for `--per-m2` simulated seconds per square metre of reachable free space
@@ -17,6 +18,7 @@ no contact with the same obstacle for more than 10 s.
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 
 import animat
@@ -55,16 +57,19 @@ def main() -> None:
     ap.add_argument("--per-m2", type=float, default=30.0, help="walk seconds per m²")
     ap.add_argument("--min-s", type=float, default=300.0, help="shortest walk (s)")
     ap.add_argument("--families", default="rooms,clutter,maze")
+    ap.add_argument("--json", help="also write every row here")
     args = ap.parse_args()
     a, _, b = args.seeds.partition(":")
     seeds = list(range(int(a), int(b))) if b else [int(a)]
     print(
         f"{'family':<8} {'seed':>5} {'area m2':>8} {'walk s':>7} {'coverage':>9} {'contact s':>10}"
     )
+    rows = []
     for family in args.families.split(","):
         covs, contacts = [], []
         for k, seed in enumerate(seeds):
             r = walk(spec(family, seed, k), seed, args.per_m2, args.min_s)
+            rows.append({"family": family, "seed": seed, "brain": "RandomWalk", **r})
             covs.append(r["coverage"])
             contacts.append(r["contact_s"])
             print(
@@ -76,6 +81,9 @@ def main() -> None:
             f"{statistics.pstdev(covs):.3f} (min {min(covs):.3f}); longest contact "
             f"{max(contacts):.2f} s"
         )
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=1)
 
 
 if __name__ == "__main__":
