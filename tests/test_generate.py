@@ -372,6 +372,8 @@ def test_a_malformed_spec_is_a_parameter_error(spec, field):
         ("rooms", {"cols": "3"}, "cols"),
         ("rooms", {"room_width": float("nan")}, "room_width"),
         ("rooms", {"pillars": 5}, "pillars"),
+        # No floor for a pillar 0.7 m clear of walls this thick (numpy's error before).
+        ("rooms", {"wall_thickness": 0.5, "room_width": 2, "room_height": 2}, "pillars"),
         ("maze", {"cell": 0.45}, "cell"),
         ("maze", {"loops": 26}, "loops"),  # a 6 × 6 perfect maze has 25 walls inside
         ("maze", {"algorithm": "kruskal"}, "algorithm"),
@@ -387,6 +389,18 @@ def test_bad_keywords_are_parameter_errors_naming_them(kind, keywords, field):
     assert e.value.field == field and str(e.value).startswith(f"{field}:")
 
 
+def test_a_room_whose_pillar_leaves_no_start_is_an_error_not_a_hang():
+    # One 2 x 2 m room, its pillar 0.7 m clear of the walls, a robot of radius 0.3: seed 0
+    # finds a corner for the start, seeds 1-4 none (generate looped for ever there).
+    small = {"rows": 1, "cols": 1, "room_width": 2, "room_height": 2, "robot_radius": 0.3}
+    assert generate("rooms", 0, **small).to_dict()["robot"]["radius"] == 0.3
+    for seed in (1, 4):
+        with pytest.raises(animat.ParameterError) as e:
+            generate("rooms", seed, **small)
+        assert e.value.field == "robot_radius" and "pillars=0" in str(e.value)
+    assert generate("rooms", 1, **small, pillars=0)
+
+
 def test_whole_floats_count_as_integers_and_ints_as_lengths():
     assert generate("rooms", 1, rows=2.0, room_width=3) == generate(
         "rooms", 1, rows=2, room_width=3.0
@@ -397,7 +411,7 @@ def test_whole_floats_count_as_integers_and_ints_as_lengths():
 def test_bad_kind_and_seed():
     with pytest.raises(animat.ParameterError, match="unknown arena family"):
         generate("cave", 0)
-    for seed in (-1, 1.5, True, "3"):
+    for seed in (-1, 1.5, True, "3", 2**64, 10**30):
         with pytest.raises(animat.ParameterError) as e:
             generate("maze", seed)
         assert e.value.field == "seed"

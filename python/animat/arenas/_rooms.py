@@ -23,6 +23,36 @@ PILLAR_CLEARANCE = 0.7
 #: A random door keeps this much wall (m) between itself and the room's corners.
 DOOR_MARGIN = 0.2
 CARD_WIDTH = 0.6
+#: Random draws of a start point in one room before the next room is tried.
+START_TRIES = 10_000
+
+
+def _start(
+    rng: np.random.Generator,
+    p: dict,
+    robot_radius: float,
+    pillars: list[tuple[float, float, float]],
+) -> tuple[float, float]:
+    """The start: anywhere in a random room, clear of its walls and its pillar by 0.25 m; the
+    other rooms in turn if that one has no such floor."""
+    rows, cols, t = p["rows"], p["cols"], p["wall_thickness"]
+    w, h = p["room_width"], p["room_height"]
+    first = int(rng.integers(rows * cols))
+    m = t / 2 + robot_radius + 0.25
+    for room in [first] + [k for k in range(rows * cols) if k != first]:
+        r, c = divmod(room, cols)
+        if 2 * m >= min(w, h):
+            break
+        for _ in range(START_TRIES):
+            x = float(rng.uniform(c * w + m, (c + 1) * w - m))
+            y = float(rng.uniform(r * h + m, (r + 1) * h - m))
+            if all(np.hypot(x - px, y - py) > pr + robot_radius + 0.25 for px, py, pr in pillars):
+                return x, y
+    raise error(
+        "robot_radius",
+        f"a robot of radius {robot_radius:g} m finds no start 0.25 m clear of the walls and "
+        f"pillars in rooms of {w:g} × {h:g} m; give a smaller robot, larger rooms or pillars=0",
+    )
 
 
 def _tree_and_loops(rows: int, cols: int, loops: int, rng: np.random.Generator) -> list[tuple]:
@@ -151,19 +181,18 @@ def layout(rng: np.random.Generator, p: dict, name: str, robot_radius: float) ->
         r, c = divmod(room, cols)
         radius = float(rng.uniform(0.1, 0.15))
         m = t / 2 + PILLAR_CLEARANCE + radius
+        if 2 * m >= min(w, h):
+            raise error(
+                "pillars",
+                f"rooms of {w:g} × {h:g} m with walls {t:g} m thick leave no floor for a "
+                f"pillar {PILLAR_CLEARANCE:g} m clear of the walls; give pillars=0 or larger rooms",
+            )
         x = float(rng.uniform(c * w + m, (c + 1) * w - m))
         y = float(rng.uniform(r * h + m, (r + 1) * h - m))
         b.pillar((x, y), radius=radius, name=f"r{r}c{c}-pillar", **styles.pillar())
         pillars.append((x, y, radius))
 
-    # The start: anywhere in a random room, clear of its walls and its pillar.
-    r, c = divmod(int(rng.integers(rows * cols)), cols)
-    m = t / 2 + robot_radius + 0.25
-    while True:
-        x = float(rng.uniform(c * w + m, (c + 1) * w - m))
-        y = float(rng.uniform(r * h + m, (r + 1) * h - m))
-        if all(np.hypot(x - px, y - py) > pr + robot_radius + 0.25 for px, py, pr in pillars):
-            break
+    x, y = _start(rng, p, robot_radius, pillars)
     heading = float(rng.integers(360))
 
     def region(x: np.ndarray, y: np.ndarray) -> np.ndarray:

@@ -184,8 +184,8 @@ def generate(kind: str, seed: int, **size: Any) -> Arena:
     """
     if not isinstance(kind, str) or kind not in FAMILIES:
         raise error("kind", f"unknown arena family {kind!r}; use {', '.join(FAMILIES)}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise error("seed", f"must be a non-negative integer, got {seed!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**64:
+        raise error("seed", f"must be an integer in [0, 2^64), as the world's, got {seed!r}")
     layout, params = FAMILIES[kind]
     zones = _zone_list(size.pop("zones", None))
     p = check_params({**params, **COMMON}, size)
