@@ -9,7 +9,7 @@ import pyarrow.parquet as pq
 import pytest
 
 import animat
-from animat.sweep import parse_grid, parse_seeds
+from animat.sweep import parse_grid, parse_seeds, plan
 
 HERE = Path(__file__).parent
 GRID = ["protocol.steps=150,250", "brain.after=60,100000"]
@@ -93,9 +93,11 @@ def test_grids_and_seeds_parse():
         "c": [[1, 2], [3, 4]],
         "d": ["x", "y"],
     }
-    for bad in ["", "3:1", "a"]:
+    for bad in ["", "3:1", "a", "0:100000000000", "0:18446744073709551616", "18446744073709551616"]:
         with pytest.raises(animat.ParameterError, match="seeds"):
-            parse_seeds(bad)
+            parse_seeds(bad)  # the huge range refused before it is built (MemoryError before)
+    with pytest.raises(animat.ParameterError, match="grid: 2,000,000 runs"):
+        plan({"a": list(range(1000)), "b": list(range(1000))}, [0, 1])
     with pytest.raises(animat.ParameterError, match="grid"):
         parse_grid(["nothing"])
     with pytest.raises(animat.ParameterError, match="backend"):
