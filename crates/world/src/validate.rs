@@ -86,6 +86,7 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
     // (segment, half thickness) of every wall, for the overlap checks below; the
     // outline's edges are the inner faces of its wall.
     let mut segments: Vec<Segment> = outline_faces(cfg);
+    let n_outline = segments.len();
     for (i, w) in cfg.walls.iter().enumerate() {
         let f = format!("walls[{i}]");
         let from = point(&format!("{f}.from"), w.from)?;
@@ -157,22 +158,26 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
                         format!("the card's bottom ({bottom} m) must be below its top ({top} m)"),
                     ));
                 }
-                let mut nearest = f64::INFINITY;
-                for (_, p, q, half) in &segments {
-                    nearest = nearest.min((point_segment_distance(at, *p, *q) - half).abs());
+                // The faces: the walls', and the outline's or else the rectangle's.
+                let mut faces: Vec<Face> = segments
+                    .iter()
+                    .enumerate()
+                    .map(|(k, (name, p, q, half))| {
+                        let h = k
+                            .checked_sub(n_outline)
+                            .and_then(|w| cfg.walls[w].height)
+                            .unwrap_or(a.wall_height);
+                        (name.as_str(), *p, *q, *half, h)
+                    })
+                    .collect();
+                if cfg.arena.outline.is_none() {
+                    faces.extend(
+                        outer
+                            .iter()
+                            .map(|(n, p, q)| (*n, *p, *q, 0.0, a.wall_height)),
+                    );
                 }
-                for (_, p, q) in &outer {
-                    nearest = nearest.min(point_segment_distance(at, *p, *q));
-                }
-                if nearest > CARD_TOLERANCE {
-                    return Err(Error::arena(
-                        format!("{f}.at"),
-                        format!(
-                            "a card must lie on a wall face (within {CARD_TOLERANCE} m); \
-                             the nearest face is {nearest:.3} m away"
-                        ),
-                    ));
-                }
+                card_on_face(&f, at, l.width, top, &faces)?;
             }
         }
     }
@@ -229,6 +234,48 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
     }
     if let Some(c) = &cfg.ceiling_camera {
         crate::ceiling::validate_ceiling(c, size)?;
+    }
+    Ok(())
+}
+
+/// A wall face a card may lie on: (name, from, to, half thickness, height).
+type Face<'a> = (&'a str, [f64; 2], [f64; 2], f64, f64);
+
+/// A card at `at`, `width` wide with its top at `top`, lies on one of `faces` (within
+/// `CARD_TOLERANCE`), ends within it and does not rise above it.
+fn card_on_face(f: &str, at: [f64; 2], width: f64, top: f64, faces: &[Face]) -> Result<()> {
+    let gap = |(_, p, q, half, _): &Face| (point_segment_distance(at, *p, *q) - half).abs();
+    let Some(face) = faces.iter().min_by(|x, y| gap(x).total_cmp(&gap(y))) else {
+        return Err(Error::arena(format!("{f}.at"), "a card needs a wall face"));
+    };
+    let nearest = gap(face);
+    if nearest > CARD_TOLERANCE {
+        return Err(Error::arena(
+            format!("{f}.at"),
+            format!(
+                "a card must lie on a wall face (within {CARD_TOLERANCE} m); \
+                 the nearest face is {nearest:.3} m away"
+            ),
+        ));
+    }
+    let (name, p, q, half, height) = *face;
+    let length = (q[0] - p[0]).hypot(q[1] - p[1]);
+    let along = ((at[0] - p[0]) * (q[0] - p[0]) + (at[1] - p[1]) * (q[1] - p[1])) / length;
+    let slack = half + CARD_TOLERANCE;
+    if along - width / 2.0 < -slack || along + width / 2.0 > length + slack {
+        return Err(Error::arena(
+            format!("{f}.width"),
+            format!(
+                "the card ({width} m wide, centred {along:.3} m along {name}) runs past the \
+                 ends of that face ({length:.3} m long)"
+            ),
+        ));
+    }
+    if top > height + 1e-9 {
+        return Err(Error::arena(
+            format!("{f}.height"),
+            format!("the card's top ({top} m) is above {name} ({height} m high)"),
+        ));
     }
     Ok(())
 }

@@ -142,7 +142,8 @@ const CASES: &[(&str, &str, &str, &str, &str)] = &[
     ("period", "0.001", "0.0009", "walls[0].period", "at least 0.001 m"),
     ("pillar_radius", "0.01", "0.009", "landmarks[0].radius", "at least 0.01 m"),
     ("pillar_height", "1000.0", "1e39", "landmarks[0].height", "at most 1000 m"),
-    ("card_width", "1000.0", "1e39", "landmarks[1].width", "at most 1000 m"),
+    // (The card must also fit its 6 m wall: tests/cards.rs.)
+    ("card_width", "6.0", "1e39", "landmarks[1].width", "at most 1000 m"),
     ("card_bottom", "0.0", "-0.1", "landmarks[1].bottom", "must not be negative"),
     ("zone_radius", "1000.0", "1001.0", "zones[0].radius", "at most 1000 m"),
     ("zone_size", "1000.0", "1e39", "zones[1].size[0]", "at most 1000 m"),
