@@ -85,3 +85,23 @@ def test_corrupted_saves_are_refused_by_path():
     assert info.value.field == "goal_zones[0][0]"
     brain.set_goal_zone(None)
     assert len(animat.simulate(world, brain, 20)) == 20
+
+
+@pytest.mark.parametrize(
+    "call, field",
+    [
+        (lambda: animat.TransitionBrain().motivate(-1), "drive"),
+        (lambda: animat.TransitionBrain().motivate(2**70), "drive"),
+        (lambda: animat.TransitionBrain().set_goal_zone(-1), "zone"),
+        (lambda: animat.MapBrain().set_goal_zone(2**33), "zone"),
+        (lambda: animat.MapBrain().motivate(-1), "motivation"),
+        (lambda: animat.MapBrain().set_goal(-1), "place"),
+        (lambda: animat.MapBrain().link_direction(0, -1), "j"),
+        (lambda: animat.PerAcBrain().motivate(-2), "motivation"),
+    ],
+)
+def test_a_negative_or_huge_index_is_a_parameter_error_not_an_overflow(call, field):
+    # pyo3 raised OverflowError for these before: the arguments were unsigned.
+    with pytest.raises(animat.ParameterError) as e:
+        call()
+    assert e.value.field == field

@@ -3,7 +3,7 @@
 use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 
-use crate::errors::Error;
+use crate::errors::{Error, Result};
 
 /// Any array-like of numbers with two dimensions, as float64.
 pub fn f64_2d<'py>(obj: &Bound<'py, PyAny>, field: &str) -> PyResult<PyReadonlyArray2<'py, f64>> {
@@ -31,4 +31,21 @@ pub fn seed(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<u64> {
         )
         .into()
     })
+}
+
+/// An index argument, taken as a wide integer so that a negative or huge one is a
+/// `ParameterError` naming it, not Python's `OverflowError`.
+pub fn index(v: i128, field: &str) -> Result<usize> {
+    usize::try_from(v)
+        .map_err(|_| Error::parameter(field, format!("must be a non-negative integer, got {v}")))
+}
+
+/// A zone index argument (an index into the arena's zones), or None.
+pub fn zone_index(zone: Option<i128>) -> Result<Option<u32>> {
+    zone.map(|z| {
+        u32::try_from(z).map_err(|_| {
+            Error::parameter("zone", format!("must be an integer in [0, 2**32), got {z}"))
+        })
+    })
+    .transpose()
 }

@@ -7,6 +7,7 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::convert::{self, zone_index};
 use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 use crate::world::World;
@@ -125,7 +126,8 @@ impl MapBrain {
 
     /// Sets the level of a motivation (0 switches it off).
     #[pyo3(signature = (motivation = 0, level = 1.0))]
-    fn motivate(&self, motivation: usize, level: f64) -> Result<()> {
+    fn motivate(&self, motivation: i128, level: f64) -> Result<()> {
+        let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             non_negative("level", level as f32)?;
@@ -136,7 +138,9 @@ impl MapBrain {
 
     /// Marks `place` as a goal of `motivation`.
     #[pyo3(signature = (place, motivation = 0))]
-    fn set_goal(&self, place: usize, motivation: usize) -> Result<()> {
+    fn set_goal(&self, place: i128, motivation: i128) -> Result<()> {
+        let place = convert::index(place, "place")?;
+        let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             index("place", place, b.places())?;
@@ -172,7 +176,9 @@ impl MapBrain {
     /// simulation starts) marks the current place as a goal of `motivation` (None: no zone
     /// discovers goals any more).
     #[pyo3(signature = (zone, motivation = 0))]
-    fn set_goal_zone(&self, zone: Option<u32>, motivation: usize) -> Result<()> {
+    fn set_goal_zone(&self, zone: Option<i128>, motivation: i128) -> Result<()> {
+        let zone = zone_index(zone)?;
+        let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             match zone {
@@ -241,7 +247,8 @@ impl MapBrain {
     }
 
     /// The learned movement direction from place `i` to place `j` (rad), or None.
-    fn link_direction(&self, i: usize, j: usize) -> Result<Option<f32>> {
+    fn link_direction(&self, i: i128, j: i128) -> Result<Option<f32>> {
+        let (i, j) = (convert::index(i, "i")?, convert::index(j, "j")?);
         Ok(self.lock()?.direction(i, j))
     }
 

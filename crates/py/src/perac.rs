@@ -5,6 +5,7 @@ use animat_brain::perac::{PerAcBrain as Rust, PerAcBrainParams};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::convert;
 use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 use crate::world::World;
@@ -98,7 +99,8 @@ impl PerAcBrain {
 
     /// Sets the level of a motivation (0 switches it off).
     #[pyo3(signature = (motivation = 0, level = 1.0))]
-    fn motivate(&self, motivation: usize, level: f64) -> Result<()> {
+    fn motivate(&self, motivation: i128, level: f64) -> Result<()> {
+        let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             non_negative("level", level as f32)?;
@@ -111,7 +113,8 @@ impl PerAcBrain {
     /// with the direction from here to `goal` (x, y) and with `motivation`. Returns the
     /// new place's index.
     #[pyo3(signature = (world, motivation, goal))]
-    fn learn_place(&self, world: &World, motivation: usize, goal: (f64, f64)) -> Result<usize> {
+    fn learn_place(&self, world: &World, motivation: i128, goal: (f64, f64)) -> Result<usize> {
+        let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = toward(world, b.input.is_visual(), goal)?;

@@ -8,6 +8,7 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::convert::{self, zone_index};
 use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 use crate::world::World;
@@ -158,13 +159,15 @@ impl TransitionBrain {
 
     /// Sets the motivation of a drive (0 switches it off).
     #[pyo3(signature = (drive = 0, level = 1.0))]
-    fn motivate(&self, drive: usize, level: f64) -> Result<()> {
+    fn motivate(&self, drive: i128, level: f64) -> Result<()> {
+        let drive = convert::index(drive, "drive")?;
         self.inner.with(|b| Ok(b.motivate(drive, level as f32)?))
     }
 
     /// Discovers the goal of `drive` where the robot of `world` stands now.
     #[pyo3(signature = (world, drive = 0))]
-    fn discover_goal(&self, world: &World, drive: usize) -> Result<()> {
+    fn discover_goal(&self, world: &World, drive: i128) -> Result<()> {
+        let drive = convert::index(drive, "drive")?;
         self.inner.with(|b| {
             animat_brain::check::index("drive", drive, b.motivation.len())?;
             let s = sense_for(world, b)?;
@@ -174,8 +177,8 @@ impl TransitionBrain {
 
     /// Discover drive 0's goal on first entering zone `zone` (an index into the arena's
     /// zones, checked when a simulation starts), or never (None).
-    fn set_goal_zone(&self, zone: Option<u32>) -> Result<()> {
-        self.lock()?.goal_zone = zone;
+    fn set_goal_zone(&self, zone: Option<i128>) -> Result<()> {
+        self.lock()?.goal_zone = zone_index(zone)?;
         Ok(())
     }
 
