@@ -49,3 +49,13 @@ pub fn zone_index(zone: Option<i128>) -> Result<Option<u32>> {
     })
     .transpose()
 }
+
+/// `N` numbers, as a tuple or any sequence (a point, a pose, three levels); anything else
+/// is a `ParameterError` naming `field` (pyo3's own tuple conversion raised a bare
+/// `ValueError`).
+pub fn floats<const N: usize>(obj: &Bound<'_, PyAny>, field: &str) -> Result<[f64; N]> {
+    obj.extract::<Vec<f64>>()
+        .ok()
+        .and_then(|v| <[f64; N]>::try_from(v.as_slice()).ok())
+        .ok_or_else(|| Error::parameter(field, format!("must be {N} numbers, got {obj}")))
+}

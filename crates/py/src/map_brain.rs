@@ -157,9 +157,12 @@ impl MapBrain {
     fn learn_goal_place(
         &self,
         world: &World,
-        motivation: usize,
-        goal: (f64, f64),
+        motivation: i128,
+        goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
+        let motivation = convert::index(motivation, "motivation")?;
+        let [gx, gy] = convert::floats(goal, "goal")?;
+        let goal = (gx, gy);
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = crate::perac::toward(world, b.input.is_visual(), goal)?;

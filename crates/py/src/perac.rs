@@ -113,8 +113,15 @@ impl PerAcBrain {
     /// with the direction from here to `goal` (x, y) and with `motivation`. Returns the
     /// new place's index.
     #[pyo3(signature = (world, motivation, goal))]
-    fn learn_place(&self, world: &World, motivation: i128, goal: (f64, f64)) -> Result<usize> {
+    fn learn_place(
+        &self,
+        world: &World,
+        motivation: i128,
+        goal: &Bound<'_, PyAny>,
+    ) -> Result<usize> {
         let motivation = convert::index(motivation, "motivation")?;
+        let [gx, gy] = convert::floats(goal, "goal")?;
+        let goal = (gx, gy);
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = toward(world, b.input.is_visual(), goal)?;

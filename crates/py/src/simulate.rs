@@ -38,10 +38,14 @@ fn options(record_every: i64, camera_every: i64, record_range: bool) -> Result<R
     })
 }
 
-fn stop_at_arg(stop_at: Option<(f64, f64, f64)>) -> Result<Option<[f64; 3]>> {
+fn stop_at_arg(stop_at: Option<Bound<'_, PyAny>>) -> Result<Option<[f64; 3]>> {
+    let stop_at = stop_at
+        .filter(|s| !s.is_none())
+        .map(|s| crate::convert::floats::<3>(&s, "stop_at"))
+        .transpose()?;
     match stop_at {
         None => Ok(None),
-        Some((x, y, r)) if x.is_finite() && y.is_finite() && r.is_finite() && r > 0.0 => {
+        Some([x, y, r]) if x.is_finite() && y.is_finite() && r.is_finite() && r > 0.0 => {
             Ok(Some([x, y, r]))
         }
         Some(v) => Err(Error::parameter(
@@ -83,7 +87,7 @@ pub fn simulate(
     record_every: i64,
     camera_every: i64,
     record_range: bool,
-    stop_at: Option<(f64, f64, f64)>,
+    stop_at: Option<Bound<'_, PyAny>>,
     progress: Option<Bound<'_, PyAny>>,
     chunk: i64,
     cells: Vec<Bound<'_, PyAny>>,

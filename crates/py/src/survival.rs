@@ -58,7 +58,7 @@ impl SurvivalBrain {
     #[new]
     #[pyo3(signature = (*, levels = None, seed = None, **params))]
     fn new(
-        levels: Option<(f64, f64, f64)>,
+        levels: Option<&Bound<'_, PyAny>>,
         seed: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
@@ -68,8 +68,8 @@ impl SurvivalBrain {
             .unwrap_or(0);
         let p = crate::params::from_kwargs(&SurvivalParams::default(), params)?;
         let mut b = Rust::new(p, seed).map_err(crate::errors::Error::from)?;
-        if let Some((n, h, r)) = levels {
-            b.set_levels([n, h, r])
+        if let Some(levels) = levels.filter(|l| !l.is_none()) {
+            b.set_levels(crate::convert::floats(levels, "levels")?)
                 .map_err(crate::errors::Error::from)?;
         }
         Ok(Self::wrap(b))
@@ -84,9 +84,9 @@ impl SurvivalBrain {
 
     /// Sets the (food, water, rest) levels, each inside the viability range; the drives
     /// follow from LT.
-    fn set_levels(&self, levels: (f64, f64, f64)) -> Result<()> {
-        self.inner
-            .with(|b| Ok(b.set_levels([levels.0, levels.1, levels.2])?))
+    fn set_levels(&self, levels: &Bound<'_, PyAny>) -> Result<()> {
+        let levels = crate::convert::floats(levels, "levels")?;
+        self.inner.with(|b| Ok(b.set_levels(levels)?))
     }
 
     /// The signed motivations (food, water, rest): > 0 seeking, < 0 sated (repelling).

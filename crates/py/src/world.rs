@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::arena::{bad_text, text, Arena};
+use crate::convert;
 use crate::errors::{Error, Result};
 use crate::senses::Senses;
 use crate::shared::Shared;
@@ -200,9 +201,15 @@ impl World {
     /// Shortest collision-free path length (m) from `a` to `b` for this robot; inf when
     /// they are not connected.
     #[pyo3(signature = (a, b, *, resolution = metrics::DEFAULT_RESOLUTION))]
-    fn geodesic_distance(&self, a: (f64, f64), b: (f64, f64), resolution: f64) -> Result<f64> {
+    fn geodesic_distance(
+        &self,
+        a: &Bound<'_, PyAny>,
+        b: &Bound<'_, PyAny>,
+        resolution: f64,
+    ) -> Result<f64> {
+        let (a, b) = (convert::floats(a, "a")?, convert::floats(b, "b")?);
         let w = self.lock()?;
-        Ok(w.geodesic_distance([a.0, a.1], [b.0, b.1], resolution)?
+        Ok(w.geodesic_distance(a, b, resolution)?
             .unwrap_or(f64::INFINITY))
     }
 
@@ -212,12 +219,13 @@ impl World {
     fn distance_field<'py>(
         &self,
         py: Python<'py>,
-        goal: (f64, f64),
+        goal: &Bound<'_, PyAny>,
         resolution: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let goal = convert::floats(goal, "goal")?;
         let (grid, field) = self
             .lock()?
-            .distance_field([goal.0, goal.1], resolution)
+            .distance_field(goal, resolution)
             .map_err(Error::from)?;
         let a = Array2::from_shape_vec((grid.ny, grid.nx), field)
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
@@ -309,13 +317,15 @@ impl World {
         color = None))]
     fn add_obstacle(
         &self,
-        start: (f64, f64),
-        end: (f64, f64),
+        start: &Bound<'_, PyAny>,
+        end: &Bound<'_, PyAny>,
         thickness: f64,
         height: Option<f64>,
         blocks: Option<&Bound<'_, PyAny>>,
         color: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<usize> {
+        let start: [f64; 2] = convert::floats(start, "start")?;
+        let end: [f64; 2] = convert::floats(end, "end")?;
         let blocks = match blocks {
             Some(b) => text(b, "blocks", bad_text("blocks"))?,
             None => "all".to_string(),
@@ -329,18 +339,18 @@ impl World {
             return Err(Error::parameter("blocks", message).into());
         }
         finite(&[
-            ("start[0]", start.0),
-            ("start[1]", start.1),
-            ("end[0]", end.0),
-            ("end[1]", end.1),
+            ("start[0]", start[0]),
+            ("start[1]", start[1]),
+            ("end[0]", end[0]),
+            ("end[1]", end[1]),
             ("thickness", thickness),
         ])?;
         if let Some(h) = height {
             finite(&[("height", h)])?;
         }
         let mut spec = serde_json::json!({
-            "from": [start.0, start.1],
-            "to": [end.0, end.1],
+            "from": start,
+            "to": end,
             "thickness": thickness,
             "blocks": blocks,
             "color": color,
