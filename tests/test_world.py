@@ -208,6 +208,7 @@ def test_obstacles_and_points_are_checked(box):
     [
         (lambda w: w.geodesic_distance((1.0, 1.0, 1.0), (2.0, 2.0)), "a"),
         (lambda w: w.geodesic_distance((1.0, 1.0), "xy"), "b"),
+        (lambda w: w.geodesic_distance((1.0, 1.0), (100.0, 100.0)), "b"),  # was inf
         (lambda w: w.distance_field((1.0,)), "goal"),
         (lambda w: w.add_obstacle((1.0, 1.0), (2.0,)), "end"),
         (lambda w: animat.simulate(w, animat.RandomWalk(), 5, stop_at=(1.0, 1.0)), "stop_at"),
@@ -215,11 +216,11 @@ def test_obstacles_and_points_are_checked(box):
         (lambda w: animat.PerAcBrain().learn_place(w, 0, (1.0,)), "goal"),
     ],
 )
-def test_a_point_of_the_wrong_length_is_a_parameter_error_naming_it(call, field):
+def test_a_point_of_the_wrong_length_or_off_the_arena_is_a_parameter_error(call, field):
     # pyo3's tuple conversion raised a bare ValueError for these before.
     w = animat.World(animat.Arena.preset("open-field"), seed=0)
     with pytest.raises(animat.ParameterError) as e:
         call(w)
-    assert e.value.field == field and "numbers" in str(e.value)
+    assert e.value.field == field and ("numbers" in str(e.value) or "outside" in str(e.value))
     # Any sequence of the right length is a point.
     assert w.geodesic_distance(np.array([1.0, 1.0]), [2.0, 1.0]) == pytest.approx(1.0, abs=0.1)

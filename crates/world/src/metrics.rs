@@ -48,16 +48,24 @@ impl World {
     }
 
     /// Shortest collision-free path length from `a` to `b` for the robot (m), or `None`
-    /// when one of them is not free or they are not connected.
+    /// when one of them is not free or they are not connected. A point outside the
+    /// arena's frame is an error.
     pub fn geodesic_distance(
         &self,
         a: [f64; 2],
         b: [f64; 2],
         resolution: f64,
     ) -> Result<Option<f64>> {
+        let [w, h] = self.config().arena.size;
         for (name, p) in [("a", a), ("b", b)] {
             finite(&format!("{name}[0]"), p[0])?;
             finite(&format!("{name}[1]"), p[1])?;
+            if !(0.0..=w).contains(&p[0]) || !(0.0..=h).contains(&p[1]) {
+                return Err(Error::value(
+                    name,
+                    format!("({}, {}) lies outside the arena ({w} × {h} m)", p[0], p[1]),
+                ));
+            }
         }
         Ok(self.free_grid(resolution)?.distance(a, b))
     }
