@@ -129,3 +129,36 @@ def test_the_obstacle_behaviour_is_a_brain_parameter():
         with pytest.raises(animat.ParameterError) as e:
             cls(avoid={"distance": -1.0})
         assert e.value.field == "avoid.distance"
+
+
+SEALED = """
+[arena]
+size = [4.0, 4.0]
+[[walls]]
+from = [3.0, 0.0]
+to = [3.0, 4.0]
+[[landmarks]]
+kind = "card"
+at = [0.0, 2.0]
+color = "#2040d0"
+[[zones]]
+kind = "goal"
+name = "{name}"
+at = [{x}, 2.0]
+radius = 0.3
+[robot]
+start = [1.5, 2.0, 0.0]
+"""
+
+
+@pytest.mark.parametrize("experiment", ["homing", "detour"])
+def test_a_goal_zone_the_robot_cannot_reach_is_refused_before_the_walk(experiment, tmp_path):
+    # Behind a wall from floor to frame: the walk used to run in full, then fail.
+    path = tmp_path / "sealed.toml"
+    path.write_text(SEALED.format(name="g", x=3.5))
+    with pytest.raises(animat.ArenaError, match="covers no free space") as e:
+        run(experiment, arena=str(path), protocol={"goal": "g"})
+    assert e.value.field == "protocol.goal"
+    # On the robot's side, even a zone whose centre sits against the wall is reachable.
+    near = animat.Arena.parse(SEALED.format(name="g", x=2.9))
+    assert animat.experiments.trials.resolve_goal(near, "g") == (2.9, 2.0)

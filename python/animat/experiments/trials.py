@@ -43,12 +43,18 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
         return None
     if isinstance(goal, str):
         zones = arena.to_dict().get("zones", [])
-        for z in zones:
-            if z.get("name") == goal:
-                return (float(z["at"][0]), float(z["at"][1]))
-        for z in zones:
-            if z["kind"] == goal:
-                return (float(z["at"][0]), float(z["at"][1]))
+        chosen = [z for z in zones if z.get("name") == goal] or [
+            z for z in zones if z["kind"] == goal
+        ]
+        if chosen:
+            z = chosen[0]
+            if not _zone_reachable(arena, z):
+                raise _arena_error(
+                    field,
+                    f"the zone {goal!r} at ({z['at'][0]:g}, {z['at'][1]:g}) covers no free space "
+                    "the robot can reach from its start",
+                )
+            return (float(z["at"][0]), float(z["at"][1]))
         have = sorted({z.get("name") or z["kind"] for z in zones}) or ["no zones"]
         raise _arena_error(
             field, f"the arena {arena.name!r} has no zone {goal!r} (it has: {', '.join(have)})"
@@ -64,6 +70,27 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
     if not World(arena).is_free(x, y):
         raise parameter_error(field, f"({x}, {y}) is not free space for the robot")
     return (x, y)
+
+
+def _zone_reachable(arena: Arena, zone: dict, resolution: float = 0.05) -> bool:
+    """Whether some free space reachable from the robot's start lies in `zone` (a disc of
+    `radius` or a rectangle of `size`, centred at `at`)."""
+    free = World(arena).free_space(resolution=resolution)
+    ny, nx = free.shape
+    xs = (np.arange(nx) + 0.5) * resolution - zone["at"][0]
+    ys = (np.arange(ny) + 0.5) * resolution - zone["at"][1]
+    dx, dy = np.meshgrid(xs, ys)
+    if "radius" in zone:
+        inside = dx * dx + dy * dy <= zone["radius"] ** 2
+    else:
+        inside = (np.abs(dx) <= zone["size"][0] / 2) & (np.abs(dy) <= zone["size"][1] / 2)
+    # A zone smaller than a cell: the cell under its centre.
+    return bool(np.any(free & inside)) or bool(
+        free[
+            min(int(zone["at"][1] / resolution), ny - 1),
+            min(int(zone["at"][0] / resolution), nx - 1),
+        ]
+    )
 
 
 def draw_starts(
