@@ -162,3 +162,15 @@ def test_a_goal_zone_the_robot_cannot_reach_is_refused_before_the_walk(experimen
     # On the robot's side, even a zone whose centre sits against the wall is reachable.
     near = animat.Arena.parse(SEALED.format(name="g", x=2.9))
     assert animat.experiments.trials.resolve_goal(near, "g") == (2.9, 2.0)
+
+
+@pytest.mark.parametrize("experiment", ["perac", "detour"])
+def test_an_arena_without_landmarks_is_refused_before_anything_runs(experiment, tmp_path):
+    # It failed mid-run before ("world: no landmark in sight", or a blocked_only error).
+    path = tmp_path / "bare.toml"
+    path.write_text(
+        '[arena]\nsize = [4.0, 4.0]\n[[zones]]\nkind = "goal"\nat = [3.0, 3.0]\nradius = 0.3\n'
+    )
+    with pytest.raises(animat.ArenaError, match="no cards and no pillars") as e:
+        run(experiment, arena=str(path))
+    assert e.value.field == "arena"

@@ -93,6 +93,26 @@ def _zone_reachable(arena: Arena, zone: dict, resolution: float = 0.05) -> bool:
     )
 
 
+def require_landmarks(arena: Arena, front_end: str | None) -> None:
+    """Landmarks to see (cards or pillars) for a front end that reads them: `landmarks`
+    (the landmark sensor) and `visual` (the views of cue cards and pillars). An arena
+    without any is an `ArenaError` on `arena`, before anything runs."""
+    kinds = [lm["kind"] for lm in arena.to_dict().get("landmarks", [])]
+    if kinds.count("card") + kinds.count("pillar") > 0:
+        return
+    what = {
+        "landmarks": "the landmark front end (brain.front_end = landmarks) reads the landmark "
+        "sensor",
+        "visual": "the visual front end (brain.front_end = visual) learns its places from the "
+        "views of cue cards and pillars",
+    }.get(front_end or "")
+    if what is None:
+        return
+    e = ArenaError(f"arena: {what}, but the arena {arena.name!r} has no cards and no pillars")
+    e.field = "arena"
+    raise e
+
+
 def draw_starts(
     world: World,
     goal: tuple[float, float],

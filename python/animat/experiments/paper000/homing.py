@@ -18,11 +18,18 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import Arena, ArenaError
+from animat._animat import Arena
 from animat.config import Protocol, parameter_error
 from animat.experiments.registry import experiment
 from animat.experiments.traces import concat_traces
-from animat.experiments.trials import GOAL_RADIUS, draw_starts, resolve_goal, run_trials, summarize
+from animat.experiments.trials import (
+    GOAL_RADIUS,
+    draw_starts,
+    require_landmarks,
+    resolve_goal,
+    run_trials,
+    summarize,
+)
 
 __all__ = [
     "DEFAULT_PERIOD",
@@ -119,30 +126,11 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
     return iterations, max(1, steps)
 
 
-def _landmark_count(arena: Arena) -> tuple[int, int]:
-    """(cards, pillars) of the arena."""
-    kinds = [lm["kind"] for lm in arena.to_dict().get("landmarks", [])]
-    return kinds.count("card"), kinds.count("pillar")
-
-
 def check_arena(arena: Arena, front_end: str | None) -> None:
     """What homing needs from an arena, for this front end: landmarks to see (cards or
     pillars) for the landmark and the visual front ends. A missing one is an
     `ArenaError`."""
-    cards, pillars = _landmark_count(arena)
-    if cards + pillars > 0:
-        return
-    what = {
-        "landmarks": "the landmark front end (brain.front_end = landmarks) reads the landmark "
-        "sensor",
-        "visual": "the visual front end (brain.front_end = visual) learns its places from the "
-        "views of cue cards and pillars",
-    }.get(front_end or "")
-    if what is None:
-        return
-    e = ArenaError(f"arena: {what}, but the arena {arena.name!r} has no cards and no pillars")
-    e.field = "arena"
-    raise e
+    require_landmarks(arena, front_end)
 
 
 #: A goal given as a point is discovered within this distance of it (m).

@@ -29,6 +29,7 @@ from animat.experiments.registry import experiment
 from animat.experiments.trials import (
     GOAL_RADIUS,
     draw_starts,
+    require_landmarks,
     resolve_goal,
     run_trials,
     summarize,
@@ -164,6 +165,7 @@ def detour(run: Any) -> dict[str, Any]:
 
     p: DetourProtocol = run.protocol
     t0 = time.perf_counter()
+    require_landmarks(run.arena, run.config.brain.get("front_end") or "landmarks")
     world = run.world()
     goal = resolve_goal(run.arena, p.goal)
     starts = _starts(run, world, goal)

@@ -23,7 +23,14 @@ from pydantic import Field
 from animat._animat import Arena, ArenaError, World
 from animat.config import Protocol, parameter_error
 from animat.experiments.registry import experiment
-from animat.experiments.trials import GOAL_RADIUS, Outcome, draw_starts, resolve_goal, run_trials
+from animat.experiments.trials import (
+    GOAL_RADIUS,
+    Outcome,
+    draw_starts,
+    require_landmarks,
+    resolve_goal,
+    run_trials,
+)
 
 __all__ = ["PerAcProtocol", "default_goals", "perac", "teach", "with_obstacle"]
 
@@ -228,6 +235,7 @@ def perac(run: Any) -> dict[str, Any]:
     world = run.world()
     goals = _goals(run, world)
     brain = run.brain()
+    require_landmarks(run.arena, (getattr(brain, "params", {}) or {}).get("front_end"))
     radius, places = _check_brain(brain)
     learned_at = teach(world, brain, goals, radius, places)
     rows, traces, _ = _world_trials(run, world, brain, goals, "open")
