@@ -31,6 +31,20 @@ def test_show_reports_a_bad_arena(tmp_path, capsys):
     assert "arena.size[1]" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize(
+    "arena, words",
+    [
+        ("nope", "arena: no preset arena"),  # was "arena: name: no preset arena"
+        ("generated:rooms:x", "arena: the seed in"),  # was "arena: arena: the seed"
+        (".", "is a directory, not an arena TOML file"),  # was "no preset arena"
+    ],
+)
+def test_a_bad_arena_is_named_once(arena, words, capsys):
+    assert main(["run", "explore", "--arena", arena, "-q"]) == 2
+    err = capsys.readouterr().err
+    assert words in err and "arena: arena:" not in err and "arena: name:" not in err
+
+
 def test_run_explore_writes_the_whole_run_folder(tmp_path):
     out = tmp_path / "run"
     assert (

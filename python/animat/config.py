@@ -59,13 +59,13 @@ __all__ = [
 class Protocol(BaseModel):
     """Base of every experiment's protocol section: unknown keys are errors."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class Record(BaseModel):
     """What a run folder holds besides `config.toml` and `summary.json`."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     recording: bool = Field(True, description="write recording.rrd (Rerun)")
     figures: Literal["png", "svg", "pdf", "none"] = Field(
@@ -85,7 +85,7 @@ P = TypeVar("P", bound=Protocol)
 class Config(BaseModel, Generic[P]):
     """An experiment's whole configuration."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     experiment: str = Field(description="the experiment's name (animat run --help lists them)")
     arena: str = Field(

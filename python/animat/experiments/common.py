@@ -21,6 +21,10 @@ def resolve_arena(arena: str | Path | Arena) -> Arena:
     if isinstance(arena, Arena):
         return arena
     text = str(arena)
+    if Path(text).is_dir():
+        e = ParameterError(f"arena: {text!r} is a directory, not an arena TOML file")
+        e.field = "arena"
+        raise e
     if text.startswith("generated:") and not Path(text).is_file():
         return from_spec(text)
     if text.endswith(".toml") or Path(text).is_file():

@@ -96,7 +96,11 @@ def configure(
     try:
         resolve_arena(cfg.arena)
     except ParameterError as e:
-        raise parameter_error("arena", str(e)) from None
+        # Named `arena` here, whatever the inner field (`name`, `arena`) was.
+        message, field = str(e), getattr(e, "field", None)
+        if field and message.startswith(f"{field}: "):
+            message = message[len(field) + 2 :]
+        raise parameter_error("arena", message) from None
     return cfg.model_copy(update={"brain": brain})
 
 
