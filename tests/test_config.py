@@ -135,3 +135,18 @@ def test_python_keywords_are_the_same_model():
     assert s["steps"] == 300
     with pytest.raises(animat.ParameterError, match="protocol.steps"):
         run("explore", protocol={"steps": 0})
+
+
+@pytest.mark.parametrize(
+    "sets, field",
+    [
+        (["dt=nan"], "dt"),
+        (["protocol.seconds_per_m2=nan"], "protocol.seconds_per_m2"),
+        (["protocol.seconds_per_m2=inf"], "protocol.seconds_per_m2"),
+    ],
+)
+def test_nan_and_infinity_are_not_finite_numbers(sets, field):
+    # They read "must be less than or equal to 1, got nan" before.
+    with pytest.raises(animat.ParameterError, match="must be a finite number") as e:
+        configure("explore", sets=sets)
+    assert e.value.field == field
