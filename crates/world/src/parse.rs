@@ -113,7 +113,11 @@ pub const DOCUMENT: &str = "document";
 pub fn unreadable(before: &str, what: &str) -> Error {
     let loc = crate::locate::locate(before, before.len(), before.len());
     let field = crate::locate::join(&loc.table, &loc.prefix);
-    let field = if field.is_empty() {
+    // Lines before the bad one that are no TOML: not a TOML file at all (a binary file),
+    // whose first bytes name no field.
+    let whole_lines = &before[..before.rfind('\n').map_or(0, |k| k + 1)];
+    let toml_so_far = whole_lines.parse::<toml::Table>().is_ok();
+    let field = if field.is_empty() || !toml_so_far || (loc.line == 1 && !before.contains('=')) {
         DOCUMENT.to_string()
     } else {
         field

@@ -96,3 +96,24 @@ fn a_list_longer_than_its_field_is_refused_not_cut() {
     let ok = "[arena]\nsize = [4.0, 4.0]\n[[robot.range]]\nname = \"ir\"\nangles = [0.0, 90.0, 180.0]\nmax_range = 0.5\n";
     assert!(ArenaConfig::from_toml(ok).is_ok());
 }
+
+#[test]
+fn a_byte_that_is_not_utf8_names_its_key_or_the_document() {
+    let dir = std::env::temp_dir().join(format!("animat-utf8-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let load = |name: &str, bytes: &[u8]| {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let e = ArenaConfig::load(&path).unwrap_err();
+        assert_eq!(e.kind, ErrorKind::Arena, "{e}");
+        assert!(e.message.contains("not UTF-8"), "{e}");
+        e.field
+    };
+    // In a TOML file, the key whose value holds the byte.
+    let field = load("key.toml", b"[arena]\nsize = [4.0, 4.0]\nname = \"caf\xe9\"\n");
+    assert_eq!(field, "arena.name");
+    // A binary file: its first bytes are no key (it named "8o" before).
+    let field = load("binary.toml", b"8o\x9f\x00\xff\x10junk");
+    assert_eq!(field, "document");
+    std::fs::remove_dir_all(&dir).ok();
+}
