@@ -325,3 +325,11 @@ gain = 2
     with pytest.raises(ParameterError) as e:
         RateNetwork("[[areas]]\nname = 'X'\nrows = 1000\ncols = 1000\n")
     assert e.value.field == "network.areas[0].cols"
+
+
+def test_a_network_file_that_is_not_there_is_a_parameter_error_naming_network():
+    # An empty string was an AnimatIOError with the field "" before.
+    for network in ("", "/nonexistent/network.toml"):
+        with pytest.raises(animat.ParameterError) as e:
+            animat.HippocampusBrain(network=network)
+        assert e.value.field == "network" and "No such file" in str(e.value)

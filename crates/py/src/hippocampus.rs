@@ -24,7 +24,15 @@ pub(crate) fn description(network: Option<&Bound<'_, PyAny>>) -> PyResult<Networ
             let path: std::path::PathBuf = obj.extract().map_err(|_| {
                 Error::parameter("network", "must be TOML text or a path to a TOML file")
             })?;
-            crate::persist::read(&path)?
+            std::fs::read_to_string(&path).map_err(|e| {
+                Error::parameter(
+                    "network",
+                    format!(
+                        "must be TOML text or a path to a TOML file; {:?}: {e}",
+                        path.display().to_string()
+                    ),
+                )
+            })?
         }
     };
     NetworkDescription::from_toml(&text)
