@@ -347,3 +347,11 @@ def test_world_person_obstacle_and_ceiling_methods():
     assert plain.person_pose is None and plain.ceiling_image_size is None
     assert plain.ceiling_project(1.0, 1.0) is None
     assert plain.sense(camera=False).ceiling_person is None
+
+
+def test_a_brain_for_another_ceiling_image_is_refused_when_the_run_starts():
+    # FollowPersonBrain((10, 10)) under the preset's 640 x 480 camera ran in silence before.
+    w = animat.World(animat.Arena.preset("follow-person"), seed=0)
+    with pytest.raises(animat.ParameterError, match="640 × 480") as e:
+        animat.simulate(w, animat.FollowPersonBrain((10, 10)), 5)
+    assert e.value.field == "image_size"

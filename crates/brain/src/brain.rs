@@ -74,6 +74,8 @@ pub struct ArenaInfo {
     pub range_angles: Vec<Vec<f64>>,
     /// Whether the arena has a ceiling camera.
     pub ceiling_camera: bool,
+    /// The ceiling camera's image (width, height px), when the arena says.
+    pub ceiling_image_size: Option<[u32; 2]>,
 }
 
 /// A controller in the loop world → senses → brain → motor → world.

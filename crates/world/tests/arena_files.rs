@@ -110,7 +110,10 @@ fn a_byte_that_is_not_utf8_names_its_key_or_the_document() {
         e.field
     };
     // In a TOML file, the key whose value holds the byte.
-    let field = load("key.toml", b"[arena]\nsize = [4.0, 4.0]\nname = \"caf\xe9\"\n");
+    let field = load(
+        "key.toml",
+        b"[arena]\nsize = [4.0, 4.0]\nname = \"caf\xe9\"\n",
+    );
     assert_eq!(field, "arena.name");
     // A binary file: its first bytes are no key (it named "8o" before).
     let field = load("binary.toml", b"8o\x9f\x00\xff\x10junk");

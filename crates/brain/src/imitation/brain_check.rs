@@ -126,6 +126,18 @@ impl FollowPersonBrain {
                  and this arena has no [ceiling_camera]",
             ));
         }
+        if let Some([w, h]) = arena.ceiling_image_size {
+            let [bw, bh] = self.params.image_size;
+            if bw != w as f32 || bh != h as f32 {
+                return Err(FieldError::new(
+                    "image_size",
+                    format!(
+                        "the brain reads a ceiling image of {bw} × {bh} px, and this arena's \
+                         ceiling camera gives {w} × {h} px (ceiling_camera.image_size)"
+                    ),
+                ));
+            }
+        }
         if self.mode == Mode::Approach && !arena.range.iter().any(|r| r == SONAR) {
             return Err(FieldError::new(
                 "mode",

@@ -224,3 +224,20 @@ fn the_arena_needs_a_ceiling_camera_and_the_sonars_to_approach() {
     arena.range.push("sonar".into());
     assert_eq!(b.check_arena(&arena), Ok(()));
 }
+
+#[test]
+fn the_brains_ceiling_image_is_the_arenas() {
+    let b = FollowPersonBrain::new(small_params(), 0).unwrap();
+    let [w, h] = small_params().image_size;
+    let mut arena = ArenaInfo {
+        ceiling_camera: true,
+        ceiling_image_size: Some([w as u32, h as u32]),
+        ..ArenaInfo::default()
+    };
+    assert_eq!(b.check_arena(&arena), Ok(()));
+    // A brain for 10 × 10 px under a 640 × 480 camera ran in silence before.
+    arena.ceiling_image_size = Some([w as u32 + 10, h as u32]);
+    let e = b.check_arena(&arena).unwrap_err();
+    assert_eq!(e.field, "image_size");
+    assert!(e.message.contains("ceiling_camera.image_size"), "{e}");
+}
