@@ -224,3 +224,12 @@ def test_a_point_of_the_wrong_length_or_off_the_arena_is_a_parameter_error(call,
     assert e.value.field == field and ("numbers" in str(e.value) or "outside" in str(e.value))
     # Any sequence of the right length is a point.
     assert w.geodesic_distance(np.array([1.0, 1.0]), [2.0, 1.0]) == pytest.approx(1.0, abs=0.1)
+
+
+@pytest.mark.parametrize("make", [animat.World, animat.TransitionBrain, animat.MapBrain])
+def test_a_bool_is_not_a_seed(make):
+    # World(seed=True) was seed 1 before.
+    args = (animat.Arena.preset("open-field"),) if make is animat.World else ()
+    with pytest.raises(animat.ParameterError) as e:
+        make(*args, seed=True)
+    assert e.value.field == "seed"

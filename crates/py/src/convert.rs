@@ -24,7 +24,11 @@ pub fn f64_2d<'py>(obj: &Bound<'py, PyAny>, field: &str) -> PyResult<PyReadonlyA
 
 /// A seed: any integer in [0, 2^64).
 pub fn seed(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<u64> {
-    obj.extract::<u64>().map_err(|_| {
+    // A bool is an int to Python; as a seed it is a mistake.
+    let number = (!obj.is_instance_of::<pyo3::types::PyBool>())
+        .then(|| obj.extract::<u64>().ok())
+        .flatten();
+    number.ok_or_else(|| {
         Error::parameter(
             field,
             format!("must be an integer in [0, 2**64), got {obj}"),

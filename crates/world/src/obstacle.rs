@@ -81,6 +81,14 @@ impl World {
     /// (the query structure is refreshed now), and the person replans around it.
     pub fn add_obstacle(&mut self, wall: WallConfig) -> Result<usize> {
         check(&wall, self.config.arena.size)?;
+        // The arena file's bound on its walls, for the walls and the added ones together.
+        let limit = crate::limits::MAX_ITEMS;
+        if self.config.walls.len() + self.added.len() >= limit {
+            return Err(Error::value(
+                "obstacle",
+                format!("at most {limit} walls and added obstacles in one world"),
+            ));
+        }
         let half = wall.thickness / 2.0;
         let r = self.pose();
         if point_rectangle_distance([r[0], r[1]], wall.from, wall.to, half)

@@ -150,3 +150,25 @@ fn the_tip_of_a_wedge_the_robot_was_pushed_into_is_free() {
     // Deeper into the tip the body does not fit at all.
     assert!(!w.is_free(2.2, 0.147));
 }
+
+#[test]
+fn added_obstacles_count_against_the_arenas_bound_on_walls() {
+    use animat_world::limits::MAX_ITEMS;
+    // A world holding the most walls an arena may: one more added is refused.
+    let mut text = String::from("[arena]\nsize = [20.0, 20.0]\n[robot]\nstart = [1.0, 1.0, 0.0]\n");
+    for k in 0..MAX_ITEMS {
+        let (x, y) = (5.0 + (k % 100) as f64 * 0.1, 5.0 + (k / 100) as f64 * 0.1);
+        text.push_str(&format!(
+            "[[walls]]\nfrom = [{x:.2}, {y:.2}]\nto = [{:.2}, {y:.2}]\nthickness = 0.02\n",
+            x + 0.05
+        ));
+    }
+    let cfg = animat_world::ArenaConfig::from_toml(&text).unwrap_or_else(|e| panic!("{e}"));
+    let mut w = animat_world::World::new(cfg, animat_world::WorldOptions { seed: 0, dt: 0.05 })
+        .unwrap_or_else(|e| panic!("{e}"));
+    let e = w
+        .add_obstacle(animat_world::WallConfig::rectangle([2.0, 2.0], [3.0, 2.2]))
+        .unwrap_err();
+    assert_eq!(e.field, "obstacle", "{e}");
+    assert!(e.message.contains("at most 10000"), "{e}");
+}
