@@ -115,7 +115,9 @@ def _place_zones(
 
 
 def generate(kind: str, seed: int, **size: Any) -> Arena:
-    """One arena of the family `kind` (`rooms`, `clutter`, `maze`) from `seed`.
+    """One arena of the family `kind` (`rooms`, `clutter`, `maze`, and `tartarus`, the
+    published Tartarus maze's 25 configurations, seed k naming configuration k mod 25 + 1:
+    `animat.compare.tartarus`) from `seed`.
 
     Same kind, seed and keywords, same arena (bit for bit in `to_toml()`); every one passes
     `Arena.from_dict`, starts the robot in free space and has its free space connected (but
