@@ -72,9 +72,16 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
     return (x, y)
 
 
-def _zone_reachable(arena: Arena, zone: dict, resolution: float = 0.05) -> bool:
+#: The most cells of a world's grid (`crates/world/src/bounds.rs`, MAX_GRID_CELLS).
+_GRID_CELLS = 4_194_304
+
+
+def _zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
     """Whether some free space reachable from the robot's start lies in `zone` (a disc of
-    `radius` or a rectangle of `size`, centred at `at`)."""
+    `radius` or a rectangle of `size`, centred at `at`), on a grid of `finest` m or, in a
+    large arena, as fine as the world's grid bound allows."""
+    w, h = arena.size
+    resolution = max(finest, 1.001 * float(np.sqrt(w * h / _GRID_CELLS)))
     free = World(arena).free_space(resolution=resolution)
     ny, nx = free.shape
     xs = (np.arange(nx) + 0.5) * resolution - zone["at"][0]
