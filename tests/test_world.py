@@ -233,3 +233,25 @@ def test_a_bool_is_not_a_seed(make):
     with pytest.raises(animat.ParameterError) as e:
         make(*args, seed=True)
     assert e.value.field == "seed"
+
+
+def test_the_protocols_grid_keeps_to_the_worlds_bound():
+    from animat.experiments.common import GRID_CELLS, grid
+
+    small = animat.Arena.preset("open-field")
+    assert grid(small, 0.1) == 0.1 and grid(animat.World(small), 0.05) == 0.05
+    big = animat.Arena.parse("[arena]\nsize = [300.0, 300.0]\n[robot]\nstart = [1.0, 1.0, 0.0]\n")
+    world = animat.World(big)
+    res = grid(big, 0.1)
+    assert 0.146 < res < 0.148  # the finest grid of at most GRID_CELLS cells
+    assert world.free_space(resolution=res).size <= GRID_CELLS
+    with pytest.raises(animat.ParameterError, match=str(GRID_CELLS)):
+        world.free_space(resolution=0.99 * res)
+
+
+def test_explore_runs_in_an_arena_too_large_for_a_tenth_of_a_metre(tmp_path):
+    # It stopped with "resolution: a 0.1 m grid ... would have more than 4194304 cells".
+    path = tmp_path / "field.toml"
+    path.write_text("[arena]\nsize = [300.0, 300.0]\n[robot]\nstart = [1.0, 1.0, 0.0]\n")
+    s = animat.run("explore", arena=str(path), protocol={"steps": 200}, progress=False)
+    assert 89_000 < s["explore.free_area_m2"] < 90_000 and 0 < s["explore.coverage"] < 1e-3

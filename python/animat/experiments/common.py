@@ -6,10 +6,22 @@ from pathlib import Path
 
 import numpy as np
 
-from animat._animat import Arena, ArenaError, ParameterError
+from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.arenas import from_spec
 
-__all__ = ["arena_error", "resolve_arena", "split_seed"]
+__all__ = ["GRID_CELLS", "arena_error", "grid", "resolve_arena", "split_seed"]
+
+#: The most cells of one of the world's grids (`MAX_GRID_CELLS` in
+#: crates/world/src/bounds.rs; tests/test_world.py checks the two agree).
+GRID_CELLS = 4_194_304
+
+
+def grid(world_or_arena: World | Arena, finest: float) -> float:
+    """The grid (m) for the protocols' maps of an arena: `finest`, or in an arena too large
+    for it, the finest grid within `GRID_CELLS` (a 300 m square: 0.147 m for 0.1 m)."""
+    arena = world_or_arena.arena if isinstance(world_or_arena, World) else world_or_arena
+    w, h = arena.size
+    return max(finest, 1.001 * float(np.sqrt(w * h / GRID_CELLS)))
 
 
 def resolve_arena(arena: str | Path | Arena) -> Arena:

@@ -9,6 +9,7 @@ import numpy as np
 from pydantic import Field
 
 from animat.config import Protocol, parameter_error
+from animat.experiments.common import grid
 from animat.experiments.registry import experiment
 from animat.plots import panorama_figure, trajectory_figure
 from animat.recording import record
@@ -16,7 +17,8 @@ from animat.recording import record
 __all__ = ["ExploreProtocol", "explore"]
 
 
-#: The grid (m) of the free area that scales a walk, and of the coverage.
+#: The grid (m) of the free area that scales a walk, and of the coverage (coarser in an
+#: arena too large for it: `common.grid`).
 RESOLUTION = 0.1
 
 
@@ -36,7 +38,8 @@ class ExploreProtocol(Protocol):
 
 def free_area(world: Any) -> float:
     """The reachable free space's area (m², on the coverage's grid)."""
-    return float(world.free_space(resolution=RESOLUTION).sum()) * RESOLUTION**2
+    res = grid(world, RESOLUTION)
+    return float(world.free_space(resolution=res).sum()) * res**2
 
 
 def walk_steps(p: ExploreProtocol, area: float, dt: float) -> int:
@@ -98,7 +101,7 @@ def explore(run: Any) -> dict[str, Any]:
         "explore.sim_time_s": steps * dt,
         "explore.free_area_m2": area,
         "explore.distance_m": float(step_len.sum()),
-        "explore.coverage": world.coverage(pose, resolution=RESOLUTION),
+        "explore.coverage": world.coverage(pose, resolution=grid(world, RESOLUTION)),
         "explore.contact_fraction": float(np.mean(trace.bump)),
         "explore.longest_contact_s": longest_contact(trace.bump, dt),
         "explore.mean_speed_m_s": float(step_len.sum() / max(1e-9, (steps - 1) * dt)),

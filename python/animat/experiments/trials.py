@@ -14,6 +14,7 @@ import numpy as np
 
 from animat._animat import Arena, ArenaError, Trace, World
 from animat.config import parameter_error
+from animat.experiments.common import grid
 
 __all__ = [
     "GOAL_RADIUS",
@@ -72,16 +73,11 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
     return (x, y)
 
 
-#: The most cells of a world's grid (`crates/world/src/bounds.rs`, MAX_GRID_CELLS).
-_GRID_CELLS = 4_194_304
-
-
 def _zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
     """Whether some free space reachable from the robot's start lies in `zone` (a disc of
     `radius` or a rectangle of `size`, centred at `at`), on a grid of `finest` m or, in a
     large arena, as fine as the world's grid bound allows."""
-    w, h = arena.size
-    resolution = max(finest, 1.001 * float(np.sqrt(w * h / _GRID_CELLS)))
+    resolution = grid(arena, finest)
     free = World(arena).free_space(resolution=resolution)
     ny, nx = free.shape
     xs = (np.arange(nx) + 0.5) * resolution - zone["at"][0]
@@ -128,13 +124,15 @@ def draw_starts(
     *,
     min_distance: float = 1.0,
     among: np.ndarray | None = None,
-    resolution: float = 0.1,
+    resolution: float | None = None,
 ) -> list[tuple[float, float, float]]:
     """`n` start poses spread over the free space reachable from `goal` (farthest-point
     sampling), at least `min_distance` m from it along the shortest free path, with
     uniform random headings. With `among` (an (N, ≥2) array of positions, e.g. the
     explored walk), only the reachable cells those positions visit are candidates. An
-    arena with no such place is an `ArenaError`."""
+    arena with no such place is an `ArenaError`. The grid: `resolution`, by default 0.1 m
+    (coarser in an arena too large for it)."""
+    resolution = resolution or grid(world, 0.1)
     field = world.distance_field(goal, resolution=resolution)
     rows, cols = field.shape
     ok = np.isfinite(field) & (field >= min_distance)
@@ -231,7 +229,9 @@ def run_trials(
                     steps=len(tr),
                     time_s=len(tr) * world.dt,
                     path_m=float(np.hypot(*np.diff(pose, axis=0).T).sum()),
-                    geodesic_m=world.geodesic_distance((x, y), (gx, gy)),
+                    geodesic_m=world.geodesic_distance(
+                        (x, y), (gx, gy), resolution=grid(world, 0.05)
+                    ),
                     end=tuple(float(v) for v in end),
                 )
             )

@@ -20,6 +20,7 @@ from pydantic import Field
 
 from animat._animat import Arena
 from animat.config import Protocol, parameter_error
+from animat.experiments.common import grid
 from animat.experiments.registry import experiment
 from animat.experiments.traces import concat_traces
 from animat.experiments.trials import (
@@ -118,7 +119,7 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
     iterations = p.iterations
     if p.iterations_per_m2 > 0:
         x, y, _ = world.pose
-        res = 0.1
+        res = grid(world, 0.1)
         reach = np.isfinite(world.distance_field((x, y), resolution=res))
         area = float(reach.sum()) * res * res
         iterations = max(iterations, int(np.ceil(p.iterations_per_m2 * area)))

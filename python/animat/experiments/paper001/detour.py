@@ -24,6 +24,7 @@ from pydantic import Field
 
 from animat._animat import ArenaError, World
 from animat.config import Protocol, parameter_error
+from animat.experiments.common import grid
 from animat.experiments.paper001.perac import teach
 from animat.experiments.registry import experiment
 from animat.experiments.trials import (
@@ -80,11 +81,13 @@ class DetourProtocol(Protocol):
 
 
 def blocked_cells(
-    world: World, goal: tuple[float, float], min_distance: float, resolution: float = 0.1
+    world: World, goal: tuple[float, float], min_distance: float, resolution: float | None = None
 ) -> np.ndarray:
     """Centres (N, 2) of the reachable cells at least `min_distance` from `goal` along
     the shortest free path, from which that path is at least 15 % + 0.2 m longer than
-    the straight line (a wall stands between them and the goal)."""
+    the straight line (a wall stands between them and the goal). The grid: `resolution`,
+    by default 0.1 m (coarser in an arena too large for it)."""
+    resolution = resolution or grid(world, 0.1)
     field = world.distance_field(goal, resolution=resolution)
     iy, ix = np.nonzero(np.isfinite(field) & (field >= min_distance))
     xy = np.column_stack([(ix + 0.5) * resolution, (iy + 0.5) * resolution])
@@ -195,17 +198,18 @@ def detour(run: Any) -> dict[str, Any]:
     brain = run.brain()
     if int(brain.params.get("motivations", 1)) < 1:
         raise parameter_error("brain.motivations", "detour needs a motivation")
-    area = float(mworld.free_space(resolution=0.1).sum()) * 0.01
+    res = grid(mworld, 0.1)
+    area = float(mworld.free_space(resolution=res).sum()) * res * res
     iterations = p.explore_iterations or max(1, int(round(p.explore_per_m2 * area)))
     period = float(brain.params["period"])
     exploration = run.simulate(
         mworld, brain, int(round(iterations * period / run.config.dt)), phase="explore"
     )
-    coverage = mworld.coverage(exploration.pose, resolution=0.1)
-    field = mworld.distance_field(goal, resolution=0.1)
+    coverage = mworld.coverage(exploration.pose, resolution=res)
+    field = mworld.distance_field(goal, resolution=res)
     rows, cols = field.shape
-    ix = np.clip((exploration.pose[:, 0] / 0.1).astype(int), 0, cols - 1)
-    iy = np.clip((exploration.pose[:, 1] / 0.1).astype(int), 0, rows - 1)
+    ix = np.clip((exploration.pose[:, 0] / res).astype(int), 0, cols - 1)
+    iy = np.clip((exploration.pose[:, 1] / res).astype(int), 0, rows - 1)
     near = float(np.mean(field[iy, ix] < p.min_start_distance))
     goal_place, recognition = _goal_place(brain, mworld, goal, radius, places)
     b_out, b_traces = run_trials(

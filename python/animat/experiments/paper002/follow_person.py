@@ -34,7 +34,7 @@ from pydantic import Field
 
 from animat._animat import AnimatError, ArenaError, World
 from animat.config import Protocol, parameter_error
-from animat.experiments.common import arena_error
+from animat.experiments.common import arena_error, grid
 from animat.experiments.registry import experiment
 from animat.experiments.trials import draw_starts, run_trials
 
@@ -146,7 +146,7 @@ def _pair(
             )
         except ArenaError:
             continue
-        geo = world.geodesic_distance(start[:2], (px, py))
+        geo = world.geodesic_distance(start[:2], (px, py), resolution=grid(world, 0.05))
         if np.isfinite(geo) and geo >= min_separation:
             return {"person": [px, py], "start": list(start)}
     raise arena_error(
