@@ -208,7 +208,7 @@ def test_obstacles_and_points_are_checked(box):
     [
         (lambda w: w.geodesic_distance((1.0, 1.0, 1.0), (2.0, 2.0)), "a"),
         (lambda w: w.geodesic_distance((1.0, 1.0), "xy"), "b"),
-        (lambda w: w.geodesic_distance((1.0, 1.0), (100.0, 100.0)), "b"),  # was inf
+        (lambda w: w.geodesic_distance((1.0, 1.0), (1.0, 100.0)), "b[1]"),  # was inf
         (lambda w: w.distance_field((1.0,)), "goal"),
         (lambda w: w.add_obstacle((1.0, 1.0), (2.0,)), "end"),
         (lambda w: animat.simulate(w, animat.RandomWalk(), 5, stop_at=(1.0, 1.0)), "stop_at"),

@@ -60,11 +60,13 @@ impl World {
         for (name, p) in [("a", a), ("b", b)] {
             finite(&format!("{name}[0]"), p[0])?;
             finite(&format!("{name}[1]"), p[1])?;
-            if !(0.0..=w).contains(&p[0]) || !(0.0..=h).contains(&p[1]) {
-                return Err(Error::value(
-                    name,
-                    format!("({}, {}) lies outside the arena ({w} × {h} m)", p[0], p[1]),
-                ));
+            for (k, side) in [w, h].into_iter().enumerate() {
+                if !(0.0..=side).contains(&p[k]) {
+                    return Err(Error::value(
+                        format!("{name}[{k}]"),
+                        format!("({}, {}) lies outside the arena ({w} × {h} m)", p[0], p[1]),
+                    ));
+                }
             }
         }
         Ok(self.free_grid(resolution)?.distance(a, b))
