@@ -114,7 +114,20 @@ impl Validate for EssentialParams {
         }
         all_finite64("viability", &self.viability)?;
         let [low, high] = self.viability;
-        if !(low < self.lt && self.ht < high) {
+        // One threshold outside the range is that threshold's error; both, the range's.
+        let (lt_in, ht_in) = (low < self.lt, self.ht < high);
+        if lt_in != ht_in {
+            let (field, v) = if lt_in {
+                ("ht", self.ht)
+            } else {
+                ("lt", self.lt)
+            };
+            return Err(FieldError::new(
+                field,
+                format!("must lie inside viability ({low}, {high}), got {v}"),
+            ));
+        }
+        if !(lt_in && ht_in) {
             return Err(FieldError::new(
                 "viability",
                 format!(

@@ -256,3 +256,18 @@ fn essentials_round_trip_through_serde() {
     let back: Essentials = serde_json::from_str(&json).unwrap();
     assert_eq!(back, e);
 }
+
+#[test]
+fn a_threshold_outside_the_viability_range_is_named() {
+    use crate::check::Validate;
+    let field = |f: fn(&mut EssentialParams)| {
+        let mut p = EssentialParams::default();
+        f(&mut p);
+        p.validate().unwrap_err().field
+    };
+    // viability (10, 120), LT 30, HT 70: one threshold outside names it, both the range.
+    assert_eq!(field(|p| p.lt = -5.0), "lt");
+    assert_eq!(field(|p| p.ht = 130.0), "ht");
+    assert_eq!(field(|p| p.viability = [50.0, 60.0]), "viability");
+    assert!(EssentialParams::default().validate().is_ok());
+}
