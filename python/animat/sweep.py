@@ -18,7 +18,6 @@ not stop the others.
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import math
 import re
@@ -30,66 +29,10 @@ from typing import Any
 
 import numpy as np
 
-from animat.config import parameter_error, parse_value, toml_value
+from animat.config import parameter_error, toml_value
+from animat.sweep_plan import parse_grid, parse_seeds, plan
 
 __all__ = ["add_parser", "aggregate", "parse_grid", "parse_seeds", "plan", "sweep"]
-
-
-#: The most seeds of one sweep (each is at least one run folder).
-MAX_SEEDS = 100_000
-#: The most runs of one sweep: grid points × seeds.
-MAX_RUNS = 1_000_000
-
-
-def parse_seeds(text: str | Iterable[int]) -> list[int]:
-    """`"0:32"` (a range), `"0,3,7"` or `"5"`, or an iterable of integers; at most
-    `MAX_SEEDS` seeds, each in [0, 2^64)."""
-    if not isinstance(text, str):
-        seeds = [int(s) for s in text]
-    else:
-        try:
-            if ":" in text:
-                a, b = (int(v) for v in text.split(":"))
-                seeds = None
-            else:
-                seeds = [int(s) for s in text.split(",") if s.strip()]
-        except ValueError:
-            raise parameter_error(
-                "seeds", f"must be A:B, a list a,b,c or one seed, got {text!r}"
-            ) from None
-        if seeds is None:  # a range: counted before it is built
-            if b - a > MAX_SEEDS:
-                raise parameter_error(
-                    "seeds", f"at most {MAX_SEEDS:,} seeds in one sweep, got {text!r}"
-                )
-            seeds = list(range(a, b))
-    if not seeds or any(not 0 <= s < 2**64 for s in seeds):
-        raise parameter_error("seeds", f"must be one or more seeds in [0, 2^64), got {text!r}")
-    if len(seeds) > MAX_SEEDS:
-        raise parameter_error(
-            "seeds", f"at most {MAX_SEEDS:,} seeds in one sweep, got {len(seeds):,}"
-        )
-    return seeds
-
-
-def parse_grid(items: Sequence[str] | dict[str, Sequence[Any]]) -> dict[str, list[Any]]:
-    """`["brain.vigilance=0.8,0.9"]` (or a dict of path to values) as path → values."""
-    if isinstance(items, dict):
-        grid = {k: list(v) for k, v in items.items()}
-    else:
-        grid = {}
-        for item in items:
-            path, eq, text = item.partition("=")
-            if not eq or not path.strip():
-                raise parameter_error("grid", f"takes key.path=v1,v2,..., got {item!r}")
-            values = parse_value(f"[{text}]")
-            if not isinstance(values, list):
-                values = [parse_value(v.strip()) for v in text.split(",")]
-            grid[path.strip()] = values
-    for path, values in grid.items():
-        if not values:
-            raise parameter_error(f"grid.{path}", "has no values")
-    return grid
 
 
 def _slug(point: dict[str, Any]) -> str:
@@ -97,18 +40,6 @@ def _slug(point: dict[str, Any]) -> str:
         return "default"
     text = ",".join(f"{k.split('.')[-1]}={v}" for k, v in point.items())
     return re.sub(r"[^A-Za-z0-9_.=,-]+", "_", text)[:120]
-
-
-def plan(grid: dict[str, list[Any]], seeds: Sequence[int]) -> list[tuple[int, dict[str, Any], int]]:
-    """Every (point index, point, seed) of the sweep, points in grid order."""
-    keys = list(grid)
-    runs = math.prod(len(v) for v in grid.values()) * len(seeds)
-    if runs > MAX_RUNS:
-        raise parameter_error(
-            "grid", f"{runs:,} runs (grid points × seeds); one sweep takes at most {MAX_RUNS:,}"
-        )
-    points = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*grid.values())]
-    return [(i, p, s) for i, p in enumerate(points) for s in seeds]
 
 
 def _scalars(summary: dict[str, Any]) -> dict[str, Any]:
