@@ -119,11 +119,14 @@ def test_bad_arguments_name_the_field(world):
         with pytest.raises(animat.ParameterError) as e:
             c.rate_map(world, **kw)
         assert e.value.field == field
+    n = len(c.rates(world))
     with pytest.raises(animat.ParameterError) as e:
-        c.spikes(np.ones(3), dt=0.0)
+        c.spikes(np.ones(n), dt=0.0)
     assert e.value.field == "dt"
+    bad = np.ones(n)
+    bad[1] = -1.0
     with pytest.raises(animat.ParameterError) as e:
-        c.spikes(np.array([1.0, -1.0]), dt=0.1)
+        c.spikes(bad, dt=0.1)
     assert e.value.field == "rates[1]"
 
 
@@ -186,3 +189,18 @@ def test_figures(world, tmp_path):
     assert q.stat().st_size > 0
     with pytest.raises(ValueError):
         plots.save_rate_maps(maps[0], tmp_path / "bad.png", resolution=0.1)
+
+
+def test_threads_and_rates_shapes_are_checked(world):
+    c = PlaceCells(world, n=5)
+    # A million threads never finished; -1 was an OverflowError.
+    for threads in (10**6, -1):
+        with pytest.raises(animat.ParameterError) as e:
+            c.rate_map(world, 0.5, threads=threads)
+        assert e.value.field == "threads"
+    # Rates for 3 cells given to 5 were drawn from.
+    for shape in [(3,), (0,), (10, 3)]:
+        with pytest.raises(animat.ParameterError, match="one rate per cell") as e:
+            c.spikes(np.zeros(shape), dt=0.05)
+        assert e.value.field == "rates"
+    assert c.spikes(np.zeros((10, 5)), dt=0.05).shape == (10, 5)

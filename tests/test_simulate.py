@@ -185,7 +185,7 @@ def test_python_brain_errors_propagate():
         def step(self, senses):
             return (float("nan"), 0.0)
 
-    with pytest.raises(animat.ParameterError, match="forward"):
+    with pytest.raises(animat.BrainError, match=r"NaN.step\(\) must return finite numbers"):
         animat.simulate(w, NaN(), 10)
     # The world is still usable afterwards.
     assert len(animat.simulate(w, animat.RandomWalk(), 10)) == 10
@@ -241,3 +241,35 @@ def test_a_robot_can_random_walk_in_every_preset(name):
     iy = np.clip((t.pose[:, 1] / 0.05).astype(int), 0, free.shape[0] - 1)
     # The body may touch walls (its centre a hair inside the free-space margin), never more.
     assert free[iy, ix].mean() > 0.97, f"{name}: the robot left the free space"
+
+
+class _Returns:
+    """A Python brain that returns `value` from every step."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def step(self, senses):
+        return self.value
+
+
+@pytest.mark.parametrize(
+    "value",
+    [{0.1, 0.2}, b"\x01\x02", (True, False), (float("nan"), 0.0), (0.1, float("inf")), "ab"],
+)
+def test_a_python_brain_returns_two_finite_numbers_in_order(value):
+    # A set, bytes and bools were read as commands before; a NaN was blamed on "forward".
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    with pytest.raises(animat.BrainError, match=r"_Returns.step\(\) must return"):
+        animat.simulate(w, _Returns(value), 2)
+    for good in ([0.1, 0.2], (0.1, 0.0), np.array([0.1, 0.0])):
+        assert animat.simulate(w, _Returns(good), 2).pose.shape == (2, 3)
+
+
+@pytest.mark.parametrize("steps", [True, "3", 1.5, -1])
+def test_steps_is_a_non_negative_integer(steps):
+    # True ran one step, "3" failed in a comparison, 1.5 was a TypeError.
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    with pytest.raises(animat.ParameterError) as e:
+        animat.simulate(w, animat.RandomWalk(), steps)
+    assert e.value.field == "steps"

@@ -31,11 +31,14 @@ def _arenas(args: argparse.Namespace) -> int:
 
 
 def _show(args: argparse.Namespace) -> int:
+    from animat.config import parameter_error
     from animat.experiments.common import resolve_arena
     from animat.plots import save_arena
 
     arena = resolve_arena(args.arena)
     out = Path(args.out or f"{arena.name}.png")
+    if out.is_dir() or out.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise parameter_error("out", f"must be a .png, .svg or .pdf file, got {str(out)!r}")
     save_arena(arena, out)
     print(f"wrote {out}")
     return 0

@@ -54,10 +54,13 @@ def simulate(
     Raises:
         ParameterError: On a bad option (a negative stride, a bad `stop_at`), or a brain
             that refers to zones or senses the arena lacks.
-        BrainError: When a Python brain raises or returns something other than two
-            numbers.
+        BrainError: When a Python brain returns something other than two finite
+            numbers in order (a tuple, a list or an array). An exception a Python brain
+            raises comes through as it was raised, with its traceback.
     """
-    show = progress if progress is not None else steps >= PROGRESS_THRESHOLD and sys.stderr.isatty()
+    # A steps that is no integer is the native call's ParameterError, not a comparison's.
+    long = type(steps) is int and steps >= PROGRESS_THRESHOLD
+    show = progress if progress is not None else long and sys.stderr.isatty()
     options = {
         "record_every": record_every,
         "camera_every": camera_every,

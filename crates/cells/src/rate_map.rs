@@ -6,6 +6,9 @@ use animat_world::World;
 
 use crate::error::{CellError, Checked};
 pub use crate::map_grid::{in_pool, MapGrid, RateMap, MAX_MAP_VALUES, MIN_RESOLUTION};
+
+/// The most threads of one rate map (each is an OS thread: 10⁶ of them never finished).
+pub const MAX_THREADS: usize = 1024;
 use crate::population::{Population, Scratch};
 
 /// The rate map of `population` in `world`: its rates at every reachable free point of
@@ -18,6 +21,7 @@ pub fn rate_map(
     threads: usize,
 ) -> Result<RateMap, CellError> {
     check_heading(heading)?;
+    crate::error::count("threads", threads, 0, MAX_THREADS)?;
     population.prepare(world)?;
     let pose = world.pose();
     let grid = population

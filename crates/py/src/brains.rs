@@ -5,7 +5,7 @@ use animat_brain::{
 };
 use animat_brain::{RandomWalkParams, Senses as RustSenses};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyBool, PyByteArray, PyBytes, PyDict, PyFrozenSet, PySet, PyString, PyTuple};
 
 use crate::errors::{Error, Result};
 use crate::senses::Senses;
@@ -255,6 +255,18 @@ fn needs_of(obj: &Bound<'_, PyAny>) -> PyResult<Needs> {
 /// A command returned by a Python brain: any sequence of two numbers (a tuple, a list, a
 /// numpy array).
 fn command(r: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
+    let (forward, turn) = pair(r, name)?;
+    if !(forward.is_finite() && turn.is_finite()) {
+        return Err(Error::brain(format!(
+            "{name}.step() must return finite numbers (forward, turn), got ({forward}, {turn})"
+        ))
+        .into());
+    }
+    Ok((forward, turn))
+}
+
+/// The two numbers of a brain's command, in order.
+fn pair(r: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
     let bad = || -> PyErr {
         Error::brain(format!(
             "{name}.step() must return (forward, turn), two numbers, got {}",
@@ -262,10 +274,26 @@ fn command(r: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
         ))
         .into()
     };
-    if let Ok(pair) = r.extract::<(f64, f64)>() {
-        return Ok(pair);
+    // A number, not a bool (True is 1 to Python, and a mistake as a command).
+    let number = |x: &Bound<'_, PyAny>| {
+        (!x.is_instance_of::<PyBool>())
+            .then(|| x.extract::<f64>().ok())
+            .flatten()
+            .ok_or_else(bad)
+    };
+    if let Ok(t) = r.cast::<PyTuple>() {
+        if t.len() == 2 {
+            return Ok((number(&t.get_item(0)?)?, number(&t.get_item(1)?)?));
+        }
     }
-    if r.cast::<PyString>().is_ok() {
+    // Text and unordered collections are no (forward, turn), whatever their length.
+    let unordered = r.is_instance_of::<PySet>()
+        || r.is_instance_of::<PyFrozenSet>()
+        || r.is_instance_of::<PyDict>();
+    let text = r.is_instance_of::<PyString>()
+        || r.is_instance_of::<PyBytes>()
+        || r.is_instance_of::<PyByteArray>();
+    if unordered || text {
         return Err(bad());
     }
     let items: Vec<Bound<'_, PyAny>> = r
@@ -275,10 +303,7 @@ fn command(r: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
         .collect::<PyResult<_>>()
         .map_err(|_| bad())?;
     match items.as_slice() {
-        [a, b] => Ok((
-            a.extract::<f64>().map_err(|_| bad())?,
-            b.extract::<f64>().map_err(|_| bad())?,
-        )),
+        [a, b] => Ok((number(a)?, number(b)?)),
         _ => Err(bad()),
     }
 }

@@ -134,7 +134,7 @@ macro_rules! population_methods {
             /// (cells, rows, columns), cell (row iy, column ix) centred at
             /// ((ix + ½)·resolution, (iy + ½)·resolution) m, NaN off the free space;
             /// the robot's heading is `heading` (rad) everywhere. Computed in Rust on
-            /// `threads` threads (0: all), the GIL released; the same bits whatever
+            /// `threads` threads (0: all; at most 1,024), the GIL released; the same bits whatever
             /// their number.
             #[pyo3(signature = (world, resolution = 0.05, *, heading = 0.0, threads = 0))]
             fn rate_map<'py>(
@@ -143,8 +143,9 @@ macro_rules! population_methods {
                 world: &World,
                 resolution: f64,
                 heading: f64,
-                threads: usize,
+                threads: i128,
             ) -> PyResult<Bound<'py, PyAny>> {
+                let threads = crate::convert::index(threads, "threads")?;
                 rate_map_of(py, &self.inner.cells, world, resolution, heading, threads)
             }
 
@@ -160,6 +161,14 @@ macro_rules! population_methods {
                 dt: f64,
             ) -> PyResult<Bound<'py, PyArrayDyn<u32>>> {
                 let (r, shape) = rates_arg(rates)?;
+                let n = self.inner.cells.peek().map(|c| c.len());
+                if let Some(n) = n.filter(|&n| shape.last() != Some(&n)) {
+                    return Err(Error::parameter(
+                        "rates",
+                        format!("must end in one rate per cell ({n}), got the shape {shape:?}"),
+                    )
+                    .into());
+                }
                 let mut out = Vec::new();
                 {
                     let mut rng = self.inner.spikes.lock().unwrap_or_else(|p| p.into_inner());

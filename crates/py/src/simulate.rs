@@ -12,13 +12,21 @@ use crate::native::{brain_arg, lock_native, BrainArg};
 use crate::trace::Trace;
 use crate::world::World;
 
-fn steps_arg(steps: i64) -> Result<usize> {
-    usize::try_from(steps).map_err(|_| {
-        Error::parameter(
-            "steps",
-            format!("must be a non-negative integer, got {steps}"),
-        )
-    })
+/// A step count: an integer (not a bool) that fits a `usize`.
+fn steps_arg(steps: &Bound<'_, PyAny>) -> Result<usize> {
+    (!steps.is_instance_of::<pyo3::types::PyBool>())
+        .then(|| steps.extract::<i128>().ok())
+        .flatten()
+        .and_then(|v| usize::try_from(v).ok())
+        .ok_or_else(|| {
+            Error::parameter(
+                "steps",
+                format!(
+                    "must be a non-negative integer, got {}",
+                    steps.repr().map(|r| r.to_string()).unwrap_or_default()
+                ),
+            )
+        })
 }
 
 fn options(record_every: i64, camera_every: i64, record_range: bool) -> Result<RunOptions> {
@@ -83,7 +91,7 @@ pub fn simulate(
     py: Python<'_>,
     world: &World,
     brain: &Bound<'_, PyAny>,
-    steps: i64,
+    steps: &Bound<'_, PyAny>,
     record_every: i64,
     camera_every: i64,
     record_range: bool,
@@ -173,7 +181,7 @@ pub fn run_batch(
     py: Python<'_>,
     worlds: Vec<Bound<'_, World>>,
     brains: Vec<Bound<'_, PyAny>>,
-    steps: i64,
+    steps: &Bound<'_, PyAny>,
     threads: i64,
     record_every: i64,
     camera_every: i64,
