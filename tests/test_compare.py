@@ -423,3 +423,28 @@ def test_every_task_runs_distinct_arenas():
         for arenas in (task.arenas, task.full):
             assert len(set(arenas)) == len(arenas), (task.name, arenas)
         assert set(task.arenas) <= set(task.full), task.name
+
+
+@pytest.mark.parametrize(
+    "options, field",
+    [
+        ({"arenas": {"homing": ["open-feld"]}}, "arenas.homing[0]"),
+        ({"arenas": {"homing": []}}, "arenas.homing"),  # fell back to the defaults
+        ({"arenas": {"homing": "open-field"}}, "arenas.homing"),  # read as "o", "p", ...
+        ({"sets": {"homing": "protocol.trials=1"}}, "sets.homing"),
+        ({"workers": -1}, "workers"),
+        ({"figures": "no"}, "figures"),  # drew figures
+        ({"seeds": "1,1"}, "seeds"),  # ran seed 1 twice into the mean
+        ({"seeds": [1.5]}, "seeds"),  # became seed 1
+        ({"backend": "rai"}, "backend"),
+        ({"out": ""}, "out"),  # wrote into the current folder
+    ],
+)
+def test_bad_options_are_refused_before_the_folder_is_written(tmp_path, options, field):
+    out = tmp_path / "cmp"
+    kw = {"tasks": "homing", "brains": "RandomWalk", "out": out, **options}
+    with pytest.raises(animat.ParameterError) as e:
+        compare(**kw)
+    assert e.value.field == field
+    # A failed call used to leave compare.json behind, and the corrected one then failed.
+    assert not (out / "compare.json").exists()

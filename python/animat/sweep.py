@@ -32,7 +32,7 @@ import numpy as np
 from animat.config import parameter_error, toml_value
 from animat.sweep_plan import parse_grid, parse_seeds, plan
 
-__all__ = ["add_parser", "aggregate", "parse_grid", "parse_seeds", "plan", "sweep"]
+__all__ = ["add_parser", "aggregate", "parse_backend", "parse_grid", "parse_seeds", "plan", "sweep"]
 
 
 def _slug(point: dict[str, Any]) -> str:
@@ -206,7 +206,8 @@ def _figures(out: Path, agg: list[dict[str, Any]], params: Sequence[str]) -> Non
         plt.close(fig)
 
 
-def _backend(spec: str) -> tuple[str, str | None]:
+def parse_backend(spec: str) -> tuple[str, str | None]:
+    """`local`, `ray` or `ray=ADDRESS` as (name, address)."""
     name, _, address = spec.partition("=")
     if name not in ("local", "ray"):
         raise parameter_error("backend", f"must be local or ray[=ADDRESS], got {spec!r}")
@@ -322,7 +323,7 @@ def sweep(
 
     grid_ = parse_grid(grid)
     seeds_ = parse_seeds(seeds)
-    kind, address = _backend(backend)
+    kind, address = parse_backend(backend)
     cores = os.cpu_count() or 1
     if workers is not None and (not isinstance(workers, int) or workers < 1 or workers > 4096):
         raise parameter_error("workers", f"must be a positive count, got {workers!r}")

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import operator
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -19,11 +20,23 @@ MAX_SEEDS = 100_000
 MAX_RUNS = 1_000_000
 
 
+def _integer(v: Any) -> int:
+    """An integer (a numpy one too), not a bool or a float (1.5 is no seed)."""
+    if isinstance(v, bool):
+        raise TypeError(v)
+    return operator.index(v)
+
+
 def parse_seeds(text: str | Iterable[int]) -> list[int]:
     """`"0:32"` (a range), `"0,3,7"` or `"5"`, or an iterable of integers; at most
     `MAX_SEEDS` seeds, each in [0, 2^64)."""
     if not isinstance(text, str):
-        seeds = [int(s) for s in text]
+        try:
+            seeds = [_integer(s) for s in text]
+        except TypeError:
+            raise parameter_error(
+                "seeds", f"must be integers, A:B, a list a,b,c or one seed, got {text!r}"
+            ) from None
     else:
         try:
             if ":" in text:
@@ -43,6 +56,9 @@ def parse_seeds(text: str | Iterable[int]) -> list[int]:
             seeds = list(range(a, b))
     if not seeds or any(not 0 <= s < 2**64 for s in seeds):
         raise parameter_error("seeds", f"must be one or more seeds in [0, 2^64), got {text!r}")
+    if len(set(seeds)) < len(seeds):
+        twice = next(s for k, s in enumerate(seeds) if s in seeds[:k])
+        raise parameter_error("seeds", f"seed {twice} appears more than once")
     if len(seeds) > MAX_SEEDS:
         raise parameter_error(
             "seeds", f"at most {MAX_SEEDS:,} seeds in one sweep, got {len(seeds):,}"

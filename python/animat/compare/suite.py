@@ -29,11 +29,13 @@ from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
+from animat._animat import AnimatError
 from animat.brains import brain_class
 from animat.compare.adapters import adapter_class
 from animat.compare.tasks import TASKS
 from animat.config import parameter_error, toml_value
-from animat.sweep import aggregate, parse_seeds
+from animat.experiments.common import resolve_arena
+from animat.sweep import aggregate, parse_backend, parse_seeds
 
 __all__ = ["DEFAULT_BRAINS", "ENTRANTS", "METRICS", "TASK_METRICS", "compare", "entrant_spec"]
 
@@ -163,13 +165,27 @@ def compare(
     if brains is None:
         brains = tuple(ENTRANTS) if full else DEFAULT_BRAINS
     entrants = {name: entrant_spec(name) for name in _list(brains, "brains")}
-    seeds_ = parse_seeds(seeds)
+    seeds_ = parse_seeds([seeds] if isinstance(seeds, int) else seeds)
     arenas = dict(arenas or {})
     sets = dict(sets or {})
     for key, field in ((arenas, "arenas"), (sets, "sets")):
-        for t in key:
+        for t, value in key.items():
             if t not in task_names:
                 raise parameter_error(f"{field}.{t}", "is not one of the compared tasks")
+            if isinstance(value, (str, bytes)) or not isinstance(value, Sequence):
+                raise parameter_error(f"{field}.{t}", f"must be a list, got {value!r}")
+    for t, names in arenas.items():
+        if not names:
+            raise parameter_error(f"arenas.{t}", "names no arena (leave the task out instead)")
+        for k, name in enumerate(names):
+            if not isinstance(name, str):
+                raise parameter_error(f"arenas.{t}[{k}]", f"must be an arena's name, got {name!r}")
+            try:
+                resolve_arena(name)
+            except AnimatError as e:
+                message = str(e).removeprefix(f"{getattr(e, 'field', '')}: ")
+                raise parameter_error(f"arenas.{t}[{k}]", message) from None
+    _check_options(workers, backend, out, figures)
     out = Path(out)
     definition = {
         "tasks": task_names,
@@ -191,6 +207,20 @@ def compare(
     with _ray_session(backend, workers):
         rows = _run_all(definition, entrants, workers, backend, out, progress)
     return write_report(out, rows, definition, figures=figures)
+
+
+def _check_options(workers: Any, backend: Any, out: Any, figures: Any) -> None:
+    """The options that shape where and how the comparison runs, checked before its
+    folder is written (a bad one would otherwise leave a compare.json behind)."""
+    if workers is not None and (type(workers) is not int or workers < 1):
+        raise parameter_error("workers", f"must be a positive integer or None, got {workers!r}")
+    if not isinstance(backend, str):
+        raise parameter_error("backend", f"must be local or ray[=ADDRESS], got {backend!r}")
+    parse_backend(backend)
+    if not isinstance(out, (str, Path)) or not str(out).strip():
+        raise parameter_error("out", f"must name a folder, got {out!r}")
+    if not isinstance(figures, bool):
+        raise parameter_error("figures", f"must be True or False, got {figures!r}")
 
 
 @contextlib.contextmanager
@@ -234,9 +264,9 @@ def _run_all(
     import sys
 
     from animat.experiments.runner import configure
-    from animat.sweep import _backend, _finished, _run_local, _run_ray
+    from animat.sweep import _finished, _run_local, _run_ray
 
-    kind, address = _backend(backend)
+    kind, address = parse_backend(backend)
     rows: list[dict[str, Any]] = []
     jobs: list[dict[str, Any]] = []
     owner: dict[str, tuple[str, str, dict[str, Any]]] = {}

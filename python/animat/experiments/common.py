@@ -41,7 +41,14 @@ def resolve_arena(arena: str | Path | Arena) -> Arena:
         return from_spec(text)
     if text.endswith(".toml") or Path(text).is_file():
         return Arena.load(text)
-    return Arena.preset(text)
+    try:
+        return Arena.preset(text)
+    except ParameterError as e:
+        # The preset's own field is its name; here the field is the arena.
+        message = str(e).removeprefix(f"{e.field}: ")
+        err = ParameterError(f"arena: {message}")
+        err.field = "arena"
+        raise err from None
 
 
 def split_seed(seed: int, n: int = 3) -> list[int]:
