@@ -204,3 +204,21 @@ def test_threads_and_rates_shapes_are_checked(world):
             c.spikes(np.zeros(shape), dt=0.05)
         assert e.value.field == "rates"
     assert c.spikes(np.zeros((10, 5)), dt=0.05).shape == (10, 5)
+
+
+def test_params_rebuild_the_same_head_direction_cells_and_bad_ranges_are_named(world):
+    # HeadDirectionCells' params left out its seed: the rebuilt one spiked otherwise.
+    h = HeadDirectionCells(world, n=4, seed=5)
+    again = HeadDirectionCells(world, **h.params)
+    rates = np.tile(h.rates(world), (200, 1)).astype(np.float64)
+    np.testing.assert_array_equal(h.spikes(rates, dt=0.05), again.spikes(rates, dt=0.05))
+    for kw, field, words in [
+        ({"gridscale": (0.8, 0.3), "gridscale_distribution": "uniform"}, "gridscale[0]", "above"),
+        ({"gridscale": (0.5, -0.1), "gridscale_distribution": "normal"}, "gridscale[1]", "least"),
+    ]:
+        with pytest.raises(animat.ParameterError) as e:
+            GridCells(world, **kw)
+        assert e.value.field == field and words in str(e.value) and len(str(e.value)) < 200
+    with pytest.raises(animat.ParameterError) as e:
+        PlaceCells(world, seed=2**70)  # blamed "params" before
+    assert e.value.field == "seed"

@@ -72,7 +72,10 @@ impl Distribution {
             }
         };
         match self {
-            Self::Uniform => want(matches!(values.len(), 1 | 2), "(low, high) or (p)"),
+            Self::Uniform => {
+                want(matches!(values.len(), 1 | 2), "(low, high) or (p)")?;
+                ordered(field, values)
+            }
             Self::Modules => want(!values.is_empty(), "at least one module value"),
             Self::Delta => want(values.len() == 1, "one value"),
             Self::Normal => {
@@ -84,7 +87,7 @@ impl Distribution {
                 for (i, v) in values.iter().enumerate() {
                     crate::error::positive(&format!("{field}[{i}]"), *v, f64::MAX)?;
                 }
-                Ok(())
+                ordered(field, values)
             }
             Self::Rayleigh => {
                 want(values.len() == 1, "(scale)")?;
@@ -157,6 +160,17 @@ impl Distribution {
     }
 }
 
+/// A (low, high) pair with low ≤ high (a single value is not a range).
+fn ordered(field: &str, values: &[f64]) -> Result<(), CellError> {
+    match values {
+        [lo, hi] if lo > hi => Err(CellError::new(
+            format!("{field}[0]"),
+            format!("the range's low end ({lo}) is above its high end ({hi})"),
+        )),
+        _ => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -176,5 +190,20 @@ mod tests {
             .check("g", &[1.0, f64::NAN], 3)
             .unwrap_err();
         assert_eq!(e.field, "g[1]");
+    }
+
+    #[test]
+    fn a_range_runs_from_low_to_high() {
+        for d in [Distribution::Uniform, Distribution::Logarithmic] {
+            let e = d.check("gridscale", &[0.8, 0.3], 3).unwrap_err();
+            assert_eq!(e.field, "gridscale[0]");
+            assert!(e.message.contains("above its high end"), "{e:?}");
+            assert!(d.check("gridscale", &[0.3, 0.8], 3).is_ok());
+        }
+        // An unbounded check says so, without the largest float in full.
+        let e = Distribution::Normal
+            .check("g", &[0.5, -0.1], 3)
+            .unwrap_err();
+        assert_eq!(e.message, "must be at least 0, got -0.1");
     }
 }

@@ -25,6 +25,8 @@ pub fn positive(field: &str, v: f64, max: f64) -> Checked<f64> {
     finite(field, v)?;
     if v > 0.0 && v <= max {
         Ok(v)
+    } else if max == f64::MAX {
+        Err(CellError::new(field, format!("must be positive, got {v}")))
     } else {
         Err(CellError::new(
             field,
@@ -38,6 +40,11 @@ pub fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Checked<f64> {
     finite(field, v)?;
     if (lo..=hi).contains(&v) {
         Ok(v)
+    } else if hi == f64::MAX {
+        Err(CellError::new(
+            field,
+            format!("must be at least {lo}, got {v}"),
+        ))
     } else {
         Err(CellError::new(
             field,

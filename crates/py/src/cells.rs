@@ -31,11 +31,21 @@ pub struct Inner {
     spikes: Mutex<ChaCha8Rng>,
 }
 
+/// The parameters as given back by `params`, with the spikes' seed among them (head
+/// direction cells keep it apart from their own parameters), so that `Cls(world,
+/// **c.params)` rebuilds the same population.
+fn with_seed(mut params: Value, seed: u64) -> Value {
+    if let Value::Object(m) = &mut params {
+        m.entry("seed").or_insert(Value::from(seed));
+    }
+    params
+}
+
 impl Inner {
     fn new<P: serde::Serialize>(cells: Box<dyn Population>, params: &P, seed: u64) -> Self {
         Self {
             cells: Shared::new(cells, "cells"),
-            params: serde_json::to_value(params).unwrap_or(Value::Null),
+            params: with_seed(serde_json::to_value(params).unwrap_or(Value::Null), seed),
             seed,
             spikes: Mutex::new(animat_cells::spikes::stream(seed)),
         }

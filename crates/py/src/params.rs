@@ -39,7 +39,8 @@ where
     Ok(p)
 }
 
-/// JSON has no NaN or infinity: name a non-finite float before serde would see a null.
+/// JSON has no NaN or infinity and no integer past 64 bits: name such a value before
+/// serde would see a null or fail without a path.
 fn reject_non_finite(obj: &Bound<'_, PyAny>, path: &str) -> Result<()> {
     if let Ok(d) = obj.cast::<PyDict>() {
         for (k, v) in d.iter() {
@@ -52,6 +53,14 @@ fn reject_non_finite(obj: &Bound<'_, PyAny>, path: &str) -> Result<()> {
             return Err(Error::parameter(
                 path,
                 format!("must be a finite number, got {v}"),
+            ));
+        }
+    } else if obj.cast::<pyo3::types::PyInt>().is_ok() {
+        // JSON numbers are 64-bit: a larger integer would be named only as `params`.
+        if obj.extract::<i64>().is_err() && obj.extract::<u64>().is_err() {
+            return Err(Error::parameter(
+                path,
+                format!("must be an integer within 64 bits, got {obj}"),
             ));
         }
     } else if obj.cast::<pyo3::types::PyString>().is_err() {
