@@ -222,3 +222,12 @@ def test_params_rebuild_the_same_head_direction_cells_and_bad_ranges_are_named(w
     with pytest.raises(animat.ParameterError) as e:
         PlaceCells(world, seed=2**70)  # blamed "params" before
     assert e.value.field == "seed"
+
+
+def test_a_width_range_reaching_zero_is_refused_for_every_seed(world):
+    # It was accepted for seeds 0 and 3 and refused for 1, 2, 4 and 5.
+    for seed in range(6):
+        with pytest.raises(animat.ParameterError) as e:
+            BoundaryVectorCells(world, sigma_angle=(-10.0, 30.0), seed=seed)
+        assert e.value.field == "sigma_angle"
+    assert BoundaryVectorCells(world, sigma_angle=(10.0, 30.0), seed=0)

@@ -63,6 +63,25 @@ impl Spec<'_> {
                 ));
             }
             d.check(name, values, n)?;
+            // A width drawn from a bounded distribution is positive for every seed only
+            // if its whole range is (else one seed would accept what another refuses).
+            let bounded = matches!(
+                d,
+                Distribution::Uniform
+                    | Distribution::Delta
+                    | Distribution::Modules
+                    | Distribution::Given
+            );
+            let low = match (d, values) {
+                (Distribution::Uniform, [p]) => 0.5 * p,
+                _ => values.iter().copied().fold(f64::INFINITY, f64::min),
+            };
+            if name.starts_with("sigma") && bounded && low <= 0.0 {
+                return Err(CellError::new(
+                    name,
+                    format!("is a width: every value it can draw must be positive, got {values:?}"),
+                ));
+            }
         }
         Ok(())
     }
