@@ -266,3 +266,21 @@ def test_channel_of_changing_width_is_a_bar_chart(trace: Any, arena: Any, tmp_pa
     assert [t["shape"] for t in tensors] == [[1], [2], [3]]
     for tensor, row in zip(tensors, rows, strict=True):
         np.testing.assert_array_equal(np.asarray(tensor["buffer"], dtype=np.float32), row)
+
+
+@pytest.mark.parametrize(
+    "options, field",
+    [
+        ({"panorama_every": 1.5}, "panorama_every"),  # was truncated to 1
+        ({"panorama_every": float("nan")}, "panorama_every"),  # "cannot convert float NaN"
+        ({"path": ""}, "path"),  # "PosixPath('.') has an empty name"
+        ({"blueprint": "x"}, "blueprint"),  # an AttributeError
+    ],
+)
+def test_bad_record_options_name_their_field(tmp_path, options, field):
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    trace = animat.simulate(w, animat.RandomWalk(), 5)
+    kw = {"path": tmp_path / "r.rrd", **options}
+    with pytest.raises(animat.ParameterError) as e:
+        animat.record(trace, w.arena, **kw)
+    assert e.value.field == field

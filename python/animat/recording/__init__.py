@@ -66,6 +66,7 @@ from typing import Any
 import rerun as rr
 import rerun.blueprint as rrb
 
+from animat.config import parameter_error
 from animat.recording._arena import _log_arena
 from animat.recording._blueprint import _default_blueprint
 from animat.recording._common import spawn_viewer
@@ -130,17 +131,26 @@ def record(
     Raises
     ------
     ValueError
-        If no target is given, or if ``trace`` or ``arena`` lack a field or have inconsistent
-        shapes (the message names the field).
+        If no target is given or an option is bad (an ``animat.ParameterError`` naming
+        it), or if ``trace`` or ``arena`` lack a field or have inconsistent shapes (the
+        message names the field).
     ConnectionError
         If streaming to a viewer was the only target and the viewer could not be reached.
     """
     if path is None and not spawn and connect is None:
-        raise ValueError("record: give path=, spawn=True or connect=URL")
-    if panorama_every is not None and int(panorama_every) < 1:
-        raise ValueError(f"record: panorama_every must be >= 1, got {panorama_every!r}")
+        raise parameter_error("path", "record: give path=, spawn=True or connect=URL")
+    if path is not None and not str(path).strip():
+        raise parameter_error("path", f"must name an .rrd file, got {str(path)!r}")
+    if panorama_every is not None and (type(panorama_every) is not int or panorama_every < 1):
+        raise parameter_error(
+            "panorama_every", f"must be an integer of at least 1, got {panorama_every!r}"
+        )
     if connect is not None and not isinstance(connect, str):
-        raise ValueError(f"record: connect must be a URL string, got {connect!r}")
+        raise parameter_error("connect", f"must be a URL string, got {connect!r}")
+    if not isinstance(blueprint, (bool, rrb.Blueprint)) and blueprint is not None:
+        raise parameter_error(
+            "blueprint", f"must be True, False or a rerun Blueprint, got {blueprint!r}"
+        )
 
     run = _read_trace(trace)
     scene = _read_arena(arena)
