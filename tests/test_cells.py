@@ -96,7 +96,7 @@ def test_same_seed_same_bits(world):
         (lambda w: PlaceCells(w, n=0), "n"),
         (lambda w: PlaceCells(w, description="square"), "description"),
         (lambda w: PlaceCells(w, min_fr=3.0, max_fr=1.0), "min_fr"),
-        (lambda w: PlaceCells(w, centres=[(1.0, float("nan"))]), "place_cell_centres[0][1]"),
+        (lambda w: PlaceCells(w, centres=[(1.0, float("nan"))]), "centres[0][1]"),
         (lambda w: PlaceCells(w, bogus=1), ""),
         (lambda w: GridCells(w, gridscale=[0.3, -0.5, 0.8]), "gridscale"),
         (lambda w: BoundaryVectorCells(w, dtheta=0.0), "dtheta"),
@@ -231,3 +231,16 @@ def test_a_width_range_reaching_zero_is_refused_for_every_seed(world):
             BoundaryVectorCells(world, sigma_angle=(-10.0, 30.0), seed=seed)
         assert e.value.field == "sigma_angle"
     assert BoundaryVectorCells(world, sigma_angle=(10.0, 30.0), seed=0)
+
+
+def test_given_centres_lie_in_the_arena_and_may_be_an_array(world):
+    # A centre at (100, 100) in a 7 x 7 m arena was accepted; an array was a TypeError.
+    with pytest.raises(animat.ParameterError) as e:
+        PlaceCells(world, centres=[(100.0, 1.0)])
+    assert e.value.field == "centres[0][0]"
+    for bad in ([(1.0,)], "ab"):
+        with pytest.raises(animat.ParameterError, match="centres"):
+            PlaceCells(world, centres=bad)
+    a = PlaceCells(world, centres=np.array([[1.0, 1.0], [2.0, 2.0]]))
+    b = PlaceCells(world, centres=[(1.0, 1.0), (2.0, 2.0)])
+    np.testing.assert_array_equal(a.rates(world), b.rates(world))

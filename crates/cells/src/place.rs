@@ -155,9 +155,10 @@ impl PlaceCells {
         params.n = centres.len();
         params.place_cell_centres = Centres::Given;
         params.check()?;
+        let [w, h] = world.config().arena.size;
         for (i, c) in centres.iter().enumerate() {
-            crate::error::finite(&format!("place_cell_centres[{i}][0]"), c[0])?;
-            crate::error::finite(&format!("place_cell_centres[{i}][1]"), c[1])?;
+            crate::error::in_range(&format!("centres[{i}][0]"), c[0], 0.0, w)?;
+            crate::error::in_range(&format!("centres[{i}][1]"), c[1], 0.0, h)?;
         }
         Self::build(params, centres, Surroundings::of(world)?)
     }

@@ -230,13 +230,41 @@ impl PlaceCells {
     #[pyo3(signature = (world, *, centres = None, **params))]
     fn new(
         world: &World,
-        centres: Option<Vec<(f64, f64)>>,
+        centres: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> Result<Self> {
         let p = crate::params::from_kwargs(&PlaceCellParams::default(), params)?;
+        // Any sequence of (x, y) points, a numpy array of shape (n, 2) too.
+        let centres = match centres.filter(|c| !c.is_none()) {
+            None => None,
+            Some(c) if c.is_instance_of::<pyo3::types::PyString>() => {
+                return Err(Error::parameter(
+                    "centres",
+                    format!("must be a list of (x, y) points, got {c:?}"),
+                ));
+            }
+            Some(c) => {
+                let items = c.try_iter().map_err(|_| {
+                    Error::parameter(
+                        "centres",
+                        format!("must be a list of (x, y) points, got {c}"),
+                    )
+                })?;
+                let mut points = Vec::new();
+                for (i, item) in items.enumerate() {
+                    let item =
+                        item.map_err(|_| Error::parameter("centres", "could not be read"))?;
+                    points.push(crate::convert::floats::<2>(
+                        &item,
+                        &format!("centres[{i}]"),
+                    )?);
+                }
+                Some(points)
+            }
+        };
         let w = world.lock()?;
         let cells = match centres {
-            Some(c) => RustPlace::with_centres(p, c.iter().map(|&(x, y)| [x, y]).collect(), &w)?,
+            Some(c) => RustPlace::with_centres(p, c, &w)?,
             None => RustPlace::new(p, &w)?,
         };
         let centres = cells.centres.clone();
