@@ -244,3 +244,11 @@ def test_given_centres_lie_in_the_arena_and_may_be_an_array(world):
     a = PlaceCells(world, centres=np.array([[1.0, 1.0], [2.0, 2.0]]))
     b = PlaceCells(world, centres=[(1.0, 1.0), (2.0, 2.0)])
     np.testing.assert_array_equal(a.rates(world), b.rates(world))
+
+
+def test_a_population_given_twice_to_simulate_is_named(world):
+    # It read "this cells is busy (a simulation is running with it)" before.
+    p = PlaceCells(world, n=3)
+    with pytest.raises(animat.ParameterError, match="is cells\\[0\\] again") as e:
+        animat.simulate(world, animat.RandomWalk(), 3, cells=[p, p])
+    assert e.value.field == "cells[1]"

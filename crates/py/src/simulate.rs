@@ -69,6 +69,12 @@ fn lock_cells<'a>(
 ) -> Result<Vec<MutexGuard<'a, Box<dyn Population>>>> {
     let mut guards = Vec::with_capacity(cells.len());
     for (i, c) in cells.iter().enumerate() {
+        if let Some(j) = cells[..i].iter().position(|d| d.is(c)) {
+            return Err(Error::parameter(
+                format!("cells[{i}]"),
+                format!("is cells[{j}] again: give each population once"),
+            ));
+        }
         let shared = crate::cells::cells_of(c).ok_or_else(|| {
             Error::parameter(
                 format!("cells[{i}]"),
