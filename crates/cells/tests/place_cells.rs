@@ -229,7 +229,10 @@ fn bad_parameters_are_named() {
     };
     assert_eq!(bad(given), "place_cell_centres");
     let e = PlaceCells::with_centres(d(), vec![[1.0, 1.0], [f64::INFINITY, 0.0]], &w).unwrap_err();
-    assert_eq!(e.field, "place_cell_centres[1][0]");
+    assert_eq!(e.field, "centres[1][0]");
+    // Inside the arena's frame: (20, 1) is past its side.
+    let e = PlaceCells::with_centres(d(), vec![[20.0, 1.0]], &w).unwrap_err();
+    assert_eq!(e.field, "centres[0][0]");
 }
 
 #[test]
