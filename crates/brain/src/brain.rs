@@ -72,10 +72,8 @@ pub struct ArenaInfo {
     /// Each range fan's ray directions (degrees counter-clockwise from the heading, as
     /// in the arena file), in the order of `range`.
     pub range_angles: Vec<Vec<f64>>,
-    /// Whether the arena has a ceiling camera.
-    pub ceiling_camera: bool,
-    /// The ceiling camera's image (width, height px), when the arena says.
-    pub ceiling_image_size: Option<[u32; 2]>,
+    /// The ceiling camera's image (width, height px), if the arena has one.
+    pub ceiling_camera: Option<[u32; 2]>,
 }
 
 /// A controller in the loop world → senses → brain → motor → world.

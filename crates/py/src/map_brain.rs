@@ -161,8 +161,7 @@ impl MapBrain {
         goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
         let motivation = convert::index(motivation, "motivation")?;
-        let [gx, gy] = convert::floats(goal, "goal")?;
-        let goal = (gx, gy);
+        let goal = convert::floats(goal, "goal")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = crate::perac::toward(world, b.input.is_visual(), goal)?;

@@ -34,13 +34,13 @@ saved_brain!(PerAcBrain, Rust, "PerAcBrain");
 pub(crate) fn toward(
     world: &World,
     visual: bool,
-    goal: (f64, f64),
+    goal: [f64; 2],
 ) -> Result<(f32, animat_brain::Senses)> {
-    finite("goal[0]", goal.0)?;
-    finite("goal[1]", goal.1)?;
+    finite("goal[0]", goal[0])?;
+    finite("goal[1]", goal[1])?;
     let s = crate::world::landmark_senses(world, visual)?;
     let [x, y, _] = s.position.unwrap_or([0.0; 3]);
-    Ok(((goal.1 - y).atan2(goal.0 - x) as f32, s))
+    Ok(((goal[1] - y).atan2(goal[0] - x) as f32, s))
 }
 
 #[pymethods]
@@ -120,8 +120,7 @@ impl PerAcBrain {
         goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
         let motivation = convert::index(motivation, "motivation")?;
-        let [gx, gy] = convert::floats(goal, "goal")?;
-        let goal = (gx, gy);
+        let goal = convert::floats(goal, "goal")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = toward(world, b.input.is_visual(), goal)?;

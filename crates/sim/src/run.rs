@@ -63,8 +63,7 @@ pub fn arena_info(world: &World) -> ArenaInfo {
         landmarks: c.landmarks.len(),
         range: c.robot.range.iter().map(|r| r.name.clone()).collect(),
         range_angles: c.robot.range.iter().map(|r| r.angles.clone()).collect(),
-        ceiling_camera: c.ceiling_camera.is_some(),
-        ceiling_image_size: c.ceiling_camera.as_ref().map(|k| k.image_size),
+        ceiling_camera: c.ceiling_camera.as_ref().map(|k| k.image_size),
     }
 }
 

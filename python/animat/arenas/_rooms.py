@@ -39,10 +39,9 @@ def _start(
     w, h = p["room_width"], p["room_height"]
     first = int(rng.integers(rows * cols))
     m = t / 2 + robot_radius + 0.25
-    for room in [first] + [k for k in range(rows * cols) if k != first]:
+    rooms = [first] + [k for k in range(rows * cols) if k != first] if 2 * m < min(w, h) else []
+    for room in rooms:
         r, c = divmod(room, cols)
-        if 2 * m >= min(w, h):
-            break
         for _ in range(START_TRIES):
             x = float(rng.uniform(c * w + m, (c + 1) * w - m))
             y = float(rng.uniform(r * h + m, (r + 1) * h - m))

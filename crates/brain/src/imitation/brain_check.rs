@@ -119,24 +119,22 @@ impl FollowPersonBrain {
     /// The ceiling camera (always), and in the approach phase the range fan `sonar`
     /// (eqs 21–22 and the reflex read its first two rays).
     pub(super) fn check_arena_for(&self, arena: &ArenaInfo) -> Checked {
-        if !arena.ceiling_camera {
+        let Some([w, h]) = arena.ceiling_camera else {
             return Err(FieldError::new(
                 "image_size",
                 "the brain watches the person and the robot through a ceiling camera, \
                  and this arena has no [ceiling_camera]",
             ));
-        }
-        if let Some([w, h]) = arena.ceiling_image_size {
-            let [bw, bh] = self.params.image_size;
-            if bw != w as f32 || bh != h as f32 {
-                return Err(FieldError::new(
-                    "image_size",
-                    format!(
-                        "the brain reads a ceiling image of {bw} × {bh} px, and this arena's \
-                         ceiling camera gives {w} × {h} px (ceiling_camera.image_size)"
-                    ),
-                ));
-            }
+        };
+        let [bw, bh] = self.params.image_size;
+        if bw != w as f32 || bh != h as f32 {
+            return Err(FieldError::new(
+                "image_size",
+                format!(
+                    "the brain reads a ceiling image of {bw} × {bh} px, and this arena's \
+                     ceiling camera gives {w} × {h} px (ceiling_camera.image_size)"
+                ),
+            ));
         }
         if self.mode == Mode::Approach && !arena.range.iter().any(|r| r == SONAR) {
             return Err(FieldError::new(

@@ -81,7 +81,7 @@ static BASE: LazyLock<Value> = LazyLock::new(|| {
 fn exercise(mut b: FollowPersonBrain) {
     let arena = ArenaInfo {
         range: vec!["sonar".into()],
-        ceiling_camera: true,
+        ceiling_camera: Some(b.params.image_size.map(|v| v as u32)),
         ..ArenaInfo::default()
     };
     let _ = b.check_arena(&arena);
@@ -215,7 +215,7 @@ fn the_arena_needs_a_ceiling_camera_and_the_sonars_to_approach() {
     let e = b.check_arena(&arena).unwrap_err();
     assert_eq!(e.field, "image_size");
     assert!(e.message.contains("ceiling_camera"), "{e}");
-    arena.ceiling_camera = true;
+    arena.ceiling_camera = Some(b.params.image_size.map(|v| v as u32));
     assert_eq!(b.check_arena(&arena), Ok(()), "mapping reads no sonar");
     b.set_mode(Mode::Approach);
     let e = b.check_arena(&arena).unwrap_err();
@@ -230,13 +230,12 @@ fn the_brains_ceiling_image_is_the_arenas() {
     let b = FollowPersonBrain::new(small_params(), 0).unwrap();
     let [w, h] = small_params().image_size;
     let mut arena = ArenaInfo {
-        ceiling_camera: true,
-        ceiling_image_size: Some([w as u32, h as u32]),
+        ceiling_camera: Some([w as u32, h as u32]),
         ..ArenaInfo::default()
     };
     assert_eq!(b.check_arena(&arena), Ok(()));
     // A brain for 10 × 10 px under a 640 × 480 camera ran in silence before.
-    arena.ceiling_image_size = Some([w as u32 + 10, h as u32]);
+    arena.ceiling_camera = Some([w as u32 + 10, h as u32]);
     let e = b.check_arena(&arena).unwrap_err();
     assert_eq!(e.field, "image_size");
     assert!(e.message.contains("ceiling_camera.image_size"), "{e}");

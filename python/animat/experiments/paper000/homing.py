@@ -127,11 +127,9 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
     return iterations, max(1, steps)
 
 
-def check_arena(arena: Arena, front_end: str | None) -> None:
-    """What homing needs from an arena, for this front end: landmarks to see (cards or
-    pillars) for the landmark and the visual front ends. A missing one is an
-    `ArenaError`."""
-    require_landmarks(arena, front_end)
+#: What homing needs from an arena for a front end: landmarks to see, for the landmark and
+#: the visual front ends (the check the protocols share).
+check_arena = require_landmarks
 
 
 #: A goal given as a point is discovered within this distance of it (m).
