@@ -448,3 +448,30 @@ def test_bad_options_are_refused_before_the_folder_is_written(tmp_path, options,
     assert e.value.field == field
     # A failed call used to leave compare.json behind, and the corrected one then failed.
     assert not (out / "compare.json").exists()
+
+
+def test_the_oracle_goes_round_a_new_obstacle_in_an_arena_too_large_for_a_fine_grid(tmp_path):
+    # The tasks' 0.05 m grids over a 300 m square stopped every run with "resolution: ...
+    # would have more than 4194304 cells"; they now coarsen as the protocols' (common.grid).
+    path = tmp_path / "field.toml"
+    path.write_text(
+        # An 8 m room drawn in a 300 m frame: the grids span the frame.
+        "[arena]\nsize = [300.0, 300.0]\noutline = [[0, 0], [8, 0], [8, 8], [0, 8]]\n"
+        "[robot]\nstart = [5.0, 5.0, 0.0]\n"
+    )
+    small = [
+        "protocol.explore_s=5",
+        "protocol.trials_before=1",
+        "protocol.trials_after=1",
+        "protocol.timeout_s=60",
+        "protocol.min_start_distance=2.5",
+    ]
+    oracle = run(
+        "compare-new-obstacle",
+        arena=str(path),
+        brain={"class": "animat.compare.baselines:Oracle"},
+        sets=small,
+        progress=False,
+    )
+    assert oracle["success_before"] == 1.0 and oracle["success_rate"] == 1.0
+    assert oracle["detour_m"] > 0.05

@@ -417,3 +417,25 @@ def test_params_round_trip_and_nest():
     d = animat.TransitionBrain(avoid={"escape": False})
     assert d.params["avoid"]["escape"] is False
     assert d.params["avoid"]["distance"] == animat.TransitionBrain().params["avoid"]["distance"]
+
+
+def test_homing_runs_in_a_room_drawn_in_a_frame_too_large_for_a_tenth_of_a_metre(tmp_path):
+    # The walk's coverage used the 0.1 m grid over the whole 300 m frame and stopped with
+    # "resolution: ... would have more than 4194304 cells".
+    path = tmp_path / "frame.toml"
+    pillars = "".join(
+        f'[[landmarks]]\nkind = "pillar"\nat = [{x}, {y}]\nradius = 0.1\ncolor = "#d02020"\n'
+        for x, y in [(1, 7), (7, 1), (7, 7)]
+    )
+    path.write_text(
+        "[arena]\nsize = [300.0, 300.0]\noutline = [[0, 0], [8, 0], [8, 8], [0, 8]]\n"
+        f"[robot]\nstart = [4.0, 4.0, 0.0]\n{pillars}"
+    )
+    s = animat.run(
+        "homing",
+        arena=str(path),
+        brain={"front_end": "landmarks"},
+        protocol={"iterations": 300, "trials": 2, "timeout": 60, "min_start_distance": 1.0},
+        progress=False,
+    )
+    assert 0.05 < s["explore.coverage"] <= 1.0 and s["homing.trials"] == 2

@@ -26,6 +26,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from animat._animat import ArenaError, RandomWalk, Trace, World
+from animat.experiments.common import grid
 
 __all__ = ["ADAPTERS", "INTERFACE", "Adapter", "adapter_class", "register"]
 
@@ -170,7 +171,7 @@ class OracleAdapter(Adapter):
 
     def set_goal(self, world: World, goal: tuple[float, float], zone: int | None) -> None:
         super().set_goal(world, goal, zone)
-        res = 0.05
+        res = grid(world, 0.05)
         self.brain.set_goal(goal, world.distance_field(goal, resolution=res), res)
 
     def motivate_need(self, world: World, need: int) -> None:

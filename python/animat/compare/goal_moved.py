@@ -22,6 +22,7 @@ import numpy as np
 from pydantic import Field
 
 from animat.compare.tasks import TaskProtocol, _register, measures, walk_first
+from animat.experiments.common import geodesic
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["GoalMovedProtocol"]
@@ -59,11 +60,11 @@ def _detours(
 ) -> float | None:
     """The fraction of trials that passed by the old goal, among those whose shortest way
     to the new goal does not lead past it (None if every one does)."""
-    between = world.geodesic_distance(old, new)
+    between = geodesic(world, old, new)
     visits = [
         _passed(tr, old, radius)
         for o, tr in zip(outcomes, traces, strict=True)
-        if world.geodesic_distance(o.start[:2], old) + between > o.geodesic_m + 2 * radius
+        if geodesic(world, o.start[:2], old) + between > o.geodesic_m + 2 * radius
     ]
     return float(np.mean(visits)) if visits else None
 

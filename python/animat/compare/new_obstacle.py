@@ -21,6 +21,7 @@ from pydantic import Field
 from animat._animat import AnimatError, ParameterError, World
 from animat.compare.goal_moved import _relearning_min
 from animat.compare.tasks import TaskProtocol, _register, measures, walk_first
+from animat.experiments.common import geodesic, grid
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["NewObstacleProtocol", "across_the_way"]
@@ -47,9 +48,10 @@ class NewObstacleProtocol(TaskProtocol):
 
 def _way(world: Any, start: tuple[float, float], goal: tuple[float, float]) -> np.ndarray:
     """The shortest way from `start` to `goal`: the cells down the distance field."""
-    field = world.distance_field(goal, resolution=RESOLUTION)
+    res = grid(world, RESOLUTION)
+    field = world.distance_field(goal, resolution=res)
     ny, nx = field.shape
-    i, j = int(start[1] / RESOLUTION), int(start[0] / RESOLUTION)
+    i, j = int(start[1] / res), int(start[0] / res)
     points = [(start[0], start[1])]
     for _ in range(nx * ny):
         best = (field[i, j], i, j)
@@ -61,7 +63,7 @@ def _way(world: Any, start: tuple[float, float], goal: tuple[float, float]) -> n
         if best[1:] == (i, j):
             break
         i, j = best[1], best[2]
-        points.append(((j + 0.5) * RESOLUTION, (i + 0.5) * RESOLUTION))
+        points.append(((j + 0.5) * res, (i + 0.5) * res))
     return np.asarray(points)
 
 
@@ -89,7 +91,7 @@ def across_the_way(
             probe.add_obstacle(a, b, thickness=THICKNESS)
         except Exception:
             continue
-        if np.isfinite(probe.geodesic_distance(start, goal)):
+        if np.isfinite(geodesic(probe, start, goal)):
             world.add_obstacle(a, b, thickness=THICKNESS)
             return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
     return None
@@ -129,7 +131,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
     goal = w.end
     adapter.set_goal(world, goal, None)
     start = draw_starts(world, goal, 1, run.rng, min_distance=p.min_start_distance, among=walk)[0]
-    before_geodesic = world.geodesic_distance(start[:2], goal)
+    before_geodesic = geodesic(world, start[:2], goal)
     before, _ = run_trials(
         run,
         world,
@@ -163,7 +165,7 @@ def new_obstacle(run: Any) -> dict[str, Any]:
         "goal": [goal[0], goal[1]],
         "start": [float(v) for v in start],
         "obstacle": [list(wall[0]), list(wall[1])],
-        "detour_m": float(world.geodesic_distance(start[:2], goal) - before_geodesic),
+        "detour_m": float(geodesic(world, start[:2], goal) - before_geodesic),
         "trials": len(after),
         "success_before": float(np.mean([o.success for o in before])),
         **measures(after, w.radius, goal),

@@ -34,6 +34,7 @@ import numpy as np
 from animat._animat import AnimatError, Arena, ArenaError, Trace, World
 from animat.compare.adapters import Adapter, register
 from animat.config import parameter_error
+from animat.experiments.common import grid
 
 __all__ = ["FollowPersonAdapter", "ceiling_camera", "person_start", "with_person"]
 
@@ -80,10 +81,11 @@ def person_start(arena: Arena, rng: np.random.Generator) -> list[tuple[float, fl
     robot-sized body, clear of the robot's start."""
     world = World(arena)
     x, y, _ = world.pose
-    field = world.distance_field((x, y), resolution=START_RESOLUTION)
+    res = grid(world, START_RESOLUTION)
+    field = world.distance_field((x, y), resolution=res)
     free = np.isfinite(field)
     # Erode by START_ROOM: every cell within that distance free too.
-    k = int(np.ceil(START_ROOM / START_RESOLUTION))
+    k = int(np.ceil(START_ROOM / res))
     room = free.copy()
     for di in range(-k, k + 1):
         for dj in range(-k, k + 1):
@@ -99,7 +101,7 @@ def person_start(arena: Arena, rng: np.random.Generator) -> list[tuple[float, fl
             "space reachable from the robot's start"
         )
     order = rng.permutation(len(iy))[:START_TRIES]
-    return [((ix[i] + 0.5) * START_RESOLUTION, (iy[i] + 0.5) * START_RESOLUTION) for i in order]
+    return [((ix[i] + 0.5) * res, (iy[i] + 0.5) * res) for i in order]
 
 
 def with_person(arena: Arena, rng: np.random.Generator) -> Arena:
@@ -224,10 +226,11 @@ def _stand(world: World, goal: tuple[float, float], radius: float) -> None:
     x, y, _ = world.pose
     reach = radius + float(world.arena.to_dict()["robot"]["radius"]) + 0.05
     if np.hypot(x - goal[0], y - goal[1]) < reach:
-        field = world.distance_field(goal, resolution=0.1)
+        res = grid(world, 0.1)
+        field = world.distance_field(goal, resolution=res)
         iy, ix = np.nonzero(np.isfinite(field) & (field >= reach + 0.5))
         for i in np.argsort(field[iy, ix]):
-            cx, cy = (ix[i] + 0.5) * 0.1, (iy[i] + 0.5) * 0.1
+            cx, cy = (ix[i] + 0.5) * res, (iy[i] + 0.5) * res
             if world.is_free(cx, cy):
                 world.teleport(cx, cy, 0.0)
                 break

@@ -42,6 +42,7 @@ from animat._animat import ArenaError, ParameterError
 from animat.compare import tartarus
 from animat.compare.adapters import adapter_class
 from animat.config import Protocol
+from animat.experiments.common import grid
 from animat.experiments.registry import experiment
 from animat.experiments.trials import GOAL_RADIUS, draw_starts, resolve_goal, run_trials
 
@@ -273,7 +274,7 @@ def _episode(
         **measures(outcomes, radius, goal),
         "learning_min": first / 60.0 if first is not None else None,
         "explore_min": walked * dt / 60.0,
-        "explore_coverage": world.coverage(walk, resolution=0.1) if len(walk) else 0.0,
+        "explore_coverage": world.coverage(walk, resolution=grid(world, 0.1)) if len(walk) else 0.0,
         "memory_kb": memory / 1024.0 if memory is not None else None,
         "training_env_steps": adapter.training_steps(),
         "outcomes": [o.success for o in outcomes],

@@ -23,6 +23,7 @@ from animat._animat import ParameterError
 from animat.compare.adapters import adapter_class
 from animat.compare.goal_moved import _passed, _relearning_min
 from animat.compare.tasks import TaskProtocol, _goal_zone, _register, measures, walk_first
+from animat.experiments.common import geodesic
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["TwoNeedsProtocol"]
@@ -85,7 +86,7 @@ def two_needs(run: Any) -> dict[str, Any]:
         outcomes += done
         straight = float(np.hypot(start[0] - goal[0], start[1] - goal[1]))
         blocked.append(done[0].geodesic_m > straight + 0.05)
-        past = world.geodesic_distance(start[:2], other) + world.geodesic_distance(other, goal)
+        past = geodesic(world, start[:2], other) + geodesic(world, other, goal)
         if past > done[0].geodesic_m + 2 * p.goal_radius:
             wrong.append(_passed(traces[0], other, p.goal_radius))
     return {

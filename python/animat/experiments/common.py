@@ -9,7 +9,7 @@ import numpy as np
 from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.arenas import from_spec
 
-__all__ = ["GRID_CELLS", "arena_error", "grid", "resolve_arena", "split_seed"]
+__all__ = ["GRID_CELLS", "arena_error", "geodesic", "grid", "resolve_arena", "split_seed"]
 
 #: The most cells of one of the world's grids (`MAX_GRID_CELLS` in
 #: crates/world/src/bounds.rs; tests/test_world.py checks the two agree).
@@ -22,6 +22,12 @@ def grid(world_or_arena: World | Arena, finest: float) -> float:
     arena = world_or_arena.arena if isinstance(world_or_arena, World) else world_or_arena
     w, h = arena.size
     return max(finest, 1.001 * float(np.sqrt(w * h / GRID_CELLS)))
+
+
+def geodesic(world: World, a: tuple[float, float], b: tuple[float, float]) -> float:
+    """The shortest free path (m) from `a` to `b` on the protocols' 0.05 m grid (coarser
+    in an arena too large for it, `grid`)."""
+    return float(world.geodesic_distance(a, b, resolution=grid(world, 0.05)))
 
 
 def resolve_arena(arena: str | Path | Arena) -> Arena:

@@ -232,7 +232,7 @@ def homing(run: Any) -> dict[str, Any]:
         "synapses": _count(brain, "synapse_count"),
         "landmarks": _count(brain, "landmark_count"),
     }
-    coverage = world.coverage(walk.pose)
+    coverage = world.coverage(walk.pose, resolution=grid(world, 0.1))
 
     brain.motivate(0, 1.0)
     starts = draw_starts(
