@@ -191,3 +191,36 @@ def test_corrupted_saves_are_refused_by_path():
         animat.PerAcBrain.from_json(json.dumps(doc))
     assert info.value.field == "params.place_cells.rt"
     assert brain.place_count == 6
+
+
+def test_a_goal_with_no_landmark_in_view_is_an_arena_error_naming_it(tmp_path):
+    # It stopped with "world: no landmark in sight (or the place cells are full)".
+    far = animat.Arena.from_dict(
+        {
+            "arena": {"size": [80.0, 8.0]},
+            "robot": {"start": [3.0, 4.0, 0.0]},
+            "landmarks": [
+                {"kind": "pillar", "at": [x, y], "radius": 0.1, "color": "#d02020"}
+                for x, y in [(1.0, 1.0), (1.0, 7.0), (6.0, 1.0)]
+            ],
+        }
+    )
+    path = tmp_path / "far.toml"
+    path.write_text(far.to_toml())
+    with pytest.raises(animat.ArenaError, match=r"goals\[1\].*no landmark in sight") as e:
+        animat.run(
+            "perac",
+            arena=str(path),
+            protocol={"goals": [[3.0, 3.0], [75.0, 4.0]], "trials": 2},
+            progress=False,
+        )
+    assert e.value.field == "protocol.goals[1]"
+
+
+def test_a_place_past_the_bound_names_the_bound():
+    world = animat.World(animat.Arena.preset("open-field"), seed=0)
+    brain = animat.PerAcBrain(front_end="landmarks", place_cells={"max_cells": 1})
+    assert brain.learn_place(world, 0, (1.0, 1.0)) == 0
+    with pytest.raises(animat.ParameterError, match="every place cell is in use") as e:
+        brain.learn_place(world, 0, (1.0, 1.0))
+    assert e.value.field == "place_cells.max_cells"

@@ -165,12 +165,9 @@ impl MapBrain {
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = crate::perac::toward(world, b.input.is_visual(), goal)?;
-            b.learn_goal_place(motivation, dir, &s).ok_or_else(|| {
-                Error::parameter(
-                    "world",
-                    "no landmark in sight (or the place cells are full)",
-                )
-            })
+            let full = crate::perac::full(&b.homing.cells);
+            b.learn_goal_place(motivation, dir, &s)
+                .ok_or_else(|| crate::perac::unlearned(full, "place_cells.max_cells", &s))
         })
     }
 

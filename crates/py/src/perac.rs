@@ -31,6 +31,24 @@ pub struct PerAcBrain {
 saved_brain!(PerAcBrain, Rust, "PerAcBrain");
 
 /// The absolute direction from the robot of `world` to `goal`, with its senses.
+/// Whether `cells` have recruited all the cells they may.
+pub(crate) fn full(cells: &animat_brain::perac::AzimuthPlaceCells) -> bool {
+    cells.len() >= cells.params.max_cells
+}
+
+/// Why a place taught where the robot stands was not learned: the cells are full
+/// (`field` names the bound), or nothing is seen from there.
+pub(crate) fn unlearned(full: bool, field: &str, s: &animat_brain::Senses) -> Error {
+    if full {
+        return Error::parameter(field, "every place cell is in use; raise the bound");
+    }
+    let [x, y, _] = s.position.unwrap_or([f64::NAN; 3]);
+    Error::parameter(
+        "world",
+        format!("no landmark in sight from ({x:.2}, {y:.2}): a place needs landmarks in view"),
+    )
+}
+
 pub(crate) fn toward(
     world: &World,
     visual: bool,
@@ -124,12 +142,9 @@ impl PerAcBrain {
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
             let (dir, s) = toward(world, b.input.is_visual(), goal)?;
-            b.learn_place(motivation, dir, &s).ok_or_else(|| {
-                Error::parameter(
-                    "world",
-                    "no landmark in sight (or the place cells are full)",
-                )
-            })
+            let full = crate::perac::full(&b.cells);
+            b.learn_place(motivation, dir, &s)
+                .ok_or_else(|| unlearned(full, "place_cells.max_cells", &s))
         })
     }
 

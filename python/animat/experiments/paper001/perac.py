@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import Arena, ArenaError, World
+from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.config import Protocol, parameter_error
 from animat.experiments.registry import experiment
 from animat.experiments.trials import (
@@ -128,7 +128,15 @@ def teach(
             if not world.is_free(x, y):
                 continue
             world.teleport(x, y, float(a + np.pi))
-            brain.learn_place(world, m, (gx, gy))
+            try:
+                brain.learn_place(world, m, (gx, gy))
+            except ParameterError as e:
+                if getattr(e, "field", None) != "world":
+                    raise
+                why = str(e).removeprefix("world: ")
+                err = ArenaError(f"protocol.goals[{m}]: at the goal ({gx:.2f}, {gy:.2f}), {why}")
+                err.field = f"protocol.goals[{m}]"
+                raise err from None
             where.append((float(x), float(y)))
             learned += 1
         if not learned:
