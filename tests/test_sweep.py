@@ -10,6 +10,7 @@ import pytest
 
 import animat
 from animat.sweep import parse_grid, parse_seeds, plan
+from animat.sweep_plan import check_reachable
 
 HERE = Path(__file__).parent
 GRID = ["protocol.steps=150,250", "brain.after=60,100000"]
@@ -102,3 +103,29 @@ def test_grids_and_seeds_parse():
         parse_grid(["nothing"])
     with pytest.raises(animat.ParameterError, match="backend"):
         animat.sweep("explore", backend="slurm", out="/tmp/x")
+
+
+def test_an_unreachable_ray_address_is_refused_at_once(tmp_path):
+    # ray.init retried 127.0.0.1:1 for more than two minutes.
+    pytest.importorskip("ray")
+    import socket
+
+    with socket.socket() as s:  # a port nobody listens on: bound, never listening
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+        for address in (f"127.0.0.1:{port}", f"ray://127.0.0.1:{port}"):
+            with pytest.raises(animat.ParameterError, match="no Ray cluster answers") as e:
+                animat.sweep(
+                    "explore",
+                    seeds="0",
+                    sets=SETS,
+                    backend=f"ray={address}",
+                    out=tmp_path / "r",
+                    progress=False,
+                )
+            assert e.value.field == "backend"
+    for bad in ("nowhere", "host:port", "host:70000"):
+        with pytest.raises(animat.ParameterError, match="HOST:PORT"):
+            check_reachable(bad)
+    check_reachable(None)
+    check_reachable("auto")

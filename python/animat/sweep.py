@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from animat.config import parameter_error, toml_value
-from animat.sweep_plan import parse_grid, parse_seeds, plan
+from animat.sweep_plan import check_reachable, parse_grid, parse_seeds, plan
 
 __all__ = ["add_parser", "aggregate", "parse_backend", "parse_grid", "parse_seeds", "plan", "sweep"]
 
@@ -251,6 +251,7 @@ def _run_ray(tasks: list[dict[str, Any]], address: str | None, workers: int | No
         ) from None
     started = False
     if not ray.is_initialized():
+        check_reachable(address)
         kwargs: dict[str, Any] = {"address": address, "log_to_driver": False}
         if address is None and workers:
             kwargs["num_cpus"] = workers

@@ -6,18 +6,22 @@ from __future__ import annotations
 import itertools
 import math
 import operator
+import socket
 from collections.abc import Iterable, Sequence
 from typing import Any
 
 from animat.config import parameter_error, parse_value
 
-__all__ = ["MAX_RUNS", "MAX_SEEDS", "parse_grid", "parse_seeds", "plan"]
+__all__ = ["MAX_RUNS", "MAX_SEEDS", "check_reachable", "parse_grid", "parse_seeds", "plan"]
 
 
 #: The most seeds of one sweep (each is at least one run folder).
 MAX_SEEDS = 100_000
 #: The most runs of one sweep: grid points × seeds.
 MAX_RUNS = 1_000_000
+#: How long to wait for a Ray cluster's head to answer (s): `ray.init` itself retries
+#: an unreachable address for minutes.
+CONNECT_TIMEOUT = 5.0
 
 
 def _integer(v: Any) -> int:
@@ -96,3 +100,24 @@ def plan(grid: dict[str, list[Any]], seeds: Sequence[int]) -> list[tuple[int, di
         )
     points = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*grid.values())]
     return [(i, p, s) for i, p in enumerate(points) for s in seeds]
+
+
+def check_reachable(address: str | None, timeout: float = CONNECT_TIMEOUT) -> None:
+    """Refuses a Ray address (`HOST:PORT` or `ray://HOST:PORT`) whose head does not accept
+    a connection within `timeout` s, as a `ParameterError` naming `backend`. `None`,
+    `auto` and `local` are Ray's own and pass."""
+    if address is None or address in ("auto", "local"):
+        return
+    where = address.removeprefix("ray://")
+    host, _, port = where.rpartition(":")
+    host = host.strip("[]")
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise parameter_error(
+            "backend", f"a Ray address is HOST:PORT or ray://HOST:PORT, got {address!r}"
+        )
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout).close()
+    except OSError as e:
+        raise parameter_error(
+            "backend", f"no Ray cluster answers at {address!r} within {timeout:g} s ({e})"
+        ) from None
