@@ -284,3 +284,16 @@ def test_bad_record_options_name_their_field(tmp_path, options, field):
     with pytest.raises(animat.ParameterError) as e:
         animat.record(trace, w.arena, **kw)
     assert e.value.field == field
+
+
+def test_a_path_that_cannot_be_written_is_an_io_error_naming_it(tmp_path):
+    # Rerun's file sink raised a bare RuntimeError after the whole run was logged.
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    trace = animat.simulate(w, animat.RandomWalk(), 5)
+    (tmp_path / "a-file").write_text("")
+    for bad in (tmp_path / "a-file" / "r.rrd", tmp_path):
+        with pytest.raises(animat.AnimatIOError, match="cannot write the recording") as e:
+            animat.record(trace, w.arena, path=bad)
+        assert e.value.field == "path"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
+    assert animat.record(trace, w.arena, path=tmp_path / "new" / "r.rrd").stat().st_size > 0

@@ -66,6 +66,7 @@ from typing import Any
 import rerun as rr
 import rerun.blueprint as rrb
 
+from animat._animat import AnimatIOError
 from animat.config import parameter_error
 from animat.recording._arena import _log_arena
 from animat.recording._blueprint import _default_blueprint
@@ -78,6 +79,20 @@ __all__ = ["record"]
 
 _DEFAULT_PORT = 9876
 _FLUSH_TIMEOUT_S = 120.0
+
+
+def _writable(final: Path, tmp: Path) -> None:
+    """Refuses a recording path that cannot be written, before anything is logged (Rerun's
+    file sink reported it as a bare RuntimeError at the end)."""
+    try:
+        if final.is_dir():
+            raise IsADirectoryError("is a directory")
+        final.parent.mkdir(parents=True, exist_ok=True)
+        tmp.open("xb").close()
+    except OSError as e:
+        err = AnimatIOError(f"{final}: cannot write the recording here ({e.strerror or e})")
+        err.field = "path"
+        raise err from None
 
 
 def record(
@@ -134,6 +149,8 @@ def record(
         If no target is given or an option is bad (an ``animat.ParameterError`` naming
         it), or if ``trace`` or ``arena`` lack a field or have inconsistent shapes (the
         message names the field).
+    animat.AnimatIOError
+        If ``path`` cannot be written (checked before anything is logged).
     ConnectionError
         If streaming to a viewer was the only target and the viewer could not be reached.
     """
@@ -174,8 +191,8 @@ def record(
     grpc_urls: list[str] = []
     if path is not None:
         final = Path(path)
-        final.parent.mkdir(parents=True, exist_ok=True)
         tmp = final.with_name(f"{final.name}.{uuid.uuid4().hex[:8]}.tmp")
+        _writable(final, tmp)
         sinks.append(rr.FileSink(tmp))
     if spawn and spawn_viewer(rec, _DEFAULT_PORT):
         grpc_urls.append(f"rerun+http://127.0.0.1:{_DEFAULT_PORT}/proxy")
