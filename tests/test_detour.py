@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import pytest
+
+import animat
 from animat.experiments import run
 
 
@@ -21,3 +24,57 @@ def test_map_beats_perac_behind_the_wall(tmp_path):
         "figures/place_graph.png",
     ):
         assert (tmp_path / "run" / name).exists()
+
+
+#: Five walls between the start and a goal whose landmarks the walk's start never sees.
+MANY_WALLS = """
+[arena]
+size = [8.0, 6.0]
+[[walls]]
+from = [2.0, 0.0]
+to = [2.0, 4.5]
+[[walls]]
+from = [4.0, 6.0]
+to = [4.0, 1.5]
+[[walls]]
+from = [6.0, 0.0]
+to = [6.0, 4.5]
+[[landmarks]]
+kind = "pillar"
+at = [1.0, 5.0]
+radius = 0.1
+color = "#d02020"
+[[landmarks]]
+kind = "pillar"
+at = [7.0, 1.0]
+radius = 0.1
+color = "#d0d020"
+[[zones]]
+kind = "goal"
+at = [7.2, 0.8]
+radius = 0.3
+[robot]
+start = [0.8, 0.8, 270.0]
+"""
+
+
+def _detour(tmp_path, *sets):
+    path = tmp_path / "walls.toml"
+    path.write_text(MANY_WALLS)
+    small = ["protocol.trials=2", "protocol.timeout_s=20", "protocol.explore_iterations=30"]
+    return run("detour", arena=str(path), sets=[*small, *sets], progress=False)
+
+
+def test_a_goal_the_map_does_not_recognise_is_an_error_not_place_zero(tmp_path):
+    # The cells' winner of activities all zero is place 0; the map homed towards it.
+    with pytest.raises(animat.ArenaError, match="recognises no place at the goal") as e:
+        _detour(tmp_path)
+    assert e.value.field == "protocol.goal"
+
+
+@pytest.mark.parametrize("contrast", ["MapBrain", "RandomWalk", "TransitionBrain"])
+def test_a_contrast_that_cannot_be_taught_places_names_protocol_contrast(tmp_path, contrast):
+    # It stopped with an AttributeError (MapBrain) or blamed brain.front_end / motivations.
+    with pytest.raises(animat.ParameterError, match="taught places round the goal") as e:
+        _detour(tmp_path, f"protocol.contrast={contrast}")
+    assert e.value.field == "protocol.contrast"

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import ArenaError, World
+from animat._animat import ArenaError, ParameterError, World
 from animat.config import Protocol, parameter_error
 from animat.experiments.common import grid
 from animat.experiments.paper001.perac import teach
@@ -127,13 +127,38 @@ def _starts(run: Any, world: World, goal: tuple[float, float]) -> list[tuple[flo
     )
 
 
+#: What the contrast is asked to do: PerAc's "turn back and look" places round the goal.
+CONTRAST_INTERFACE = ("learn_place", "motivate", "reset")
+
+
+def _contrast(run: Any, same: dict[str, Any]) -> Any:
+    """The contrast brain, built as `protocol.contrast` names it; a brain that cannot be
+    taught places round the goal is a `ParameterError` naming `protocol.contrast`."""
+    p: DetourProtocol = run.protocol
+    why = "it is taught places round the goal as PerAcBrain is"
+    try:
+        contrast = run.build(p.contrast, **same)
+    except ParameterError as e:
+        raise parameter_error(
+            "protocol.contrast", f"{p.contrast!r} cannot be the contrast ({e}); {why}"
+        ) from None
+    missing = [m for m in CONTRAST_INTERFACE if not callable(getattr(contrast, m, None))]
+    if missing:
+        raise parameter_error(
+            "protocol.contrast",
+            f"{p.contrast!r} has no {', '.join(missing)}; {why}",
+        )
+    return contrast
+
+
 def _goal_place(brain: Any, world: World, goal: tuple[float, float], radius: float, places: int):
     world.teleport(goal[0], goal[1], 0.0)
     place, recognition = brain.recognise(world)
-    if place is None:
+    # The winner of activities all zero is no recognition (the cells' argmax says place 0).
+    if place is None or not recognition > 0:
         e = ArenaError(
             f"protocol.goal: the map recognises no place at the goal {goal} (no landmark seen "
-            "there, or the exploration never came near it)"
+            "there, or the exploration never came near it: see protocol.explore_iterations)"
         )
         e.field = "protocol.goal"
         raise e
@@ -177,7 +202,7 @@ def detour(run: Any) -> dict[str, Any]:
     same = {"motivations": 1}
     if run.config.brain.get("front_end") is not None:
         same["front_end"] = run.config.brain["front_end"]
-    contrast = run.build(p.contrast, **same)
+    contrast = _contrast(run, same)
     pe = contrast.params.get("perac", {})
     radius, places = float(pe.get("radius", 0.35)), int(pe.get("places", 3))
     learned_at = teach(world, contrast, [goal], radius, places)
