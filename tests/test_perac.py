@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
 
 import animat
 from animat.experiments import run
-from animat.experiments.paper001.perac import teach, with_obstacle
+from animat.experiments.paper001.perac import default_goals, teach, with_obstacle
 
 A, B = (1.5, 1.5), (5.5, 5.5)
 
@@ -224,3 +225,30 @@ def test_a_place_past_the_bound_names_the_bound():
     with pytest.raises(animat.ParameterError, match="every place cell is in use") as e:
         brain.learn_place(world, 0, (1.0, 1.0))
     assert e.value.field == "place_cells.max_cells"
+
+
+def test_the_obstacle_wall_fits_the_arena_it_is_put_in():
+    # The protocol's own wall was never clipped: it stuck out of a corridor ("walls[0].from
+    # is outside the arena"), overlapped clutter's pillars ("the pillar overlaps walls[4]",
+    # 2 of 6 clutter seeds) or cut a corridor in two.
+    for seed in (3, 5):
+        arena = animat.arenas.generate("clutter", seed)
+        a, b = default_goals(animat.World(arena))
+        wall = with_obstacle(arena, a, b).to_dict()["walls"][-1]
+        assert 0.3 < np.hypot(*np.subtract(wall["to"], wall["from"])) <= 0.4 * math.dist(a, b)
+    corridor = animat.Arena.from_dict({"arena": {"size": [20.0, 1.0]}, "robot": {}})
+    a, b = (4.4, 0.3), (15.6, 0.7)
+    world = animat.World(with_obstacle(corridor, a, b))
+    assert math.dist(a, b) < world.geodesic_distance(a, b) < math.inf
+    ell = animat.Arena.from_dict(
+        {
+            "arena": {
+                "size": [7.0, 7.0],
+                "outline": [[0, 0], [7, 0], [7, 3], [3, 3], [3, 7], [0, 7]],
+            },
+            "robot": {"start": [1.0, 1.0, 0.0]},
+        }
+    )
+    with pytest.raises(animat.ParameterError, match="midway between the goals") as e:
+        with_obstacle(ell, (1.0, 6.0), (6.0, 1.0))  # the middle, (3.5, 3.5), is off the L
+    assert e.value.field == "protocol.obstacle"

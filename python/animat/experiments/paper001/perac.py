@@ -22,6 +22,7 @@ from pydantic import Field
 
 from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.config import Protocol, parameter_error
+from animat.experiments.common import grid
 from animat.experiments.registry import experiment
 from animat.experiments.trials import (
     GOAL_RADIUS,
@@ -91,26 +92,77 @@ def default_goals(world: World) -> list[tuple[float, float]]:
     ]
 
 
+def _inside(d: dict[str, Any], x: float, y: float, margin: float) -> bool:
+    """Whether (x, y) lies in the room (its outline, or its rectangle) `margin` m from its
+    edge, and `margin` m clear of every pillar."""
+    w, h = d["arena"]["size"]
+    outline = d["arena"].get("outline")
+    poly = np.asarray(outline if outline else [[0, 0], [w, 0], [w, h], [0, h]], float)
+    a, b = poly, np.roll(poly, -1, axis=0)
+    crosses = ((a[:, 1] > y) != (b[:, 1] > y)) & (
+        x
+        < a[:, 0]
+        + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / np.where(b[:, 1] == a[:, 1], 1, b[:, 1] - a[:, 1])
+    )
+    if crosses.sum() % 2 == 0:
+        return False
+    ab = b - a
+    t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / (ab**2).sum(1), 0, 1)
+    edge = np.hypot(a[:, 0] + t * ab[:, 0] - x, a[:, 1] + t * ab[:, 1] - y).min()
+    if edge < margin:
+        return False
+    return all(
+        np.hypot(x - lm["at"][0], y - lm["at"][1]) >= lm.get("radius", 0.1) + margin
+        for lm in d.get("landmarks", [])
+        if lm.get("kind", "pillar") == "pillar"
+    )
+
+
 def with_obstacle(arena: Arena, a: tuple[float, float], b: tuple[float, float]) -> Arena:
     """`arena` with a wall across the segment a–b at its middle, 40 % of |ab| long; the
-    robot starts at a."""
+    robot starts at a. In a room too narrow for it, each half of the wall stops short of
+    the outer wall and of the pillars (ours: the paper's room is open)."""
     d = arena.to_dict()
     mx, my = (a[0] + b[0]) / 2, (a[1] + b[1]) / 2
     vx, vy = b[0] - a[0], b[1] - a[1]
     n = float(np.hypot(vx, vy))
     px, py = -vy / n, vx / n
+    thickness, step = 0.1, 0.02
+    if not _inside(d, mx, my, thickness):
+        raise parameter_error(
+            "protocol.obstacle",
+            f"the wall would stand at ({mx:.2f}, {my:.2f}), midway between the goals, which "
+            "is not clear of the arena's walls and pillars (give obstacle = false, or other "
+            "goals)",
+        )
     half = 0.2 * n
-    d["walls"] = list(d.get("walls", [])) + [
-        {
-            "from": [mx - half * px, my - half * py],
-            "to": [mx + half * px, my + half * py],
-            "color": "#7a4a2a",
-            "thickness": 0.1,
-        }
-    ]
+    reach = []
+    for sign in (-1.0, 1.0):
+        reach.append(0.0)
+        for r in [*np.arange(step, half, step), half]:
+            if not _inside(d, mx + sign * r * px, my + sign * r * py, thickness):
+                break
+            reach[-1] = float(r)
     d["robot"] = {**d["robot"], "start": [float(a[0]), float(a[1]), 0.0]}
     d["arena"] = {**d["arena"], "name": f"{d['arena'].get('name', 'arena')}+obstacle"}
-    return Arena.from_dict(d)
+    walls = list(d.get("walls", []))
+    # A wall that cuts the goals apart (across a corridor) is shortened until it does not.
+    for scale in (1.0, 0.8, 0.6, 0.4):
+        lo, hi = -scale * reach[0], scale * reach[1]
+        wall = {
+            "from": [mx + lo * px, my + lo * py],
+            "to": [mx + hi * px, my + hi * py],
+            "color": "#7a4a2a",
+            "thickness": thickness,
+        }
+        out = Arena.from_dict({**d, "walls": [*walls, wall]})
+        if np.isfinite(World(out).geodesic_distance(a, b, resolution=grid(out, 0.05))):
+            return out
+    raise parameter_error(
+        "protocol.obstacle",
+        f"every wall across the way at ({mx:.2f}, {my:.2f}) cuts the goals apart in this "
+        "arena (give obstacle = false, or other goals)",
+    )
 
 
 def teach(
