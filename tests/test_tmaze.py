@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+import animat
 from animat import Arena, ArenaError
 from animat.cli import main
 from animat.experiments import run
@@ -56,3 +57,17 @@ def test_cli_run_folder(tmp_path) -> None:
     summary = json.loads((out / "summary.json").read_text())
     assert summary["experiment"] == "t-maze" and summary["arena"] == "t-maze"
     assert (out / "config.toml").exists() and (out / "figures" / "crossings.png").exists()
+
+
+def test_a_water_zone_whose_centre_is_too_near_a_wall_is_still_an_arm_end():
+    # Its centre's cell is not free for the body; the arm was read as missing ("water zones
+    # within 0.00 m of the food").
+    d = animat.Arena.preset("t-maze").to_dict()
+    d["zones"][3]["at"] = [5.95, 3.7]  # 0.05 m from the east wall, radius 0.3
+    maze = arms(animat.Arena.from_dict(d))
+    assert maze.both == "left" and maze.ends["right"] == (5.95, 3.7)
+    assert maze.arm_of(5.7, 3.7) == "right" and maze.arm_of(0.45, 3.8) == "left"
+    d["zones"][3].update(at=[5.98, 3.7], radius=0.05)  # no free cell in it at all
+    del d["zones"][2]  # nor the water beside the food
+    with pytest.raises(animat.ArenaError, match="water zone the robot can reach"):
+        arms(animat.Arena.from_dict(d))

@@ -79,7 +79,14 @@ def _zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
     large arena, as fine as the world's grid bound allows."""
     resolution = grid(arena, finest)
     free = World(arena).free_space(resolution=resolution)
-    ny, nx = free.shape
+    return bool(np.any(free & zone_mask(zone, free.shape, resolution)))
+
+
+def zone_mask(zone: dict, shape: tuple[int, int], resolution: float) -> np.ndarray:
+    """The cells of a grid (`shape`, laid out as `World.distance_field`) whose centres lie
+    in `zone` (a disc of `radius` or a rectangle of `size` centred at `at`); a zone smaller
+    than a cell has the cell under its centre."""
+    ny, nx = shape
     xs = (np.arange(nx) + 0.5) * resolution - zone["at"][0]
     ys = (np.arange(ny) + 0.5) * resolution - zone["at"][1]
     dx, dy = np.meshgrid(xs, ys)
@@ -87,13 +94,10 @@ def _zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
         inside = dx * dx + dy * dy <= zone["radius"] ** 2
     else:
         inside = (np.abs(dx) <= zone["size"][0] / 2) & (np.abs(dy) <= zone["size"][1] / 2)
-    # A zone smaller than a cell: the cell under its centre.
-    return bool(np.any(free & inside)) or bool(
-        free[
-            min(int(zone["at"][1] / resolution), ny - 1),
-            min(int(zone["at"][0] / resolution), nx - 1),
-        ]
-    )
+    i = min(max(int(zone["at"][1] / resolution), 0), ny - 1)
+    j = min(max(int(zone["at"][0] / resolution), 0), nx - 1)
+    inside[i, j] = True
+    return inside
 
 
 def require_landmarks(arena: Arena, front_end: str | None) -> None:

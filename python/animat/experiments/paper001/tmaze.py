@@ -32,6 +32,7 @@ from animat.config import Protocol
 from animat.experiments.paper001 import figures
 from animat.experiments.paper001.life import NEEDS, animat, live, require, thresholds
 from animat.experiments.registry import experiment
+from animat.experiments.trials import zone_mask
 
 __all__ = ["Arms", "TMazeProtocol", "arms", "crossings", "tmaze"]
 
@@ -92,14 +93,21 @@ def arms(arena: Arena, fraction: float = 0.8) -> Arms:
     from_food = world.distance_field(food, resolution=RESOLUTION)
 
     def far(i: int) -> float:
-        x, y = zones[i]["at"]
-        rows, cols = from_food.shape
-        v = from_food[min(int(y / RESOLUTION), rows - 1), min(int(x / RESOLUTION), cols - 1)]
-        return float(v) if np.isfinite(v) else -1.0
+        # The zone's nearest reachable cell: its centre may lie too near a wall for the body.
+        v = from_food[zone_mask(zones[i], from_food.shape, RESOLUTION)]
+        v = v[np.isfinite(v)]
+        return float(v.min()) if len(v) else -1.0
 
     other_i = max(kinds["water"], key=far)
     other = tuple(zones[other_i]["at"])
     gap = far(other_i)
+    if gap < 0:
+        e = ArenaError(
+            f"arena: t-maze needs a water zone the robot can reach; in {arena.name!r} no "
+            "water zone covers free space reachable from the food"
+        )
+        e.field = "arena"
+        raise e
     if gap <= 1.0:
         e = ArenaError(
             "arena: t-maze needs a water zone in the other arm, away from the food; the "
