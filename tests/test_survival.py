@@ -224,3 +224,19 @@ def test_corrupted_saves_are_refused_by_path() -> None:
     with pytest.raises(ParameterError) as e:
         SurvivalBrain.from_json(json.dumps(doc))
     assert e.value.field == "map.map.links"
+
+
+def test_a_source_the_robot_cannot_reach_is_an_arena_error(tmp_path):
+    # The life ran blind for its hours (the food never found), where homing refused.
+    d = Arena.preset("survival").to_dict()
+    d["zones"][2].update(at=[6.97, 4.97], radius=0.05)  # in the corner, under the wall
+    path = tmp_path / "corner.toml"
+    path.write_text(Arena.from_dict(d).to_toml())
+    with pytest.raises(ArenaError, match="needs a food zone the robot can reach"):
+        run("survival", arena=str(path), protocol={"hours": 0.01}, seed=0)
+
+
+def test_the_exploration_stops_at_explore_max_s():
+    # It ran in whole bouts of 100 s: 200 s for explore_max_s = 120.
+    s = run("survival", protocol={"hours": 0.01, "explore_s": 30, "explore_max_s": 50}, seed=0)
+    assert 30 <= s["survival.explore_s"] <= 50

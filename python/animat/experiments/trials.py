@@ -23,6 +23,8 @@ __all__ = [
     "resolve_goal",
     "run_trials",
     "summarize",
+    "zone_mask",
+    "zone_reachable",
 ]
 
 #: A goal counts as reached when the robot's centre is this close to it (m), unless the
@@ -49,7 +51,7 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
         ]
         if chosen:
             z = chosen[0]
-            if not _zone_reachable(arena, z):
+            if not zone_reachable(arena, z):
                 raise _arena_error(
                     field,
                     f"the zone {goal!r} at ({z['at'][0]:g}, {z['at'][1]:g}) covers no free space "
@@ -73,7 +75,7 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
     return (x, y)
 
 
-def _zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
+def zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
     """Whether some free space reachable from the robot's start lies in `zone` (a disc of
     `radius` or a rectangle of `size`, centred at `at`), on a grid of `finest` m or, in a
     large arena, as fine as the world's grid bound allows."""

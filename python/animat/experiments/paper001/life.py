@@ -18,6 +18,7 @@ from pydantic import Field
 
 from animat._animat import Arena, ArenaError
 from animat.config import Protocol, parameter_error
+from animat.experiments.trials import zone_reachable
 
 __all__ = [
     "MODES",
@@ -90,6 +91,16 @@ def require(arena: Arena, kinds: Sequence[str], experiment: str) -> dict[str, li
         )
         e.field = "arena"
         raise e
+    zones = arena.to_dict().get("zones", [])
+    for k in kinds:
+        # A source the robot cannot stand in is never found: the life would run blind.
+        if k != "danger" and not any(zone_reachable(arena, zones[i]) for i in found[k]):
+            e = ArenaError(
+                f"arena: {experiment} needs a {k} zone the robot can reach; every {k} zone "
+                f"of {arena.name!r} covers no free space reachable from the robot's start"
+            )
+            e.field = "arena"
+            raise e
     return found
 
 
@@ -189,11 +200,14 @@ def live(
     brain.set_living(False)
     explored = 0
     xs, ps = [], []
-    n = max(1, int(round(100.0 / dt)))
-    with run.progress.phase(f"{label}explore", int(round(explore_max_s / dt))) as update:
-        while explored * dt < explore_max_s:
-            if explored * dt >= explore_s and all(brain.goals[k] for k in wanted):
+    least, most = int(round(explore_s / dt)), int(round(explore_max_s / dt))
+    with run.progress.phase(f"{label}explore", most) as update:
+        while explored < most:
+            if explored >= least and all(brain.goals[k] for k in wanted):
                 break
+            # Bouts of 100 s, the last one cut at explore_s and at explore_max_s.
+            bound = least if explored < least else most
+            n = min(max(1, int(round(100.0 / dt))), bound - explored)
             tr = run.simulate(world, brain, n, phase="")
             explored += n
             xs.append(tr.pose[:, :2])

@@ -44,7 +44,7 @@ class TMazeProtocol(Protocol):
 
     hours: float = Field(3.0, gt=0, le=1000, description="the life after the exploration (h)")
     explore_s: float = Field(
-        120.0,
+        200.0,
         ge=0,
         le=10**6,
         description="the first exploration with the needs held (s of simulated time)",
