@@ -150,3 +150,26 @@ def test_nan_and_infinity_are_not_finite_numbers(sets, field):
     with pytest.raises(animat.ParameterError, match="must be a finite number") as e:
         configure("explore", sets=sets)
     assert e.value.field == field
+
+
+def test_a_run_on_an_arena_file_repeats_from_its_folder_anywhere(tmp_path, monkeypatch):
+    # config.toml named the arena as given, relative to where the run was started, so
+    # `--config RUN/config.toml` failed from anywhere else (and followed later edits).
+    src = tmp_path / "src"
+    (src / "arenas").mkdir(parents=True)
+    (src / "arenas" / "room.toml").write_text(animat.Arena.preset("open-field").to_toml())
+    monkeypatch.chdir(src)
+    first = tmp_path / "first"
+    args = ["run", "explore", "--arena", "arenas/room.toml", "--steps", "300"]
+    assert main([*args, "--seed", "2", "--out", str(first), "--quiet"]) == 0
+    assert tomllib.loads((first / "config.toml").read_text())["arena"] == "arena.toml"
+    (src / "arenas" / "room.toml").write_text("not an arena")  # the source changes
+    monkeypatch.chdir(tmp_path)
+    again = tmp_path / "again"
+    assert (
+        main(["run", "--config", str(first / "config.toml"), "--out", str(again), "--quiet"]) == 0
+    )
+    a, b = (json.loads((p / "summary.json").read_text()) for p in (first, again))
+    strip = lambda s: {k: v for k, v in s.items() if not k.startswith("timing.")}  # noqa: E731
+    assert strip(a) == strip(b)
+    assert (first / "arena.toml").read_text() == (again / "arena.toml").read_text()

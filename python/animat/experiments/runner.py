@@ -42,6 +42,30 @@ def _experiment(name: Any) -> Experiment:
     return EXPERIMENTS[name]
 
 
+def _beside(given: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """A configuration file's arena file, read beside the file when it is there: a run
+    folder's `config.toml` names its own `arena.toml`, wherever the run is repeated from."""
+    arena = given.get("arena")
+    if (
+        isinstance(arena, str)
+        and not arena.startswith("generated:")
+        and not Path(arena).is_absolute()
+    ):
+        if (folder / arena).is_file():
+            return {**given, "arena": str(folder / arena)}
+    return given
+
+
+def _as_saved(cfg: Config[Any]) -> Config[Any]:
+    """The configuration a run folder keeps: an arena read from a file is the folder's
+    own copy, `arena.toml` (the source may move or change; presets and generated arenas
+    are named, as they are rebuilt bit for bit)."""
+    text = str(cfg.arena)
+    if not text.startswith("generated:") and Path(text).is_file():
+        return cfg.model_copy(update={"arena": "arena.toml"})
+    return cfg
+
+
 def configure(
     experiment: str | None = None,
     *,
@@ -64,6 +88,8 @@ def configure(
     given: dict[str, Any] = {}
     if config is not None:
         given = load_toml(config) if isinstance(config, (str, Path)) else dict(config)
+        if isinstance(config, (str, Path)):
+            given = _beside(given, Path(config).parent)
     given = merge(given, keywords)
     for item in sets:
         path, eq, text = item.partition("=")
@@ -265,7 +291,7 @@ def run(
     try:
         summary = r.experiment.body(r)
         if r.folder is not None:
-            r.folder.write_text("config.toml", dumps(cfg))
+            r.folder.write_text("config.toml", dumps(_as_saved(cfg)))
             r.folder.write_text("arena.toml", r.arena.to_toml())
             r.folder.write_json("summary.json", summary)
     except BaseException:
