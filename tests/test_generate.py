@@ -426,3 +426,10 @@ def test_show_draws_a_generated_arena(tmp_path):
 def test_presets_are_only_the_toml_files():
     assert "generate" not in animat.presets()
     assert {"open-field", "two-rooms", "t-maze"} <= set(animat.presets())
+
+
+def test_a_bad_generated_arena_in_a_run_names_its_keyword():
+    # The run named only `arena`, dropping which keyword of the spec was wrong.
+    with pytest.raises(animat.ParameterError, match=r"^arena: cell: corridors") as e:
+        animat.run("explore", arena="generated:maze:5:cell=0.6,robot_radius=0.25")
+    assert e.value.field == "arena"

@@ -122,9 +122,10 @@ def configure(
     try:
         resolve_arena(cfg.arena)
     except ParameterError as e:
-        # Named `arena` here, whatever the inner field (`name`, `arena`) was.
+        # Named `arena` here; the inner field stays in the message where it says more
+        # (a generated arena's keyword, `cell`), not where it repeats it (`name`, `arena`).
         message, field = str(e), getattr(e, "field", None)
-        if field and message.startswith(f"{field}: "):
+        if field in ("name", "arena") and message.startswith(f"{field}: "):
             message = message[len(field) + 2 :]
         raise parameter_error("arena", message) from None
     return cfg.model_copy(update={"brain": brain})
