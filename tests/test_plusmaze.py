@@ -333,3 +333,25 @@ def test_a_network_file_that_is_not_there_is_a_parameter_error_naming_network():
         with pytest.raises(animat.ParameterError) as e:
             animat.HippocampusBrain(network=network)
         assert e.value.field == "network" and "No such file" in str(e.value)
+
+
+def test_a_platform_in_the_intersection_is_an_arena_error():
+    # Was `KeyError: None`: the platform's arm was looked up by position, and none is
+    # within 0.5 m of the arms' centroid. The robot feels the platform only at an arm's
+    # end, so one in the intersection could never be found.
+    d = animat.Arena.preset("plus-maze-front").to_dict()
+    for at in ([3.0, 3.0], [2.4, 3.1]):
+        d["zones"][0]["at"] = at
+        with pytest.raises(ArenaError) as e:
+            plusmaze(arena=animat.Arena.from_dict(d), trials=3, switch_every=0, probe=False)
+        assert e.value.field == "arena.zones[0]" and "intersection" in str(e.value)
+
+
+def test_a_maze_with_arms_shorter_than_half_a_metre_runs():
+    # Was `KeyError: None`: the platform and the arms' ends all lie within 0.5 m of the
+    # centre. The platform's arm is its nearest by direction (as `Maze.of` takes it).
+    arena = plus_maze(arm_length=0.4)
+    assert Maze.of(arena).platform_arm == "west"
+    s = plusmaze(arena=arena, trials=3, switch_every=0, seed=0, probe=False)
+    assert s["plusmaze.goals"] == ["west"] * 3
+    assert all(c in ("east", "north", "west", "south") for c in s["plusmaze.choices"])

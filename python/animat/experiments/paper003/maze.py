@@ -46,11 +46,16 @@ class Maze:
     offset: tuple[float, float]
     """The platform's centre relative to the start of its own arm, along and across the
     arm (m): where it is put on another arm."""
+    platform_arm: str
+    """The platform's own arm: the one whose direction from the intersection is nearest
+    to the platform's."""
 
     @staticmethod
     def of(arena: Arena) -> Maze:
         """The maze of `arena`; an arena without `arm` zones (two at least) or without a
-        `platform` zone is an `ArenaError` saying what is missing."""
+        `platform` zone is an `ArenaError` saying what is missing, and so is a platform
+        in the intersection (nearer the arms' centroid than half the way to its arm's
+        zone: the brain feels it only at an arm's end)."""
         zones = arena.to_dict().get("zones", [])
         have = ", ".join(sorted({z["kind"] for z in zones})) or "none"
         arms_z = [(k, z) for k, z in enumerate(zones) if z["kind"] == "arm"]
@@ -87,11 +92,21 @@ class Maze:
         k = platforms[0]
         px, py = zones[k]["at"]
         own = min(arms, key=lambda a: _angle(a.heading, _direction((cx, cy), (px, py))))
+        out, reach = math.hypot(px - cx, py - cy), math.hypot(own.at[0] - cx, own.at[1] - cy)
+        if out < reach / 2:
+            raise arena_error(
+                f"arena.zones[{k}]",
+                f"the platform {zones[k].get('name') or 'zone'!r} of {arena.name!r} at "
+                f"({px:g}, {py:g}) lies in the intersection ({out:.2f} m from the arms' "
+                f"centroid ({cx:g}, {cy:g}), its nearest arm {own.name!r} ends {reach:.2f} m "
+                "from it); plus-maze's robot feels the platform at an arm's end: put it in "
+                "the outer half of an arm",
+            )
         h = math.radians(own.heading)
         dx, dy = px - own.at[0], py - own.at[1]
         along = dx * math.cos(h) + dy * math.sin(h)
         across = -dx * math.sin(h) + dy * math.cos(h)
-        return Maze(arena, arms, (cx, cy), k, (along, across))
+        return Maze(arena, arms, (cx, cy), k, (along, across), own.name)
 
     def arm(self, name: str) -> Arm:
         """The arm called `name`."""
@@ -100,9 +115,15 @@ class Maze:
                 return a
         raise KeyError(name)
 
-    def arm_at(self, x: float, y: float, inner: float = 0.5) -> str | None:
+    def arm_at(self, x: float, y: float, inner: float | None = None) -> str | None:
         """The arm whose direction is nearest to (x, y), None within `inner` m of the
-        centre (the intersection)."""
+        centre (the intersection; by default 0.5 m, or a quarter of the way to the nearest
+        arm's zone in a maze with arms too short for that: its robot stops at an arm's
+        end wall nearer the centre)."""
+        if inner is None:
+            cx, cy = self.centre
+            near = min(math.hypot(a.at[0] - cx, a.at[1] - cy) for a in self.arms)
+            inner = min(0.5, near / 4)
         if math.hypot(x - self.centre[0], y - self.centre[1]) <= inner:
             return None
         d = _direction(self.centre, (x, y))

@@ -61,7 +61,7 @@ class PlusMazeProtocol(Protocol):
 def _order(maze: Maze) -> list[str]:
     """The arms in the goal's order: the platform's own arm first, then by compass word
     (west, east, north, south), then the rest."""
-    own = maze.arm_at(*maze.arena.to_dict()["zones"][maze.platform]["at"])
+    own = maze.platform_arm
     names = [a.name for a in maze.arms]
     ranked = sorted(
         names,
