@@ -355,3 +355,14 @@ def test_a_maze_with_arms_shorter_than_half_a_metre_runs():
     s = plusmaze(arena=arena, trials=3, switch_every=0, seed=0, probe=False)
     assert s["plusmaze.goals"] == ["west"] * 3
     assert all(c in ("east", "north", "west", "south") for c in s["plusmaze.choices"])
+
+
+def test_no_recovery_is_scored_when_the_goal_never_moves():
+    # Six trials and switch_every 4: each position is kept four trials at least, so the
+    # goal stays west; trials 5 and 6 were scored as after a switch that never happened.
+    s = plusmaze(trials=6, switch_every=4, seed=0, probe=False)
+    assert s["plusmaze.goals"] == ["west"] * 6
+    assert s["plusmaze.trials_to_recover"] is None
+    same = plusmaze(trials=6, switch_every=0, seed=0, probe=False)
+    for key in ("trials_to_first_find", "accuracy_after_find", "found", "choices"):
+        assert s[f"plusmaze.{key}"] == same[f"plusmaze.{key}"], key

@@ -15,7 +15,9 @@ preset, as trial 1 of Fig. 10); each next one at a random arm other than the goa
 every `switch_every` trials through the arms in the order west, east, north, south
 (an arena's other arms after those), each position kept for at least `switch_every`
 trials (the last takes the remainder): ten trials and 4 give Fig. 10's west × 4, then
-east × 6. After the trials, a probe without learning: the close view at each arm's end
+east × 6; fewer than twice `switch_every` trials keep the goal on its first arm (then
+every trial is scored as before the switch and `trials_to_recover` is None). After the
+trials, a probe without learning: the close view at each arm's end
 (Fig. 6) and the intersection view towards each arm (Fig. 7), their CA1 patterns and
 correlations (Fig. 8).
 """
@@ -45,7 +47,13 @@ class PlusMazeProtocol(Protocol):
 
     trials: int = Field(10, gt=0, le=10_000, description="goal-hunting trials")
     switch_every: int = Field(
-        4, ge=0, le=10_000, description="trials between moves of the goal (0: it never moves)"
+        4,
+        ge=0,
+        le=10_000,
+        description=(
+            "trials between moves of the goal (0: it never moves; each position is kept "
+            "this long, so it moves only when trials >= 2 x switch_every)"
+        ),
     )
     trial_timeout_s: float = Field(
         120.0,
@@ -157,8 +165,9 @@ def plusmaze(run: Any) -> dict[str, Any]:
             )
             update(t + 1)
 
-    # Scores: before the first switch, and after it.
-    first_phase = p.trials if p.switch_every == 0 else min(p.switch_every, p.trials)
+    # Scores: before the first switch, and after it (none: every trial is before it,
+    # and there is nothing to recover from).
+    first_phase = next((t for t, g in enumerate(goals) if g != goals[0]), p.trials)
     pre = results[:first_phase]
     first = next((r["trial"] for r in pre if r["found"]), None)
     after = [r["found"] for r in pre if first is not None and r["trial"] > first]
