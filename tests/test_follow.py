@@ -355,3 +355,59 @@ def test_a_brain_for_another_ceiling_image_is_refused_when_the_run_starts():
     with pytest.raises(animat.ParameterError, match="640 × 480") as e:
         animat.simulate(w, animat.FollowPersonBrain((10, 10)), 5)
     assert e.value.field == "image_size"
+
+
+def _room(name, size, robot, person, outline=None):
+    """A bare room with the robot's sonars, a person and a ceiling camera."""
+    d = (
+        animat.ArenaBuilder(name, size=size)
+        .robot(start=robot, range=[{"name": "sonar", "angles": [20.0, -20.0], "max_range": 0.8}])
+        .to_dict()
+    )
+    if outline is not None:
+        d["arena"]["outline"] = outline
+    return _with(d, person={"start": person}, ceiling_camera=CAMERA)
+
+
+def test_the_box_lies_in_an_l_shaped_room():
+    # The arena's centre (2, 1.5) lies in the cut-out: the box went there, outside the
+    # room, and the obstacle phase had no obstacle. Now: the nearest place that fits.
+    from animat.experiments.paper002.follow_person import FollowPersonProtocol, _box
+
+    outline = [[0, 0], [4, 0], [4, 1], [1.5, 1], [1.5, 3], [0, 3]]
+    arena = _room("l-room", (4.0, 3.0), (3.2, 0.5, 180.0), [0.7, 2.2], outline)
+    box = _box(animat.World(arena), FollowPersonProtocol())
+    for x, y in (box["start"], box["end"]):
+        assert 0 < x < 1.5 and 0 < y < 3, box
+    assert box["end"][1] - box["start"][1] == pytest.approx(1.6)
+    s = follow_person(arena=arena, mapping_s=30.0, trials=1, timeout_s=10.0)
+    assert "approach_obstacle.success_rate" in s
+    # The preset's box is where it was.
+    box = _box(animat.World(animat.Arena.preset("follow-person")), FollowPersonProtocol())
+    assert (box["start"], box["end"]) == ((3.0, 1.7), (3.0, 3.3))
+
+
+def test_a_box_that_does_not_fit_names_its_option():
+    # Were "start: (...) is outside the arena" (add_obstacle's argument), or blamed
+    # obstacle_centre for a box too long; now before the mapping.
+    corridor = _room("corridor", (10.0, 1.5), (1.0, 0.75, 0.0), [8.0, 0.75])
+    cases = [
+        (dict(arena=corridor), animat.ArenaError, "protocol.obstacle_length"),
+        (
+            dict(arena=corridor, obstacle_length=1.6),
+            animat.ParameterError,
+            "protocol.obstacle_length",
+        ),
+        (dict(obstacle_length=30.0), animat.ParameterError, "protocol.obstacle_length"),
+        (dict(obstacle_centre=[0.3, 0.3]), animat.ParameterError, "protocol.obstacle_centre"),
+        (
+            dict(obstacle_centre=[3.0, 4.5]),
+            animat.ParameterError,
+            "protocol.obstacle_length",
+        ),
+    ]
+    for kwargs, kind, field in cases:
+        with pytest.raises(kind) as e:
+            follow_person(mapping_s=600.0, trials=1, **kwargs)
+        assert e.value.field == field, (kwargs, e.value)
+    assert "at most 0.70 m fits" in str(e.value) and "(3, 4.5)" in str(e.value)

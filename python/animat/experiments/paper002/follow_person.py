@@ -11,9 +11,10 @@ robot-only sofa and coffee table, two chest sonars) a `FollowPersonBrain`:
    path (`trials.draw_starts` over the track) and walks to them on the map; success
    within `reach_m` of the person's centre before `timeout_s` (Fig. 4);
 3. obstacle: a low box is put across the middle of the arena (centred on the arena's
-   centre, along its shorter side, or at `obstacle_centre`) with `World.add_obstacle`,
-   and the same trials are run again; the sonars lower the followed links' c_ij and the
-   reflex turns the robot (Fig. 5).
+   centre, along its shorter side, or at `obstacle_centre`; where it does not fit at
+   the arena's centre, as in an L-shaped room, at the nearest place where it does) with
+   `World.add_obstacle`, and the same trials are run again; the sonars lower the
+   followed links' c_ij and the reflex turns the robot (Fig. 5).
 
 Summary: the map's size and quantization error (px: the root of the mean squared
 distance from the person's true positions, projected by the camera, to the nearest
@@ -67,7 +68,11 @@ class FollowPersonProtocol(Protocol):
         True, description="after the approach trials, add the box and run them again"
     )
     obstacle_centre: tuple[float, float] | None = Field(
-        None, description="the box's centre (x, y in m; default: the arena's centre)"
+        None,
+        description=(
+            "the box's centre (x, y in m; default: the arena's centre, or the nearest place"
+            " to it where the box fits in the free space)"
+        ),
     )
     obstacle_length: float = Field(1.6, gt=0, le=100, description="the box's length (m)")
     obstacle_thickness: float = Field(0.3, gt=0, le=10, description="the box's thickness (m)")
@@ -226,22 +231,84 @@ def heading_errors(world: World, trace: Any, person: tuple[float, float]) -> np.
 
 
 def _box(world: World, p: FollowPersonProtocol) -> dict[str, Any]:
-    """The obstacle: centred on `obstacle_centre` or the arena's centre, along the
-    arena's shorter side."""
+    """The obstacle: `obstacle_length` m along the arena's shorter side, centred on
+    `obstacle_centre` or by default on the arena's centre, or where a box that long does
+    not fit there (an L-shaped outline, furniture in the middle) the nearest place to it
+    where it does. All of it lies in the free space the robot reaches (the person
+    apart); a box that cannot is a `ParameterError` naming the option to change (an
+    `ArenaError` when the options are the defaults)."""
     w, h = world.arena.to_dict()["arena"]["size"]
-    cx, cy = p.obstacle_centre if p.obstacle_centre is not None else (w / 2, h / 2)
+    given = p.obstacle_centre is not None
+    cx, cy = p.obstacle_centre if given else (w / 2, h / 2)
     if not (0 < cx < w and 0 < cy < h):
         raise parameter_error(
             "protocol.obstacle_centre", f"({cx}, {cy}) is outside the arena ({w} × {h} m)"
         )
     half = p.obstacle_length / 2
-    if w >= h:  # the long axis is x: the box runs along y, across it
-        start, end = (cx, cy - half), (cx, cy + half)
-    else:
-        start, end = (cx - half, cy), (cx + half, cy)
+    axis = np.array([0.0, 1.0] if w >= h else [1.0, 0.0])  # across the long axis
+    r = grid(world, 0.05)
+    free = np.isfinite(world.distance_field(tuple(world.pose[:2]), resolution=r))
+    k = int(np.ceil(half / r))
+    steps = np.linspace(-half, half, 2 * k + 1)
+
+    def inside(points: np.ndarray) -> np.ndarray:
+        i, j = np.floor(points[:, 1] / r).astype(int), np.floor(points[:, 0] / r).astype(int)
+        ok = (i >= 0) & (i < free.shape[0]) & (j >= 0) & (j < free.shape[1])
+        out = np.zeros(len(points), bool)
+        out[ok] = free[i[ok], j[ok]]
+        return out
+
+    centre = np.array([cx, cy])
+    along = inside(centre + steps[:, None] * axis)
+    if along.all():
+        return _box_at(centre, axis, half, p)
+    where = f"({cx:g}, {cy:g})"
+    side = "y" if axis[1] else "x"
+    if given and not along[k]:
+        raise parameter_error(
+            "protocol.obstacle_centre",
+            f"{where} is not in the free space the robot reaches (outside the arena's "
+            "outline, in a wall or furniture, or sealed off)",
+        )
+    fits = 0.0
+    if along[k]:  # the longest box centred here: to the nearest blocked sample either way
+        nearest = int(np.min(np.abs(np.flatnonzero(~along) - k)))
+        fits = 2 * (nearest - 1) * half / k
+    room = f"at most {fits:.2f} m fits at {where}" if fits else f"{where} is not in it"
+    if given:
+        raise parameter_error(
+            "protocol.obstacle_length",
+            f"a box {p.obstacle_length:g} m long along {side} centred on {where} leaves the "
+            f"free space the robot reaches ({room}); shorten it or move "
+            "protocol.obstacle_centre",
+        )
+    # The default place fails: the nearest cell to the arena's centre where the box fits
+    # (the cells within `k` of it along the axis all free).
+    cells = free if axis[1] else free.T  # rows along the axis
+    run = np.cumsum(np.pad(cells, ((k + 1, k), (0, 0))).astype(np.int64), axis=0)
+    n = 2 * k + 1
+    ok = (run[n:] - run[:-n]) == n
+    rows, cols = np.nonzero(ok if axis[1] else ok.T)
+    if len(rows):
+        xs, ys = (cols + 0.5) * r, (rows + 0.5) * r
+        best = int(np.argmin((xs - cx) ** 2 + (ys - cy) ** 2))
+        return _box_at(np.array([xs[best], ys[best]]), axis, half, p)
+    error = parameter_error if "obstacle_length" in p.model_fields_set else arena_error
+    raise error(
+        "protocol.obstacle_length",
+        f"a box {p.obstacle_length:g} m long along {side} (across the arena's longer side) "
+        f"fits nowhere in the free space the robot reaches in {world.arena.name!r} (at the "
+        f"arena's centre: {room}); shorten it, or set protocol.obstacle = false",
+    )
+
+
+def _box_at(
+    centre: np.ndarray, axis: np.ndarray, half: float, p: FollowPersonProtocol
+) -> dict[str, Any]:
+    start, end = centre - half * axis, centre + half * axis
     return {
-        "start": start,
-        "end": end,
+        "start": (float(start[0]), float(start[1])),
+        "end": (float(end[0]), float(end[1])),
         "thickness": p.obstacle_thickness,
         "height": p.obstacle_height,
     }
@@ -307,6 +374,7 @@ def follow_person(run: Any) -> dict[str, Any]:
     world = run.world()
     _needs(world, run.arena)
     brain = _brain(run, world)
+    box = _box(world, p) if p.obstacle else None  # a box that does not fit: before mapping
     world.set_person_walking()
     map_steps = int(round(p.mapping_s / world.dt))
     snaps, track, map_wall = _mapping(run, world, brain, map_steps, moments=5)
@@ -322,7 +390,6 @@ def follow_person(run: Any) -> dict[str, Any]:
     rate, ratio = _rates(results)
     o_results: list[dict[str, Any]] = []
     o_traces: list[Any] = []
-    box = _box(world, p) if p.obstacle else None
     if box is not None:
         _add_obstacle(world, box, track, p.reach_m)
         o_plan = [{"person": list(q["person"]), "start": list(q["start"])} for q in plan]
