@@ -411,3 +411,14 @@ def test_a_box_that_does_not_fit_names_its_option():
             follow_person(mapping_s=600.0, trials=1, **kwargs)
         assert e.value.field == field, (kwargs, e.value)
     assert "at most 0.70 m fits" in str(e.value) and "(3, 4.5)" in str(e.value)
+
+
+def test_a_reach_the_robot_cannot_come_within_is_refused():
+    # The robot's centre comes no nearer the person's than 0.25 + 0.15 m: reach_m 0.3
+    # timed every trial out in silence.
+    for reach in (0.3, 0.4):
+        with pytest.raises(animat.ParameterError) as e:
+            follow_person(mapping_s=600.0, trials=1, reach_m=reach)
+        assert e.value.field == "protocol.reach_m" and "0.4 m" in str(e.value), e.value
+    s = follow_person(mapping_s=20.0, trials=1, timeout_s=5.0, reach_m=0.45, obstacle=False)
+    assert s["approach.trials"] == 1

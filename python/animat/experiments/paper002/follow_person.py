@@ -56,7 +56,12 @@ class FollowPersonProtocol(Protocol):
         240.0, gt=0, le=86_400, description="the longest approach trial (simulated s)"
     )
     reach_m: float = Field(
-        0.5, gt=0, le=10, description="success: the robot's centre this near the person's (m)"
+        0.5,
+        gt=0,
+        le=10,
+        description=(
+            "success: the robot's centre this near the person's (m; more than their radii together)"
+        ),
     )
     min_separation_m: float = Field(
         1.5,
@@ -103,6 +108,19 @@ def _needs(world: World, arena: Any) -> None:
             f"the robot of {arena.name!r} has no range fan named 'sonar' (its fans: "
             f"{', '.join(str(f) for f in fans) or 'the default IR ring'}); the sonar "
             "interaction of paper 002 reads it",
+        )
+
+
+def _check_reach(arena: Any, reach: float) -> None:
+    """`reach_m` beyond the robot's and the person's radii (their centres come no closer)."""
+    d = arena.to_dict()
+    person, robot = float(d["person"]["radius"]), float(d["robot"]["radius"])
+    if reach <= person + robot:
+        raise parameter_error(
+            "protocol.reach_m",
+            f"must exceed the person's radius plus the robot's ({person:g} + {robot:g} = "
+            f"{person + robot:g} m in {arena.name!r}: their centres come no closer), got "
+            f"{reach:g}",
         )
 
 
@@ -373,6 +391,7 @@ def follow_person(run: Any) -> dict[str, Any]:
     t0 = time.perf_counter()
     world = run.world()
     _needs(world, run.arena)
+    _check_reach(run.arena, p.reach_m)
     brain = _brain(run, world)
     box = _box(world, p) if p.obstacle else None  # a box that does not fit: before mapping
     world.set_person_walking()
