@@ -422,3 +422,21 @@ def test_a_reach_the_robot_cannot_come_within_is_refused():
         assert e.value.field == "protocol.reach_m" and "0.4 m" in str(e.value), e.value
     s = follow_person(mapping_s=20.0, trials=1, timeout_s=5.0, reach_m=0.45, obstacle=False)
     assert s["approach.trials"] == 1
+
+
+def test_the_person_s_mode_in_the_arena_is_documented_as_replaced(capsys):
+    # The experiment makes the person walk while mapping and stand in the trials, so an
+    # arena's `mode = "scripted"` and its points were dropped without a word.
+    from animat.cli import main
+    from animat.experiments.registry import EXPERIMENTS
+
+    assert "scripted person's points are not followed" in EXPERIMENTS["follow-person"].needs
+    with pytest.raises(SystemExit):
+        main(["run", "follow-person", "--help"])
+    assert "whatever its mode in the arena" in " ".join(capsys.readouterr().out.split())
+    arena = _room("scripted", (4.0, 3.0), (3.2, 1.5, 180.0), [1.0, 1.0])
+    d = arena.to_dict()
+    d["person"].update(mode="scripted", points=[[1.0, 1.0], [1.5, 1.0]])
+    arena = animat.Arena.from_dict(d)
+    s = follow_person(arena=arena, mapping_s=20.0, trials=1, timeout_s=5.0, obstacle=False)
+    assert s["approach.trials"] == 1

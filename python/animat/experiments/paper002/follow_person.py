@@ -5,7 +5,9 @@ In an arena with a person, a ceiling camera and the robot's sonars (the preset
 robot-only sofa and coffee table, two chest sonars) a `FollowPersonBrain`:
 
 1. mapping: the person walks to random way-points for `mapping_s` seconds while the
-   robot stands; the GNG grows from the person's particle cloud (Fig. 3);
+   robot stands (whatever the arena's `[person] mode`: the experiment moves the person,
+   as it does the robot; a `scripted` person's points are not followed); the GNG grows
+   from the person's particle cloud (Fig. 3);
 2. approach: in each of `trials` trials the person stands at a point of its mapping
    track and the robot starts at least `min_separation_m` away along the shortest free
    path (`trials.draw_starts` over the track) and walks to them on the map; success
@@ -371,8 +373,10 @@ def _brain(run: Any, world: World) -> Any:
     brain="FollowPersonBrain",
     arena="follow-person",
     needs=(
-        "a [person] (it walks to random way-points while mapping), a [ceiling_camera] "
-        "seeing the room, and a robot range fan named 'sonar' (the chest sonars)"
+        "a [person] (it walks to random way-points while mapping and stands where each "
+        "trial puts it, whatever its mode in the arena: a scripted person's points are not "
+        "followed), a [ceiling_camera] seeing the room, and a robot range fan named 'sonar' "
+        "(the chest sonars)"
     ),
     interface=(
         "reset",
