@@ -5,15 +5,18 @@ In an arena with a person, a ceiling camera and the robot's sonars (the preset
 robot-only sofa and coffee table, two chest sonars) a `FollowPersonBrain`:
 
 1. mapping: the person walks to random way-points for `mapping_s` seconds while the
-   robot stands; the GNG grows from the person's particle cloud (Fig. 3);
+   robot stands (whatever the arena's `[person] mode`: the experiment moves the person,
+   as it does the robot; a `scripted` person's points are not followed); the GNG grows
+   from the person's particle cloud (Fig. 3);
 2. approach: in each of `trials` trials the person stands at a point of its mapping
    track and the robot starts at least `min_separation_m` away along the shortest free
    path (`trials.draw_starts` over the track) and walks to them on the map; success
    within `reach_m` of the person's centre before `timeout_s` (Fig. 4);
 3. obstacle: a low box is put across the middle of the arena (centred on the arena's
-   centre, along its shorter side, or at `obstacle_centre`) with `World.add_obstacle`,
-   and the same trials are run again; the sonars lower the followed links' c_ij and the
-   reflex turns the robot (Fig. 5).
+   centre, along its shorter side, or at `obstacle_centre`; where it does not fit at
+   the arena's centre, as in an L-shaped room, at the nearest place where it does) with
+   `World.add_obstacle`, and the same trials are run again; the sonars lower the
+   followed links' c_ij and the reflex turns the robot (Fig. 5).
 
 Summary: the map's size and quantization error (px: the root of the mean squared
 distance from the person's true positions, projected by the camera, to the nearest
@@ -55,7 +58,12 @@ class FollowPersonProtocol(Protocol):
         240.0, gt=0, le=86_400, description="the longest approach trial (simulated s)"
     )
     reach_m: float = Field(
-        0.5, gt=0, le=10, description="success: the robot's centre this near the person's (m)"
+        0.5,
+        gt=0,
+        le=10,
+        description=(
+            "success: the robot's centre this near the person's (m; more than their radii together)"
+        ),
     )
     min_separation_m: float = Field(
         1.5,
@@ -67,7 +75,11 @@ class FollowPersonProtocol(Protocol):
         True, description="after the approach trials, add the box and run them again"
     )
     obstacle_centre: tuple[float, float] | None = Field(
-        None, description="the box's centre (x, y in m; default: the arena's centre)"
+        None,
+        description=(
+            "the box's centre (x, y in m; default: the arena's centre, or the nearest place"
+            " to it where the box fits in the free space)"
+        ),
     )
     obstacle_length: float = Field(1.6, gt=0, le=100, description="the box's length (m)")
     obstacle_thickness: float = Field(0.3, gt=0, le=10, description="the box's thickness (m)")
@@ -98,6 +110,19 @@ def _needs(world: World, arena: Any) -> None:
             f"the robot of {arena.name!r} has no range fan named 'sonar' (its fans: "
             f"{', '.join(str(f) for f in fans) or 'the default IR ring'}); the sonar "
             "interaction of paper 002 reads it",
+        )
+
+
+def _check_reach(arena: Any, reach: float) -> None:
+    """`reach_m` beyond the robot's and the person's radii (their centres come no closer)."""
+    d = arena.to_dict()
+    person, robot = float(d["person"]["radius"]), float(d["robot"]["radius"])
+    if reach <= person + robot:
+        raise parameter_error(
+            "protocol.reach_m",
+            f"must exceed the person's radius plus the robot's ({person:g} + {robot:g} = "
+            f"{person + robot:g} m in {arena.name!r}: their centres come no closer), got "
+            f"{reach:g}",
         )
 
 
@@ -226,22 +251,84 @@ def heading_errors(world: World, trace: Any, person: tuple[float, float]) -> np.
 
 
 def _box(world: World, p: FollowPersonProtocol) -> dict[str, Any]:
-    """The obstacle: centred on `obstacle_centre` or the arena's centre, along the
-    arena's shorter side."""
+    """The obstacle: `obstacle_length` m along the arena's shorter side, centred on
+    `obstacle_centre` or by default on the arena's centre, or where a box that long does
+    not fit there (an L-shaped outline, furniture in the middle) the nearest place to it
+    where it does. All of it lies in the free space the robot reaches (the person
+    apart); a box that cannot is a `ParameterError` naming the option to change (an
+    `ArenaError` when the options are the defaults)."""
     w, h = world.arena.to_dict()["arena"]["size"]
-    cx, cy = p.obstacle_centre if p.obstacle_centre is not None else (w / 2, h / 2)
+    given = p.obstacle_centre is not None
+    cx, cy = p.obstacle_centre if given else (w / 2, h / 2)
     if not (0 < cx < w and 0 < cy < h):
         raise parameter_error(
             "protocol.obstacle_centre", f"({cx}, {cy}) is outside the arena ({w} × {h} m)"
         )
     half = p.obstacle_length / 2
-    if w >= h:  # the long axis is x: the box runs along y, across it
-        start, end = (cx, cy - half), (cx, cy + half)
-    else:
-        start, end = (cx - half, cy), (cx + half, cy)
+    axis = np.array([0.0, 1.0] if w >= h else [1.0, 0.0])  # across the long axis
+    r = grid(world, 0.05)
+    free = np.isfinite(world.distance_field(tuple(world.pose[:2]), resolution=r))
+    k = int(np.ceil(half / r))
+    steps = np.linspace(-half, half, 2 * k + 1)
+
+    def inside(points: np.ndarray) -> np.ndarray:
+        i, j = np.floor(points[:, 1] / r).astype(int), np.floor(points[:, 0] / r).astype(int)
+        ok = (i >= 0) & (i < free.shape[0]) & (j >= 0) & (j < free.shape[1])
+        out = np.zeros(len(points), bool)
+        out[ok] = free[i[ok], j[ok]]
+        return out
+
+    centre = np.array([cx, cy])
+    along = inside(centre + steps[:, None] * axis)
+    if along.all():
+        return _box_at(centre, axis, half, p)
+    where = f"({cx:g}, {cy:g})"
+    side = "y" if axis[1] else "x"
+    if given and not along[k]:
+        raise parameter_error(
+            "protocol.obstacle_centre",
+            f"{where} is not in the free space the robot reaches (outside the arena's "
+            "outline, in a wall or furniture, or sealed off)",
+        )
+    fits = 0.0
+    if along[k]:  # the longest box centred here: to the nearest blocked sample either way
+        nearest = int(np.min(np.abs(np.flatnonzero(~along) - k)))
+        fits = 2 * (nearest - 1) * half / k
+    room = f"at most {fits:.2f} m fits at {where}" if fits else f"{where} is not in it"
+    if given:
+        raise parameter_error(
+            "protocol.obstacle_length",
+            f"a box {p.obstacle_length:g} m long along {side} centred on {where} leaves the "
+            f"free space the robot reaches ({room}); shorten it or move "
+            "protocol.obstacle_centre",
+        )
+    # The default place fails: the nearest cell to the arena's centre where the box fits
+    # (the cells within `k` of it along the axis all free).
+    cells = free if axis[1] else free.T  # rows along the axis
+    run = np.cumsum(np.pad(cells, ((k + 1, k), (0, 0))).astype(np.int64), axis=0)
+    n = 2 * k + 1
+    ok = (run[n:] - run[:-n]) == n
+    rows, cols = np.nonzero(ok if axis[1] else ok.T)
+    if len(rows):
+        xs, ys = (cols + 0.5) * r, (rows + 0.5) * r
+        best = int(np.argmin((xs - cx) ** 2 + (ys - cy) ** 2))
+        return _box_at(np.array([xs[best], ys[best]]), axis, half, p)
+    error = parameter_error if "obstacle_length" in p.model_fields_set else arena_error
+    raise error(
+        "protocol.obstacle_length",
+        f"a box {p.obstacle_length:g} m long along {side} (across the arena's longer side) "
+        f"fits nowhere in the free space the robot reaches in {world.arena.name!r} (at the "
+        f"arena's centre: {room}); shorten it, or set protocol.obstacle = false",
+    )
+
+
+def _box_at(
+    centre: np.ndarray, axis: np.ndarray, half: float, p: FollowPersonProtocol
+) -> dict[str, Any]:
+    start, end = centre - half * axis, centre + half * axis
     return {
-        "start": start,
-        "end": end,
+        "start": (float(start[0]), float(start[1])),
+        "end": (float(end[0]), float(end[1])),
         "thickness": p.obstacle_thickness,
         "height": p.obstacle_height,
     }
@@ -286,8 +373,10 @@ def _brain(run: Any, world: World) -> Any:
     brain="FollowPersonBrain",
     arena="follow-person",
     needs=(
-        "a [person] (it walks to random way-points while mapping), a [ceiling_camera] "
-        "seeing the room, and a robot range fan named 'sonar' (the chest sonars)"
+        "a [person] (it walks to random way-points while mapping and stands where each "
+        "trial puts it, whatever its mode in the arena: a scripted person's points are not "
+        "followed), a [ceiling_camera] seeing the room, and a robot range fan named 'sonar' "
+        "(the chest sonars)"
     ),
     interface=(
         "reset",
@@ -306,7 +395,9 @@ def follow_person(run: Any) -> dict[str, Any]:
     t0 = time.perf_counter()
     world = run.world()
     _needs(world, run.arena)
+    _check_reach(run.arena, p.reach_m)
     brain = _brain(run, world)
+    box = _box(world, p) if p.obstacle else None  # a box that does not fit: before mapping
     world.set_person_walking()
     map_steps = int(round(p.mapping_s / world.dt))
     snaps, track, map_wall = _mapping(run, world, brain, map_steps, moments=5)
@@ -322,7 +413,6 @@ def follow_person(run: Any) -> dict[str, Any]:
     rate, ratio = _rates(results)
     o_results: list[dict[str, Any]] = []
     o_traces: list[Any] = []
-    box = _box(world, p) if p.obstacle else None
     if box is not None:
         _add_obstacle(world, box, track, p.reach_m)
         o_plan = [{"person": list(q["person"]), "start": list(q["start"])} for q in plan]
