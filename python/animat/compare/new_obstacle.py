@@ -1,9 +1,9 @@
 """The comparison's `new-obstacle` task (paper 002, Fig. 5: a new obstacle across a
 learned route, in any arena): after a walk without reward the goal is where the walk ends
 and `trials_before` trials go there from one start; then a wall `obstacle_length` m long
-is added across the middle of the shortest way from that start to the goal (the first
-place along it where the wall leaves the two connected), and `trials_after` trials go
-from the same start around it.
+is added square across the shortest way from that start to the goal (at the place
+nearest its middle where the wall leaves the two connected and makes the way longer,
+`across_the_way`), and `trials_after` trials go from the same start around it.
 
 Measured after the obstacle: `success_rate`, `path_ratio` (against the geodesic around
 the obstacle), `spl`, `time_to_goal_s`, `learning_min` (simulated minutes of trials before
@@ -13,15 +13,17 @@ shortest way became.
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Any
 
 import numpy as np
 from pydantic import Field
 
-from animat._animat import AnimatError, ParameterError, World
+from animat._animat import AnimatError, World
 from animat.compare.goal_moved import _relearning_min
 from animat.compare.tasks import TaskProtocol, _register, measures, walk_first
-from animat.experiments.common import geodesic, grid
+from animat.config import parameter_error
+from animat.experiments.common import arena_error, geodesic, grid
 from animat.experiments.trials import draw_starts, run_trials
 
 __all__ = ["NewObstacleProtocol", "across_the_way"]
@@ -30,6 +32,9 @@ __all__ = ["NewObstacleProtocol", "across_the_way"]
 RESOLUTION = 0.05
 #: The added wall's thickness (m).
 THICKNESS = 0.1
+#: The share of a wall's lengthening of the way when centred on a straight way that it
+#: must bring where it is put (`_needed_detour`).
+DETOUR_SHARE = 0.5
 
 
 class NewObstacleProtocol(TaskProtocol):
@@ -46,13 +51,19 @@ class NewObstacleProtocol(TaskProtocol):
     )
 
 
-def _way(world: Any, start: tuple[float, float], goal: tuple[float, float]) -> np.ndarray:
-    """The shortest way from `start` to `goal`: the cells down the distance field."""
+def _way(world: Any, start: tuple[float, float], goal: tuple[float, float]) -> np.ndarray | None:
+    """The shortest way from `start` to `goal` as a polyline, or None when the two are
+    not connected: the cells down the distance field (a staircase of 8-neighbour steps,
+    which can stray a cell or more from the true shortest path and bends where it does
+    not), pulled taut wherever the straight segment over the free grid is clear, so it
+    runs, and measures, as the shortest path does to within about a cell."""
     res = grid(world, RESOLUTION)
     field = world.distance_field(goal, resolution=res)
+    free = np.array(world.free_space(resolution=res), dtype=bool)
     ny, nx = field.shape
-    i, j = int(start[1] / res), int(start[0] / res)
+    i, j = min(int(start[1] / res), ny - 1), min(int(start[0] / res), nx - 1)
     points = [(start[0], start[1])]
+    free[i, j] = True  # the robot stands there
     for _ in range(nx * ny):
         best = (field[i, j], i, j)
         for di in (-1, 0, 1):
@@ -64,37 +75,164 @@ def _way(world: Any, start: tuple[float, float], goal: tuple[float, float]) -> n
             break
         i, j = best[1], best[2]
         points.append(((j + 0.5) * res, (i + 0.5) * res))
-    return np.asarray(points)
+    if field[i, j] != 0.0:  # stopped short of the goal's cell: not connected
+        return None
+    gi, gj = min(int(goal[1] / res), ny - 1), min(int(goal[0] / res), nx - 1)
+    free[gi, gj] = True
+    points.append((goal[0], goal[1]))
+    return _taut(np.asarray(points, dtype=float), free, res)
+
+
+def _clear(free: np.ndarray, res: float, p: np.ndarray, q: np.ndarray) -> bool:
+    """Whether every sample (a quarter cell apart) of the segment p–q is on a free cell."""
+    n = int(np.ceil(np.hypot(*(q - p)) / (0.25 * res))) + 1
+    t = np.linspace(0.0, 1.0, n + 1)[:, None]
+    xy = p + t * (q - p)
+    ix = np.clip((xy[:, 0] / res).astype(int), 0, free.shape[1] - 1)
+    iy = np.clip((xy[:, 1] / res).astype(int), 0, free.shape[0] - 1)
+    return bool(free[iy, ix].all())
+
+
+def _taut(points: np.ndarray, free: np.ndarray, res: float) -> np.ndarray:
+    """`points` pulled taut: from each kept point on, the farthest point reached by
+    clear segments to every point before it is the next kept one."""
+    kept, k = [points[0]], 0
+    while k < len(points) - 1:
+        m = k + 1
+        while m + 1 < len(points) and _clear(free, res, points[k], points[m + 1]):
+            m += 1
+        kept.append(points[m])
+        k = m
+    return np.asarray(kept)
+
+
+def _length(way: np.ndarray) -> float:
+    return float(np.hypot(*np.diff(way, axis=0).T).sum())
 
 
 def across_the_way(
     world: Any, start: tuple[float, float], goal: tuple[float, float], length: float
-) -> tuple[tuple[float, float], tuple[float, float]] | None:
-    """Adds a wall of `length` m across the shortest way from `start` to `goal` (in a
-    world with no obstacle added yet), at the first point from the way's middle on (then
-    from its middle back) where it stands without cutting the two apart or touching the
-    robot; returns its ends, or None."""
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Adds a wall of `length` m square across the shortest way from `start` to `goal` (in
+    a world with no obstacle added yet), centred on the way at the place nearest its
+    middle (trying every `2 * RESOLUTION` m along it; slid along itself into the arena's
+    frame where it sticks out, `_inside`) where the wall stays clear of the robot (and the
+    person), leaves the goal free and the two connected, and lengthens the way by
+    `_needed_detour` at least; returns its ends. When no place does, a `ParameterError` on
+    `protocol.obstacle_length` says what kept the wall from the places tried, the most
+    frequent reason first."""
     way = _way(world, start, goal)
-    if len(way) < 5:
-        return None
-    steps = np.hypot(*np.diff(way, axis=0).T)
-    along = np.concatenate([[0.0], np.cumsum(steps)])
-    middle = int(np.searchsorted(along, along[-1] / 2))
-    order = [*range(middle, len(way) - 2), *range(middle - 1, 1, -1)]
-    for k in order:
-        d = way[k + 1] - way[k - 1]
-        d = d / max(np.hypot(*d), 1e-12)
-        normal = np.array([-d[1], d[0]]) * length / 2
-        a, b = tuple(way[k] - normal), tuple(way[k] + normal)
+    if way is None:
+        raise arena_error("arena", f"no free way from {_xy(start)} to the goal {_xy(goal)}")
+    before = _length(way)
+    need = _needed_detour(before, length)
+    res = grid(world, RESOLUTION)
+    rejected: Counter[str] = Counter()
+    for centre, direction in _places(way, 2 * res):
+        normal = np.array([-direction[1], direction[0]]) * length / 2
+        centre = _inside(centre, normal, world.arena.size)
+        if centre is None:
+            rejected["sticks out of the arena"] += 1
+            continue
+        a, b = tuple(float(v) for v in centre - normal), tuple(float(v) for v in centre + normal)
         probe = _copy(world)
         try:
             probe.add_obstacle(a, b, thickness=THICKNESS)
-        except Exception:
+        except AnimatError as e:
+            rejected[_why(e)] += 1
             continue
-        if np.isfinite(geodesic(probe, start, goal)):
+        if world.is_free(*goal) and not probe.is_free(*goal):
+            rejected["covers the goal"] += 1
+            continue
+        after = _way(probe, start, goal)
+        if after is None:
+            rejected["cuts the start off from the goal"] += 1
+        elif _length(after) - before < need:
+            rejected[f"lengthens the way by less than {need:.2f} m"] += 1
+        else:
             world.add_obstacle(a, b, thickness=THICKNESS)
-            return (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
-    return None
+            return a, b
+    tried = sum(rejected.values())
+    why = (
+        ", ".join(f"{reason} at {n}" for reason, n in rejected.most_common())
+        if tried
+        else f"the way ({before:.2f} m) is too short to put a wall across"
+    )
+    raise parameter_error(
+        "protocol.obstacle_length",
+        f"no wall of {length:g} m fits across the way from {_xy(start)} to the goal "
+        f"{_xy(goal)} ({before:.2f} m) that leaves them connected and lengthens the way by "
+        f"{need:.2f} m at least; of the {tried} places tried along it, the wall {why}",
+    )
+
+
+def _needed_detour(way: float, length: float) -> float:
+    """How much a wall of `length` m must lengthen a way of `way` m to count as across
+    it: half of what it adds when its middle is on a straight way of this length halfway
+    along (`2·hypot(way/2, length/2) − way`), so that the way meets the wall well inside
+    its length, not by one end (on a straight way, within about 30 % of its half-length
+    of its middle), and one grid cell (`RESOLUTION`) at least, below which a lengthening
+    is not told from the grid's rounding of the way."""
+    centred = 2.0 * float(np.hypot(way / 2, length / 2)) - way
+    return max(RESOLUTION, DETOUR_SHARE * centred)
+
+
+def _places(way: np.ndarray, step: float):
+    """Points every `step` m along `way` (not its ends), each with the unit direction of
+    the way there, the nearest to the way's middle first."""
+    seg = np.diff(way, axis=0)
+    lens = np.hypot(*seg.T)
+    seg, lens = seg[lens > 1e-9], lens[lens > 1e-9]
+    if not len(lens):
+        return
+    starts = np.concatenate([[0.0], np.cumsum(lens)[:-1]])
+    origins = way[0] + np.concatenate([[[0.0, 0.0]], np.cumsum(seg, axis=0)[:-1]])
+    total = float(lens.sum())
+    s = np.arange(step, total - step / 2, step)
+    for si in s[np.argsort(np.abs(s - total / 2), kind="stable")]:
+        k = min(int(np.searchsorted(starts, si, side="right")) - 1, len(lens) - 1)
+        u = seg[k] / lens[k]
+        yield origins[k] + (si - starts[k]) * u, u
+
+
+def _inside(centre: np.ndarray, normal: np.ndarray, size: tuple[float, float]):
+    """The wall's middle: `centre`, or where a wall with ends at `centre ± normal` that
+    sticks out of the arena's frame goes when slid along itself the least that brings both
+    ends in (the way then meets it off its middle, and the arena's wall closes the short
+    side); None when that takes a slide of half its length or more."""
+    half = float(np.hypot(*normal))
+    u = normal / half
+    lo, hi = -half, half
+    eps = 1e-6
+    for axis in (0, 1):
+        for end in (centre - normal, centre + normal):
+            p = float(end[axis])
+            if abs(u[axis]) < 1e-12:
+                if not eps <= p <= size[axis] - eps:
+                    return None
+                continue
+            t = sorted(((eps - p) / u[axis], (size[axis] - eps - p) / u[axis]))
+            lo, hi = max(lo, t[0]), min(hi, t[1])
+    if not lo < hi:
+        return None
+    return centre + float(np.clip(0.0, lo, hi)) * u
+
+
+def _why(e: AnimatError) -> str:
+    """What an obstacle the world refused was in the way of, in a few words."""
+    text = str(e)
+    for key, reason in (
+        ("outside the arena", "sticks out of the arena"),
+        ("overlaps the robot", "overlaps the robot at the start"),
+        ("overlaps the person", "overlaps the person"),
+    ):
+        if key in text:
+            return reason
+    return text
+
+
+def _xy(p: tuple[float, ...]) -> str:
+    return f"({p[0]:.2f}, {p[1]:.2f})"
 
 
 def _copy(world: Any) -> Any:
@@ -144,11 +282,6 @@ def new_obstacle(run: Any) -> dict[str, Any]:
     )
     world.teleport(*start)
     wall = across_the_way(world, start[:2], goal, p.obstacle_length)
-    if wall is None:
-        raise ParameterError(
-            "protocol.obstacle_length: no wall of this length fits across the way from "
-            f"{start[:2]} to {goal} without cutting them apart"
-        )
     adapter.world_changed(world, [(*wall, THICKNESS)])
     after, _ = run_trials(
         run,

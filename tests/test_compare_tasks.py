@@ -1,0 +1,48 @@
+"""The comparison tasks' set-ups: the new obstacle's wall, and errors naming each task's
+own option."""
+
+import math
+
+import pytest
+
+import animat
+from animat._animat import Arena, World
+from animat.compare.new_obstacle import across_the_way
+from animat.experiments.common import geodesic
+
+
+def _world_at(start, arena="open-field"):
+    world = World(Arena.preset(arena))
+    world.teleport(start[0], start[1], 0.0)
+    return world
+
+
+def test_the_new_wall_lengthens_the_way_where_the_staircase_of_cells_missed_it():
+    # Seed 0's start and goal in open-field: the wall centred on the middle of the cells
+    # down the distance field (a staircase) stood beside the straight way: detour 0.0 m.
+    start, goal = (2.45, 4.95), (6.008, 6.103)
+    world = _world_at(start)
+    before = geodesic(world, start, goal)
+    a, b = across_the_way(world, start, goal, 1.2)
+    assert math.dist(a, b) == pytest.approx(1.2)
+    # A 1.2 m wall square across the middle of this 3.7 m straight way adds ~0.19 m.
+    assert geodesic(world, start, goal) - before > 0.15
+
+
+def test_a_wall_at_the_arenas_edge_is_slid_in_to_fit():
+    # Seed 2's way runs 0.3 m from open-field's east wall: every centred wall stuck out
+    # (the run stopped, blaming the wall for cutting start and goal apart).
+    start, goal = (6.55, 6.75), (6.784, 3.646)
+    world = _world_at(start)
+    before = geodesic(world, start, goal)
+    a, b = across_the_way(world, start, goal, 1.2)
+    assert max(a[0], b[0]) <= 7.0 and math.dist(a, b) == pytest.approx(1.2)
+    assert geodesic(world, start, goal) - before > 0.3
+
+
+def test_a_wall_that_fits_nowhere_says_why():
+    start, goal = (1.0, 1.0), (5.0, 5.0)
+    with pytest.raises(animat.ParameterError, match="sticks out of the arena") as e:
+        across_the_way(_world_at(start), start, goal, 15.0)
+    assert e.value.field == "protocol.obstacle_length"
+    assert "cutting" not in str(e.value)
