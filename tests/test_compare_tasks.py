@@ -8,6 +8,7 @@ import pytest
 import animat
 from animat._animat import Arena, World
 from animat.compare.new_obstacle import across_the_way
+from animat.experiments import run
 from animat.experiments.common import geodesic
 
 
@@ -46,3 +47,50 @@ def test_a_wall_that_fits_nowhere_says_why():
         across_the_way(_world_at(start), start, goal, 15.0)
     assert e.value.field == "protocol.obstacle_length"
     assert "cutting" not in str(e.value)
+
+
+TWO_ZONES = """
+[arena]
+name = "two-zones"
+size = [4.0, 3.0]
+
+[[zones]]
+kind = "food"
+at = [0.02, 0.02]
+radius = 0.05
+
+[[zones]]
+kind = "water"
+at = [3.0, 2.0]
+radius = 0.3
+
+[robot]
+start = [1.0, 1.0, 0.0]
+radius = 0.15
+"""
+
+
+@pytest.mark.parametrize(
+    ("arena", "needs", "field", "match"),
+    [
+        # The food zone lies in a corner the robot cannot reach.
+        ("two-zones", "food,water", "protocol.needs[0]", "covers no free space"),
+        ("two-zones", "water,honey", "protocol.needs[1]", "has no zone 'honey'"),
+        ("open-field", "food,water", "protocol.needs[0]", "has no zone 'food'"),
+    ],
+)
+def test_two_needs_names_the_need_the_arena_lacks(tmp_path, arena, needs, field, match):
+    if arena == "two-zones":
+        (tmp_path / "two.toml").write_text(TWO_ZONES)
+        arena = str(tmp_path / "two.toml")
+    a, b = needs.split(",")
+    with pytest.raises(animat.ArenaError, match=match) as e:
+        run(
+            "compare-two-needs",
+            arena=arena,
+            brain={"class": "animat.compare.baselines:Oracle"},
+            sets=[f'protocol.needs=["{a}", "{b}"]', "protocol.explore_s=1"],
+            progress=False,
+        )
+    assert e.value.field == field
+    assert str(e.value).startswith(f"{field}: ")

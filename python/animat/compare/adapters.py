@@ -25,8 +25,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from animat._animat import ArenaError, RandomWalk, Trace, World
-from animat.experiments.common import grid
+from animat._animat import RandomWalk, Trace, World
+from animat.experiments.common import arena_error, grid
 
 __all__ = ["ADAPTERS", "INTERFACE", "Adapter", "adapter_class", "register"]
 
@@ -116,7 +116,7 @@ class Adapter:
         """The goal has moved to `goal`: the robot is put on it and the brain told as at a
         discovery (`set_goal` with no zone); what it learned of the old goal stays."""
         if not _teleported(world, goal):
-            raise ArenaError(f"protocol.move_distance: the robot does not fit at {goal}")
+            raise arena_error("protocol.move_distance", f"the robot does not fit at {goal}")
         self.set_goal(world, goal, None)
 
     def training_s(self) -> float:
@@ -222,7 +222,7 @@ class TransitionAdapter(Adapter):
         super().set_needs(world, goals)
         for k, (goal, _) in enumerate(goals):
             if not _teleported(world, goal):
-                raise ArenaError(f"protocol.needs[{k}]: the robot does not fit at {goal}")
+                raise arena_error(f"protocol.needs[{k}]", f"the robot does not fit at {goal}")
             self.brain.discover_goal(world, k)
 
 
@@ -236,7 +236,7 @@ class MapAdapter(Adapter):
     def set_goal(self, world: World, goal: tuple[float, float], zone: int | None) -> None:
         super().set_goal(world, goal, zone)
         if not _teleported(world, goal):
-            raise ArenaError(f"protocol.goal: the robot does not fit at the goal {goal}")
+            raise arena_error("protocol.goal", f"the robot does not fit at the goal {goal}")
         place, _ = self.brain.recognise(world)
         if place is not None:
             self.brain.set_goal(place, 0)
@@ -253,17 +253,20 @@ class MapAdapter(Adapter):
         super().set_needs(world, goals)
         for k, (goal, _) in enumerate(goals):
             if not _teleported(world, goal):
-                raise ArenaError(f"protocol.needs[{k}]: the robot does not fit at {goal}")
+                raise arena_error(f"protocol.needs[{k}]", f"the robot does not fit at {goal}")
             place, _ = self.brain.recognise(world)
             if place is not None:
                 self.brain.set_goal(place, k)
-            for x, y, h in _around(world, goal):
+            for x, y, h in _around(world, goal, f"protocol.needs[{k}]"):
                 world.teleport(x, y, h)
                 self.brain.learn_goal_place(world, k, goal)
 
 
-def _around(world: World, goal: tuple[float, float]) -> list[tuple[float, float, float]]:
-    """Poses `GOAL_PLACE_RADIUS` m around the goal, facing it, where the robot fits."""
+def _around(
+    world: World, goal: tuple[float, float], field: str = "protocol.goal"
+) -> list[tuple[float, float, float]]:
+    """Poses `GOAL_PLACE_RADIUS` m around the goal, facing it, where the robot fits; none
+    is an `ArenaError` on `field`, the option that gave the goal."""
     out = []
     for k in range(GOAL_PLACES * 4):
         a = np.pi / 2 + 2 * np.pi * k / (GOAL_PLACES * 4)
@@ -271,7 +274,7 @@ def _around(world: World, goal: tuple[float, float]) -> list[tuple[float, float,
         if world.is_free(x, y):
             out.append((float(x), float(y), float(a + np.pi)))
     if not out:
-        raise ArenaError(f"protocol.goal: no free place {GOAL_PLACE_RADIUS} m around {goal}")
+        raise arena_error(field, f"no free place {GOAL_PLACE_RADIUS} m around {goal}")
     # Spread: every fourth free pose, up to GOAL_PLACES of them.
     return out[:: max(1, len(out) // GOAL_PLACES)][:GOAL_PLACES]
 
@@ -296,7 +299,7 @@ class PerAcAdapter(Adapter):
     def set_needs(self, world: World, goals: list[tuple[tuple[float, float], int]]) -> None:
         super().set_needs(world, goals)
         for k, (goal, _) in enumerate(goals):
-            for x, y, h in _around(world, goal):
+            for x, y, h in _around(world, goal, f"protocol.needs[{k}]"):
                 world.teleport(x, y, h)
                 self.brain.learn_place(world, k, goal)
 

@@ -121,8 +121,11 @@ class Task:
 TASKS: dict[str, Task] = {}
 
 
-def _goal_zone(arena: Any, name: str) -> tuple[tuple[float, float], int]:
-    goal = resolve_goal(arena, name)
+def _goal_zone(arena: Any, name: str, field: str) -> tuple[tuple[float, float], int]:
+    """The centre and index of the zone named (or of the kind) `name`; an `ArenaError` on
+    `field`, the task's option that named it, when the arena lacks it or it is out of
+    reach."""
+    goal = resolve_goal(arena, name, field=field)
     zones = arena.to_dict().get("zones", [])
     index = next(
         i
@@ -223,9 +226,10 @@ def _episode(
     starts: Callable[[Any, tuple[float, float], np.ndarray], list[tuple[float, float, float]]],
     timeout_s: float,
     arena: Any = None,
+    zone_field: str = "protocol.goal",
 ) -> dict[str, Any]:
     """The three phases, measured (the body shared by every task), in the run's arena or
-    `arena`."""
+    `arena`; `zone_field` is the option that named `zone_goal`, for its errors."""
     p = run.protocol
     name = run.config.brain["class"]
     adapter_type = adapter_class(name)
@@ -233,7 +237,7 @@ def _episode(
     if reason is not None:
         raise ParameterError(f"brain.class: {name} cannot run {task}: {reason}")
     arena = arena if arena is not None else run.arena
-    goal, zone = _goal_zone(arena, zone_goal) if zone_goal is not None else (None, None)
+    goal, zone = (None, None) if zone_goal is None else _goal_zone(arena, zone_goal, zone_field)
     world, adapter = adapter_type.build(run, arena)
     dt = world.dt
     t0 = time.perf_counter()
@@ -387,7 +391,13 @@ def tartarus_task(run: Any) -> dict[str, Any]:
         ]
 
     summary = _episode(
-        run, "tartarus", zone_goal="goal", starts=starts, timeout_s=limit, arena=arena
+        run,
+        "tartarus",
+        zone_goal="goal",
+        starts=starts,
+        timeout_s=limit,
+        arena=arena,
+        zone_field="arena",  # the maze's goal module, not an option
     )
     summary["configuration"] = k
     summary["time_limit_s"] = limit

@@ -19,10 +19,10 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import ParameterError
 from animat.compare.adapters import adapter_class
 from animat.compare.goal_moved import _passed, _relearning_min
 from animat.compare.tasks import TaskProtocol, _goal_zone, _register, measures, walk_first
+from animat.config import parameter_error
 from animat.experiments.common import geodesic
 from animat.experiments.trials import draw_starts, run_trials
 
@@ -54,9 +54,9 @@ class TwoNeedsProtocol(TaskProtocol):
 def two_needs(run: Any) -> dict[str, Any]:
     """Walk, each need's goal made known, trials alternating the need."""
     p: TwoNeedsProtocol = run.protocol
-    goals = [_goal_zone(run.arena, need) for need in p.needs]
+    goals = [_goal_zone(run.arena, need, f"protocol.needs[{k}]") for k, need in enumerate(p.needs)]
     if goals[0][0] == goals[1][0]:
-        raise ParameterError(f"protocol.needs: {p.needs[0]!r} and {p.needs[1]!r} are one zone")
+        raise parameter_error("protocol.needs", f"{p.needs[0]!r} and {p.needs[1]!r} are one zone")
     # Two drives (or motivations) at least, whatever the configuration gave.
     wants = adapter_class(run.config.brain["class"]).brain_for("two-needs", [z for _, z in goals])
     needed = {
