@@ -94,3 +94,22 @@ def test_two_needs_names_the_need_the_arena_lacks(tmp_path, arena, needs, field,
         )
     assert e.value.field == field
     assert str(e.value).startswith(f"{field}: ")
+
+
+def test_a_goal_moved_farther_than_the_arena_allows_names_move_distance():
+    with pytest.raises(animat.ArenaError, match="at least 20.0 m") as e:
+        run(
+            "compare-goal-moved",
+            arena="open-field",
+            brain={"class": "animat.compare.baselines:Oracle"},
+            sets=[
+                "protocol.explore_s=10",
+                "protocol.trials_before=1",
+                "protocol.timeout_s=5",
+                "protocol.min_start_distance=0.5",
+                "protocol.move_distance=20",
+            ],
+            progress=False,
+        )
+    assert e.value.field == "protocol.move_distance"
+    assert str(e.value).startswith("protocol.move_distance: ")

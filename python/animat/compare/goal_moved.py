@@ -118,7 +118,15 @@ def goal_moved(run: Any) -> dict[str, Any]:
         timeout_s=p.timeout_s,
         phase="trials to the first goal",
     )
-    moved = draw_starts(world, old, 1, run.rng, min_distance=p.move_distance, among=walk)
+    moved = draw_starts(
+        world,
+        old,
+        1,
+        run.rng,
+        min_distance=p.move_distance,
+        among=walk,
+        field="protocol.move_distance",
+    )
     new = (float(moved[0][0]), float(moved[0][1]))
     adapter.move_goal(world, new)
     after, traces = run_trials(

@@ -125,17 +125,19 @@ def draw_starts(
     min_distance: float = 1.0,
     among: np.ndarray | None = None,
     resolution: float | None = None,
+    field: str = "protocol.min_start_distance",
 ) -> list[tuple[float, float, float]]:
     """`n` start poses spread over the free space reachable from `goal` (farthest-point
     sampling), at least `min_distance` m from it along the shortest free path, with
     uniform random headings. With `among` (an (N, ≥2) array of positions, e.g. the
     explored walk), only the reachable cells those positions visit are candidates. An
-    arena with no such place is an `ArenaError`. The grid: `resolution`, by default 0.1 m
-    (coarser in an arena too large for it)."""
+    arena with no such place is an `ArenaError` on `field`, the option that gave
+    `min_distance`. The grid: `resolution`, by default 0.1 m (coarser in an arena too large
+    for it)."""
     resolution = resolution or grid(world, 0.1)
-    field = world.distance_field(goal, resolution=resolution)
-    rows, cols = field.shape
-    ok = np.isfinite(field) & (field >= min_distance)
+    to_goal = world.distance_field(goal, resolution=resolution)
+    rows, cols = to_goal.shape
+    ok = np.isfinite(to_goal) & (to_goal >= min_distance)
     if among is not None and len(among):
         seen = np.zeros_like(ok)
         ix = np.clip((among[:, 0] / resolution).astype(int), 0, cols - 1)
@@ -148,7 +150,7 @@ def draw_starts(
     pts = np.array([p for p in pts if world.is_free(p[0], p[1])]).reshape(-1, 2)
     if len(pts) == 0:
         raise _arena_error(
-            "protocol.min_start_distance",
+            field,
             f"no free place is reachable at least {min_distance} m from the goal {goal}",
         )
     chosen = [pts[rng.integers(len(pts))]]
