@@ -113,3 +113,37 @@ def test_a_goal_moved_farther_than_the_arena_allows_names_move_distance():
         )
     assert e.value.field == "protocol.move_distance"
     assert str(e.value).startswith("protocol.move_distance: ")
+
+
+class _Map:
+    """A MapBrain's goal calls, recorded; `recognise` answers `recognition`."""
+
+    def __init__(self, recognition):
+        self.recognition, self.goals, self.places = recognition, [], []
+
+    def recognise(self, world):
+        return self.recognition
+
+    def set_goal(self, place, motivation):
+        self.goals.append((place, motivation))
+
+    def learn_goal_place(self, world, motivation, goal):
+        self.places.append(motivation)
+
+    def motivate(self, motivation, level):
+        pass
+
+
+@pytest.mark.parametrize(("recognition", "goals"), [((0, 0.0), []), ((2, 0.4), [(2, 0)])])
+def test_the_map_gets_a_goal_place_only_where_it_recognises_one(recognition, goals):
+    # With every activity 0 the place-cell winner is still place 0: no recognition.
+    from animat.compare.adapters import MapAdapter
+
+    world = World(Arena.preset("open-field"))
+    brain = _Map(recognition)
+    MapAdapter(None, brain).set_goal(world, (3.5, 3.5), None)
+    assert brain.goals == goals and set(brain.places) == {0}
+    brain = _Map(recognition)
+    MapAdapter(None, brain).set_needs(world, [((2.0, 2.0), 0), ((5.0, 5.0), 1)])
+    assert brain.goals == [(p, k) for k in (0, 1) for p, _ in goals]
+    assert set(brain.places) == {0, 1}

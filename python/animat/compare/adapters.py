@@ -229,7 +229,9 @@ class TransitionAdapter(Adapter):
 class MapAdapter(Adapter):
     """Paper 001's cognitive map of places: explores without motivation, the place it
     recognises at the goal becomes the goal, PerAc's places are taught around it (as
-    `animat run detour`), then max-rule goal diffusion drives the trials."""
+    `animat run detour`), then max-rule goal diffusion drives the trials. Where the map
+    recognises no place at the goal (`_recognised`) it is given no map goal there, and the
+    goal places alone lead to it."""
 
     implements = frozenset(INTERFACE)
 
@@ -237,7 +239,7 @@ class MapAdapter(Adapter):
         super().set_goal(world, goal, zone)
         if not _teleported(world, goal):
             raise arena_error("protocol.goal", f"the robot does not fit at the goal {goal}")
-        place, _ = self.brain.recognise(world)
+        place = _recognised(self.brain, world)
         if place is not None:
             self.brain.set_goal(place, 0)
         for x, y, h in _around(world, goal):
@@ -254,12 +256,20 @@ class MapAdapter(Adapter):
         for k, (goal, _) in enumerate(goals):
             if not _teleported(world, goal):
                 raise arena_error(f"protocol.needs[{k}]", f"the robot does not fit at {goal}")
-            place, _ = self.brain.recognise(world)
+            place = _recognised(self.brain, world)
             if place is not None:
                 self.brain.set_goal(place, k)
             for x, y, h in _around(world, goal, f"protocol.needs[{k}]"):
                 world.teleport(x, y, h)
                 self.brain.learn_goal_place(world, k, goal)
+
+
+def _recognised(brain: Any, world: World) -> int | None:
+    """The place a map recognises where the robot stands, or None when it recognises none:
+    no place yet, or no place active there (`recognise` then still names the winner of
+    all-zero activities, place 0, which is no recognition)."""
+    place, recognition = brain.recognise(world)
+    return place if place is not None and recognition > 0 else None
 
 
 def _around(
