@@ -191,7 +191,9 @@ class Outcome:
 
     @property
     def ratio(self) -> float | None:
-        """Path length over the shortest path, for successful trials."""
+        """Path length over the shortest path to the goal's centre, for successful trials
+        (below 1 for a short trial: it ends at the goal radius; the comparison's
+        `measures` divides by the geodesic less the radius)."""
         ok = self.success and self.geodesic_m > 0 and np.isfinite(self.geodesic_m)
         return self.path_m / self.geodesic_m if ok else None
 
