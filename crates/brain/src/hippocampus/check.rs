@@ -116,7 +116,7 @@ impl HippocampusBrain {
                 arena.range.join(", ")
             };
             return Err(FieldError::new(
-                "drive",
+                "robot.range",
                 format!("the robot has no range fan named {IR:?} (its fans: {fans}); {IR_USE}"),
             ));
         };
@@ -125,7 +125,7 @@ impl HippocampusBrain {
             if !has_ray(angles, direction) {
                 let list: Vec<String> = angles.iter().map(|a| format!("{a}°")).collect();
                 return Err(FieldError::new(
-                    "drive",
+                    "robot.range",
                     format!(
                         "the {IR:?} fan has no ray at {name} (its rays: {}); {IR_USE}",
                         list.join(", ")
