@@ -366,3 +366,21 @@ def test_no_recovery_is_scored_when_the_goal_never_moves():
     same = plusmaze(trials=6, switch_every=0, seed=0, probe=False)
     for key in ("trials_to_first_find", "accuracy_after_find", "found", "choices"):
         assert s[f"plusmaze.{key}"] == same[f"plusmaze.{key}"], key
+
+
+@pytest.mark.parametrize(
+    "fans, words",
+    [
+        ([], "no range fan named"),
+        ([{"name": "ir", "angles": [0.0, 45.0, -45.0], "max_range": 0.5}], "no ray at"),
+    ],
+)
+def test_a_robot_without_the_ir_rays_names_robot_range(tmp_path, fans, words):
+    # The arena's fans were blamed on the brain's `drive` parameters.
+    d = animat.Arena.preset("plus-maze").to_dict()
+    d["robot"]["range"] = fans
+    path = tmp_path / "maze.toml"
+    path.write_text(animat.Arena.from_dict(d).to_toml())
+    with pytest.raises(animat.ParameterError, match=words) as e:
+        animat.run("plus-maze", arena=str(path), protocol={"trials": 1}, progress=False)
+    assert e.value.field == "robot.range"
