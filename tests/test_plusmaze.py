@@ -377,7 +377,7 @@ def test_no_recovery_is_scored_when_the_goal_never_moves():
 )
 def test_a_robot_without_the_ir_rays_names_robot_range(tmp_path, fans, words):
     # The arena's fans were blamed on the brain's `drive` parameters.
-    d = animat.Arena.preset("plus-maze").to_dict()
+    d = animat.Arena.preset("plus-maze-front").to_dict()
     d["robot"]["range"] = fans
     path = tmp_path / "maze.toml"
     path.write_text(animat.Arena.from_dict(d).to_toml())
