@@ -644,9 +644,9 @@ class TransitionBrain:
     `gamma0`, `gamma1`, `gamma2`), `drives`, `n_m`, `motor_rate`, `speed` (m/s),
     `heading_gain` (1/s), `obstacle` (`"avoidance"` or `"reflex"`), `avoid` (`distance`
     and `margin` in m, `turn` in rad/s, `escape`, ...), `patience`, `wander` and `confirm`
-    (iterations), `explore_turn` (rad), `contact_heading`, `vision` (`dog`, `focus`,
-    `view`, `landmarks`: the visual system), `cosine`. `TransitionBrain(**b.params)`
-    builds `b` untrained.
+    (iterations), `explore_turn` (rad), `contact_heading`, `path_integration` (m),
+    `vision` (`dog`, `focus`, `view`, `landmarks`: the visual system), `cosine`.
+    `TransitionBrain(**b.params)` builds `b` untrained.
 
     Args:
         seed: The exploration's random headings; None means 0.

@@ -15,6 +15,7 @@ use super::cognitive_map::CognitiveMap;
 use super::front_end::{FrontEnd, Scratch};
 use super::movement::{direction, MotorTransitions, MovementField};
 use super::params::TransitionParams;
+use super::path_integration::PlaceTags;
 use super::transition_cells::TransitionCells;
 use crate::brain::{ArenaInfo, Brain, BrainError, Exports};
 use crate::check::{index, non_negative, Checked, FieldError};
@@ -62,6 +63,9 @@ pub struct TransitionBrain {
     /// A new winner of P+ not yet confirmed as the place, and its wins in a row.
     #[serde(default)]
     candidate: Option<(u32, u32)>,
+    /// Where each place cell was recruited, by odometry (`params.path_integration`).
+    #[serde(default)]
+    pub tags: PlaceTags,
     /// Whether the last step started a stall escape (exported as an event).
     #[serde(skip)]
     escaped: bool,
@@ -109,6 +113,7 @@ impl TransitionBrain {
             avoidance: Avoidance::default(),
             steered: false,
             candidate: None,
+            tags: PlaceTags::default(),
             escaped: false,
             scratch: Buffers::default(),
             params,
@@ -145,9 +150,29 @@ impl TransitionBrain {
     pub fn place_activities(&mut self, senses: &Senses) -> Vec<f32> {
         let mut out = Vec::new();
         let mut s = Scratch::default();
-        self.front_end
-            .perceive(senses, false, false, &mut s, &mut out);
+        self.perceive(senses, false, false, &mut s, &mut out);
         out
+    }
+
+    /// The front end's place activities under path integration's gate; a recruited
+    /// cell is tagged with where the odometry puts it.
+    fn perceive(
+        &mut self,
+        senses: &Senses,
+        learn: bool,
+        force: bool,
+        s: &mut Scratch,
+        out: &mut Vec<f32>,
+    ) -> Option<usize> {
+        let here = PlaceTags::here(senses);
+        let (tags, radius) = (&self.tags, self.params.path_integration);
+        let cell = self.front_end.perceive(senses, learn, force, s, out, &|a| {
+            tags.gate(radius, here, a)
+        });
+        if let Some(c) = cell {
+            self.tags.record(c, here);
+        }
+        cell
     }
 
     /// Discovers the goal of `drive` here: a place cell is learned at this very spot (if
@@ -158,8 +183,7 @@ impl TransitionBrain {
         index("drive", drive, self.motivation.len())?;
         let mut places = std::mem::take(&mut self.scratch.places);
         let mut front = std::mem::take(&mut self.scratch.front);
-        self.front_end
-            .perceive(senses, true, true, &mut front, &mut places);
+        self.perceive(senses, true, true, &mut front, &mut places);
         let goal = argmax(&places).map(|k| k as u32);
         self.scratch.places = places;
         self.scratch.front = front;
@@ -231,9 +255,7 @@ impl TransitionBrain {
     fn iterate(&mut self, senses: &Senses, exports_place: &mut Option<usize>) {
         let mut places = std::mem::take(&mut self.scratch.places);
         let mut front = std::mem::take(&mut self.scratch.front);
-        *exports_place =
-            self.front_end
-                .perceive(senses, self.learning, false, &mut front, &mut places);
+        *exports_place = self.perceive(senses, self.learning, false, &mut front, &mut places);
         let winner = argmax(&places).map(|k| k as u32);
         self.scratch.places = places;
         self.scratch.front = front;

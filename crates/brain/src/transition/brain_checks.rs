@@ -7,7 +7,7 @@ use crate::brain::ArenaInfo;
 use crate::check::{
     all_indices, finite, index, length, nested, non_negative, Checked, FieldError, Validate,
 };
-use crate::transition::consistency::{landmarks, same, zone};
+use crate::transition::consistency::{at_most, landmarks, same, zone};
 use crate::transition::params::FrontEndKind;
 
 /// An optional value checked when present.
@@ -32,6 +32,8 @@ impl Validate for TransitionBrain {
         }
         self.front_end.agrees(p).map_err(|e| e.under("front_end"))?;
         let places = self.front_end.places();
+        nested("tags", &self.tags)?;
+        at_most("tags.at", self.tags.at.len(), places, "place cells")?;
 
         // TP: transitions between known places.
         let t = &self.transitions;

@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::senses::{Landmark, Range};
+use crate::check::Validate;
 use crate::transition::params::FrontEndKind;
 
 fn senses_at(x: f64, y: f64, t: f64) -> Senses {
@@ -261,4 +262,48 @@ fn touching_a_wall_the_held_heading_becomes_the_robots_unless_switched_off() {
         let m = b.step(&s).unwrap();
         assert_eq!(m.turn < 0.0, on, "{m:?}");
     }
+}
+
+/// Landmark senses with the same view (one landmark at the same azimuth) wherever the
+/// odometry puts the robot.
+fn same_view_at(x: f64, t: f64) -> Senses {
+    let mut s = senses_at(x, 0.0, t);
+    s.odometry_pose = [x, 0.0, 0.3];
+    s
+}
+
+#[test]
+fn path_integration_keeps_a_look_alike_place_apart() {
+    let mut p = TransitionParams::for_front_end(FrontEndKind::Landmarks);
+    assert_eq!(p.path_integration, 0.0, "off for the landmark code");
+    let mut off = TransitionBrain::new(p.clone(), 1);
+    p.path_integration = 1.5;
+    let mut on = TransitionBrain::new(p, 1);
+    for b in [&mut off, &mut on] {
+        b.step(&same_view_at(0.0, 0.0)).unwrap();
+        assert_eq!(b.front_end.places(), 1);
+        // 1.4 m on by odometry, the same view: the place is recognised by both.
+        assert_eq!(b.place_activities(&same_view_at(1.4, 0.9)), vec![1.0]);
+    }
+    // 5 m on, the same view: the paper's code recognises the place; the gate reads 0
+    // there (the tag is 5 m away), so the next iteration recruits a place of its own.
+    assert_eq!(off.place_activities(&same_view_at(5.0, 0.9)), vec![1.0]);
+    assert_eq!(on.place_activities(&same_view_at(5.0, 0.9)), vec![0.0]);
+    for b in [&mut off, &mut on] {
+        b.step(&same_view_at(5.0, 0.9)).unwrap();
+    }
+    assert_eq!(off.front_end.places(), 1);
+    assert_eq!(on.front_end.places(), 2);
+    assert_eq!(on.tags.at, vec![[0.0, 0.0], [5.0, 0.0]]);
+    assert_eq!(on.place(), Some(1), "the new place, not the look-alike");
+}
+
+#[test]
+fn the_visual_code_integrates_the_path_by_default() {
+    assert_eq!(TransitionParams::default().path_integration, 1.5);
+    let mut p = TransitionParams::default();
+    p.path_integration = -1.0;
+    assert!(p.validate().is_err());
+    p.path_integration = f32::NAN;
+    assert!(p.validate().is_err());
 }

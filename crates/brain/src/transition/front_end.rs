@@ -181,6 +181,8 @@ impl FrontEnd {
     /// Place-cell activities for `senses` into `out`; with `learn`, recruits landmarks
     /// and a place cell under the vigilance. Returns the recruited cell, if any.
     /// `force` recruits a cell unless one already reads above 0.95 (goal discovery).
+    /// `gate` acts on the activities before the winner and the vigilance read them
+    /// (path integration's, for the visual and landmark codes).
     pub fn perceive(
         &mut self,
         senses: &Senses,
@@ -188,6 +190,7 @@ impl FrontEnd {
         force: bool,
         s: &mut Scratch,
         out: &mut Vec<f32>,
+        gate: &dyn Fn(&mut [f32]),
     ) -> Option<usize> {
         let compass = senses.compass as f32;
         match self {
@@ -205,6 +208,7 @@ impl FrontEnd {
                     &mut s.code,
                 );
                 cells.activities(&s.code, out);
+                gate(out);
                 learn_cells(cells, &s.code, learn, force, out)
             }
             FrontEnd::Landmarks { product, cells } => {
@@ -214,6 +218,7 @@ impl FrontEnd {
                     .map(|l| (l.id, 1.0, compass + l.azimuth));
                 product.encode(sightings, &mut s.code);
                 cells.activities(&s.code, out);
+                gate(out);
                 learn_cells(cells, &s.code, learn, force, out)
             }
             FrontEnd::Ideal(cells) => {

@@ -11,6 +11,7 @@ pub(crate) mod corrupt;
 pub mod front_end;
 pub mod movement;
 pub mod params;
+pub mod path_integration;
 pub mod place_cells;
 pub mod transition_cells;
 
@@ -20,5 +21,6 @@ pub use cognitive_map::{CognitiveMap, MapParams};
 pub use front_end::FrontEnd;
 pub use movement::{MotorTransitions, MovementField};
 pub use params::{FrontEndKind, TransitionParams};
+pub use path_integration::PlaceTags;
 pub use place_cells::{IdealPlaceCells, PlaceCells, ProductSpace};
 pub use transition_cells::TransitionCells;

@@ -137,6 +137,14 @@ pub struct TransitionParams {
     /// field is given `false`, what it was built with.
     #[serde(default)]
     pub contact_heading: bool,
+    /// With r > 0 (m), a place cell reads 0 farther than r from where the odometry's pose
+    /// estimate was when it was recruited (ours, a switchable addition; see
+    /// [`super::path_integration`]): look-alike places in different rooms are kept
+    /// apart. 1.5 m for the visual front end (chosen on generated rooms), 0 (off, the
+    /// paper's model) for the others, whose landmarks are not ambiguous. A save without
+    /// the field is given 0, what it was built with.
+    #[serde(default)]
+    pub path_integration: f32,
 }
 
 fn half_turn() -> f32 {
@@ -173,6 +181,13 @@ impl Validate for TransitionParams {
         count("patience", self.patience, 1, MAX_ITERATIONS as u64)?;
         count("wander", self.wander, 0, MAX_ITERATIONS as u64)?;
         count("confirm", self.confirm, 1, MAX_ITERATIONS as u64)?;
+        let r = self.path_integration;
+        if !(r.is_finite() && r >= 0.0) {
+            return Err(FieldError::new(
+                "path_integration",
+                format!("must be a finite radius of at least 0 m (0: off), got {r}"),
+            ));
+        }
         let w = self.explore_turn;
         if !(w > 0.0 && w <= std::f32::consts::PI) {
             return Err(FieldError::new(
@@ -187,6 +202,12 @@ impl Validate for TransitionParams {
 impl TransitionParams {
     /// The defaults for a front end (their vigilances differ).
     pub fn for_front_end(front_end: FrontEndKind) -> Self {
+        // Path integration's radius (m): only the visual code has look-alike places.
+        let path_integration = if front_end == FrontEndKind::Visual {
+            1.5
+        } else {
+            0.0
+        };
         let vigilance = match front_end {
             FrontEndKind::Ideal => 0.5,
             FrontEndKind::Landmarks => 0.85,
@@ -221,6 +242,7 @@ impl TransitionParams {
             confirm: 1,
             explore_turn: 1.2,
             contact_heading: true,
+            path_integration,
         }
     }
 }
