@@ -1,8 +1,8 @@
 //! Tests of `TransitionBrain` on hand-made senses.
 
 use super::*;
-use crate::senses::{Landmark, Range};
 use crate::check::Validate;
+use crate::senses::{Landmark, Range};
 use crate::transition::params::FrontEndKind;
 
 fn senses_at(x: f64, y: f64, t: f64) -> Senses {
@@ -276,7 +276,7 @@ fn same_view_at(x: f64, t: f64) -> Senses {
 fn path_integration_keeps_a_look_alike_place_apart() {
     let mut p = TransitionParams::for_front_end(FrontEndKind::Landmarks);
     assert_eq!(p.path_integration, 0.0, "off for the landmark code");
-    let mut off = TransitionBrain::new(p.clone(), 1);
+    let mut off = TransitionBrain::new(p, 1);
     p.path_integration = 1.5;
     let mut on = TransitionBrain::new(p, 1);
     for b in [&mut off, &mut on] {
@@ -301,9 +301,11 @@ fn path_integration_keeps_a_look_alike_place_apart() {
 #[test]
 fn the_visual_code_integrates_the_path_by_default() {
     assert_eq!(TransitionParams::default().path_integration, 1.5);
-    let mut p = TransitionParams::default();
-    p.path_integration = -1.0;
-    assert!(p.validate().is_err());
-    p.path_integration = f32::NAN;
-    assert!(p.validate().is_err());
+    for r in [-1.0, f32::NAN, f32::INFINITY] {
+        let p = TransitionParams {
+            path_integration: r,
+            ..TransitionParams::default()
+        };
+        assert!(p.validate().is_err(), "{r}");
+    }
 }
