@@ -440,3 +440,10 @@ def test_the_person_s_mode_in_the_arena_is_documented_as_replaced(capsys):
     arena = animat.Arena.from_dict(d)
     s = follow_person(arena=arena, mapping_s=20.0, trials=1, timeout_s=5.0, obstacle=False)
     assert s["approach.trials"] == 1
+
+
+def test_a_mapping_too_short_to_clear_the_box_names_mapping_s():
+    # It blamed protocol.obstacle_centre, which was fine: the walk was too short.
+    with pytest.raises(animat.ArenaError, match="a longer mapping") as e:
+        animat.run("follow-person", protocol={"mapping_s": 3}, progress=False)
+    assert e.value.field == "protocol.mapping_s"

@@ -439,3 +439,10 @@ def test_homing_runs_in_a_room_drawn_in_a_frame_too_large_for_a_tenth_of_a_metre
         progress=False,
     )
     assert 0.05 < s["explore.coverage"] <= 1.0 and s["homing.trials"] == 2
+
+
+def test_a_world_step_longer_than_the_brains_period_is_refused():
+    # --dt 1.0 against a period of 0.9 s reported 300 iterations and ran 270.
+    with pytest.raises(animat.ParameterError, match="longer than brain.period") as e:
+        animat.run("homing", dt=1.0, protocol={"iterations": 300}, progress=False)
+    assert e.value.field == "dt"

@@ -116,6 +116,13 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
     `protocol.iterations_per_m2` times the free area reachable from the start if that is
     more."""
     p: HomingProtocol = run.protocol
+    if run.config.dt > _period(brain):
+        raise parameter_error(
+            "dt",
+            f"the world's step, {run.config.dt:g} s, is longer than brain.period = "
+            f"{_period(brain):g} s: the network iterates at most once a step, so the walk "
+            "would run fewer iterations than protocol.iterations",
+        )
     iterations = p.iterations
     if p.iterations_per_m2 > 0:
         x, y, _ = world.pose

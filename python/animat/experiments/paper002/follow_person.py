@@ -341,9 +341,12 @@ def _add_obstacle(world: World, box: dict[str, Any], track: np.ndarray, reach: f
     clear = [q for q in track if np.hypot(*(q - c)) > half + 0.5 and world.is_free(*q)]
     far = [q for q in clear if clear and np.hypot(*(q - clear[0])) > reach + 0.3]
     if not far:
+        # The box is placed already (it fits); what is short is the walk past it.
         raise arena_error(
-            "protocol.obstacle_centre",
-            "the person's track has no room for the robot and the person away from the box",
+            "protocol.mapping_s",
+            "the person's track has no two places clear of the box, one for the robot and "
+            f"one for the person {reach + 0.3:.2f} m from it: a longer mapping walks more of "
+            "the arena (or give protocol.obstacle_centre elsewhere)",
         )
     world.teleport(*clear[0], 0.0)
     world.set_person_stand(*far[0])
