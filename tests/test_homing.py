@@ -446,3 +446,19 @@ def test_a_world_step_longer_than_the_brains_period_is_refused():
     with pytest.raises(animat.ParameterError, match="longer than brain.period") as e:
         animat.run("homing", dt=1.0, protocol={"iterations": 300}, progress=False)
     assert e.value.field == "dt"
+
+
+def test_path_integration_takes_the_visual_map_through_three_look_alike_rooms():
+    # Generated rooms 101 (three in a row, doors at alternate ends): without the gate the
+    # places of the first room's south wall jump to the second's and half the trials end
+    # against that wall (docs/reproduction.md, Generality, Paper 000).
+    spec = "generated:rooms:101:rows=1,cols=3,door_at=alternate,zones=goal"
+
+    def success(radius):
+        brain = {"front_end": "visual", "path_integration": radius}
+        protocol = {"goal": "goal", "trials": 8}
+        s = animat.run("homing", arena=spec, seed=101, brain=brain, protocol=protocol)
+        return s["homing.success_rate"]
+
+    on, off = success(1.5), success(0.0)
+    assert on >= 0.9 and off <= 0.75, (on, off)
