@@ -231,3 +231,18 @@ def test_render_draws_the_arena_and_the_panorama():
     pano = make(render_mode="rgb_array", render_view="panorama")
     pano.reset(seed=0)
     assert pano.render().shape == (48, 360, 3)
+
+
+def test_actions_that_are_not_numbers_and_huge_frames_are_refused():
+    # step("ab") raised numpy's ValueError, 1e39 read "got inf"; render() of a large arena
+    # allocated gigabytes (24 GB and the kernel's OOM killer for a 60 m maze at 1000 px/m).
+    env = make()
+    env.reset(seed=0)
+    for bad, words in (("ab", "must be numbers"), (1j, "must be numbers"), ([1e39, 0], r"1e\+39")):
+        with pytest.raises(ParameterError, match=words) as e:
+            env.step(bad)
+        assert e.value.field == "action"
+    maze = "generated:maze:1:rows=20,cols=20,cell=3"
+    with pytest.raises(ParameterError, match="give at most 68") as e:
+        make(arena=maze, render_mode="rgb_array", render_scale=1000)
+    assert e.value.field == "render_scale"

@@ -143,3 +143,15 @@ def action_space(limits: tuple[float, float]) -> spaces.Box:
 def episode_seed(rng: np.random.Generator) -> int:
     """The seed of an episode (its world's noise, its goal and start), from `rng`."""
     return int(rng.integers(0, 2**64, dtype=np.uint64))
+
+
+def actions(value: Any, field: str) -> np.ndarray:
+    """`value` as float32 actions, or a `ParameterError` naming `field`: numbers only
+    (not text, not complex), and finite before the cast (1e39 is not "inf")."""
+    try:
+        a = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise error(field, f"must be numbers (forward, turn), got {value!r}") from None
+    if not np.all(np.isfinite(a)) or np.any(np.abs(a) > np.finfo(np.float32).max):
+        raise error(field, f"must be finite numbers, got {a.tolist()}")
+    return np.ascontiguousarray(a, dtype=np.float32)

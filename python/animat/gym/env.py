@@ -11,7 +11,7 @@ import numpy as np
 
 from animat._animat import Arena, NavigateVector, World
 from animat.gym import _task
-from animat.gym.render import VIEWS, TopView
+from animat.gym.render import VIEWS, TopView, check_top
 
 __all__ = ["NavigateEnv"]
 
@@ -89,6 +89,8 @@ class NavigateEnv(gym.Env):
             dt=dt,
             resolution=resolution,
         )
+        if render_mode is not None and render_view == "top":
+            check_top(arena_, render_scale)
         # One world, stepped on the calling thread; the time limit is gymnasium's.
         self._native = NavigateVector(arena_, 1, threads=1, **kwargs)
         self.observation_space = _task.observation_space(self._native.observation_bounds)
@@ -129,11 +131,9 @@ class NavigateEnv(gym.Env):
         return self._observation(), self._info()
 
     def step(self, action: Any) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
-        a = np.asarray(action, dtype=np.float32)
+        a = _task.actions(action, "action")
         if a.shape != (2,):
             raise _task.error("action", f"must be (forward, turn), got shape {a.shape}")
-        if not np.all(np.isfinite(a)):
-            raise _task.error("action", f"must be finite numbers, got {a.tolist()}")
         self._actions[0] = a
         self._native.step(self._actions, self._none, self._seeds)
         n = self._native

@@ -8,6 +8,8 @@ from typing import Any
 import numpy as np
 
 from animat._animat import World
+from animat.config import parameter_error
+from animat.experiments.common import grid
 
 __all__ = ["TopView", "VIEWS"]
 
@@ -24,12 +26,33 @@ def _rgb(color: str) -> np.ndarray:
     return np.array([int(color[k : k + 2], 16) for k in (1, 3, 5)], dtype=np.uint8)
 
 
+#: The most pixels of a top-down frame (4096 × 4096): a 1,000 m arena at the default
+#: 64 px/m would be 4 GB of grids.
+MAX_PIXELS = 4096 * 4096
+
+
+def check_top(arena: Any, scale: float) -> None:
+    """Refuses a top-down frame of more than `MAX_PIXELS` for `arena` at `scale` px/m, as
+    a `ParameterError` naming `render_scale` and the largest scale that fits."""
+    room = arena.to_dict()["arena"]
+    (w, h), t = room["size"], room.get("wall_thickness", 0.1)
+    pixels = (w + 2 * t) * scale * (h + 2 * t) * scale
+    if pixels > MAX_PIXELS:
+        most = (MAX_PIXELS / ((w + 2 * t) * (h + 2 * t))) ** 0.5
+        raise parameter_error(
+            "render_scale",
+            f"{scale:g} px/m draws this {w:g} x {h:g} m arena in {pixels:,.0f} pixels, more "
+            f"than {MAX_PIXELS:,}; give at most {most:.3g}",
+        )
+
+
 class TopView:
     """The arena seen from above at `scale` pixels per metre (north up): the floor, darker
     where the robot's centre cannot go, the walls and landmarks in their colours, zones
     tinted; `draw` adds the goal and the robot."""
 
     def __init__(self, world: World, *, scale: float) -> None:
+        check_top(world.arena, scale)
         d = world.arena.to_dict()
         room = d["arena"]
         w, h = room["size"]
@@ -44,7 +67,7 @@ class TopView:
         img[:] = _rgb(room["wall_color"])
         inside = (self._x >= 0) & (self._x <= w) & (self._y >= 0) & (self._y <= h)
         img[inside] = _rgb(room["floor_color"])
-        res = max(0.02, 1.0 / scale)
+        res = grid(world, max(0.02, 1.0 / scale))
         free = world.free_space(resolution=res)
         ix = np.clip((self._x / res).astype(int), 0, free.shape[1] - 1)
         iy = np.clip((self._y / res).astype(int), 0, free.shape[0] - 1)

@@ -14,7 +14,7 @@ from gymnasium.vector.utils import batch_space
 from animat._animat import Arena, NavigateVector, World
 from animat.gym import _task
 from animat.gym.env import check_render, render_world
-from animat.gym.render import TopView
+from animat.gym.render import TopView, check_top
 
 __all__ = ["VectorNavigate"]
 
@@ -100,6 +100,8 @@ class VectorNavigate(VectorEnv):
             dt=dt,
             resolution=resolution,
         )
+        if render_mode is not None and render_view == "top":
+            check_top(arena_, render_scale)
         self._native = NavigateVector(arena_, int(num_envs), threads=int(threads), **kwargs)
         self.num_envs = int(num_envs)
         self.copy = bool(copy)
@@ -214,7 +216,7 @@ class VectorNavigate(VectorEnv):
             raise _task.error("reset", "call reset() before step()")
         a = actions
         if not (isinstance(a, np.ndarray) and a.dtype == np.float32 and a.flags.c_contiguous):
-            a = np.ascontiguousarray(a, dtype=np.float32)
+            a = _task.actions(a, "actions")
         if a.shape != (self.num_envs, 2):
             raise _task.error("actions", f"must have shape ({self.num_envs}, 2), got {a.shape}")
         mode, native = self.autoreset_mode, self._native
