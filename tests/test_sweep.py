@@ -129,3 +129,46 @@ def test_an_unreachable_ray_address_is_refused_at_once(tmp_path):
             check_reachable(bad)
     check_reachable(None)
     check_reachable("auto")
+
+
+def test_grids_and_seeds_that_would_run_a_different_sweep_are_refused(tmp_path):
+    np = pytest.importorskip("numpy")
+    cases = [
+        (["brain.vigilance=0.2,0.3", "brain.vigilance=0.5"], "grid.brain.vigilance"),  # dropped
+        (["seed=5"], "grid.seed"),  # replaced every run's seed, labelled 0 and 1
+        ({"brain.vigilance": 0.2}, "grid.brain.vigilance"),  # a raw TypeError
+        ({"brain.vigilance": "0.2"}, "grid.brain.vigilance"),  # split into characters
+        (None, "grid"),
+    ]
+    for grid, field in cases:
+        with pytest.raises(animat.ParameterError) as e:
+            parse_grid(grid)
+        assert e.value.field == field, grid
+    assert parse_grid({"a": [np.float32(0.5), np.int64(3)]}) == {"a": [0.5, 3]}
+    with pytest.raises(animat.ParameterError, match="at most 100,000 seeds"):
+        parse_seeds(range(10**8))  # built into a list before (out of memory)
+    with pytest.raises(animat.ParameterError, match="its seeds") as e:
+        animat.sweep("explore", seeds="0,1", sets=["seed=5"], out=tmp_path / "s", progress=False)
+    assert e.value.field == "sets"
+    (tmp_path / "file").write_text("")
+    with pytest.raises(animat.ParameterError, match="is a file") as e:
+        animat.sweep("explore", seeds="0", out=tmp_path / "file", progress=False)
+    assert e.value.field == "out"
+
+
+def test_seeds_past_two_to_the_63_are_tabled_and_a_corrupt_run_is_run_again(tmp_path):
+    # The table's int64 seed column overflowed ("Python int too large to convert to C
+    # long") at every resume; a corrupt summary.json or sweep.json raised JSONDecodeError.
+    big = 2**64 - 1
+    out = tmp_path / "big"
+    kw = dict(grid=["protocol.steps=20"], seeds=[big], out=out, progress=False)
+    table = animat.sweep("explore", **kw)
+    assert table.to_pylist()[0]["seed"] == big and table.to_pylist()[0]["status"] == "ok"
+    (run,) = (out / "runs").iterdir()
+    (run / "summary.json").write_text("{not json")
+    again = animat.sweep("explore", **kw).to_pylist()[0]
+    assert again["status"] == "ok" and again["wall_s"] is not None, "run again"
+    (out / "sweep.json").write_text("{not json")
+    with pytest.raises(animat.ParameterError, match="not a sweep's definition") as e:
+        animat.sweep("explore", **kw)
+    assert e.value.field == "out"

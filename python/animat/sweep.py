@@ -83,12 +83,36 @@ def _finished(out: Path, task: dict[str, Any]) -> dict[str, Any] | None:
     folder = Path(task["out"])
     if not (folder / MANIFEST).is_file() or not (folder / "summary.json").is_file():
         return None
-    summary = json.loads((folder / "summary.json").read_text())
+    try:
+        summary = json.loads((folder / "summary.json").read_text())
+    except (ValueError, OSError):
+        return None  # unreadable: the run is done again
+    if not isinstance(summary, dict):
+        return None
     row = {**task["columns"], "seed": task["seed"], "run": task["name"], "status": "ok"}
     row["error"] = None
     row.update({f"summary.{k}": v for k, v in _scalars(summary).items()})
     row["wall_s"] = None
     return row
+
+
+def _column(pa: Any, values: list[Any]) -> Any:
+    """A table column; integers past 2^63 (seeds run to 2^64 - 1) as unsigned, where
+    int64 would overflow."""
+    ints = [v for v in values if v is not None]
+    if ints and all(type(v) is int for v in ints) and max(ints) >= 2**63 and min(ints) >= 0:
+        return pa.array(values, type=pa.uint64())
+    return pa.array(values)
+
+
+def _definition(path: Path) -> Any:
+    """The sweep a folder's `sweep.json` holds (a file that is not JSON holds none)."""
+    try:
+        return json.loads(path.read_text())
+    except (ValueError, OSError):
+        raise parameter_error(
+            "out", f"{path} is not a sweep's definition (not JSON); choose another --out"
+        ) from None
 
 
 def _bootstrap(values: np.ndarray, rng: np.random.Generator, n: int = 1000) -> tuple[float, float]:
@@ -146,7 +170,9 @@ def _write_tables(out: Path, rows: list[dict[str, Any]], params: Sequence[str]) 
 
     def write(name: str, records: list[dict[str, Any]]) -> Any:
         columns = list(dict.fromkeys(k for r in records for k in r))
-        table = pa.Table.from_pylist([{c: r.get(c) for c in columns} for r in records])
+        table = pa.Table.from_arrays(
+            [_column(pa, [r.get(c) for r in records]) for c in columns], names=columns
+        )
         atomic_write(out / f"{name}.parquet", lambda tmp: pq.write_table(table, tmp))
         atomic_write(out / f"{name}.csv", lambda tmp: pacsv.write_csv(table, tmp))
         return table
@@ -324,6 +350,9 @@ def sweep(
 
     grid_ = parse_grid(grid)
     seeds_ = parse_seeds(seeds)
+    for item in sets:
+        if str(item).partition("=")[0].strip() == "seed":
+            raise parameter_error("sets", f"{item!r}: a sweep's seeds are its seeds (--seeds)")
     kind, address = parse_backend(backend)
     cores = os.cpu_count() or 1
     if workers is not None and (not isinstance(workers, int) or workers < 1 or workers > 4096):
@@ -356,9 +385,11 @@ def sweep(
         "sets": list(sets),
         "config": base if isinstance(base, str) else json.dumps(base),
     }
+    if out.exists() and not out.is_dir():
+        raise parameter_error("out", f"{out} is a file, not a sweep folder")
     out.mkdir(parents=True, exist_ok=True)
     known = out / "sweep.json"
-    if known.is_file() and json.loads(known.read_text()) != json.loads(json.dumps(definition)):
+    if known.is_file() and _definition(known) != json.loads(json.dumps(definition)):
         raise parameter_error(
             "out", f"{out} holds a different sweep (see its sweep.json); choose another --out"
         )

@@ -34,6 +34,8 @@ def _integer(v: Any) -> int:
 def parse_seeds(text: str | Iterable[int]) -> list[int]:
     """`"0:32"` (a range), `"0,3,7"` or `"5"`, or an iterable of integers; at most
     `MAX_SEEDS` seeds, each in [0, 2^64)."""
+    if isinstance(text, range) and len(text) > MAX_SEEDS:  # counted before it is built
+        raise parameter_error("seeds", f"at most {MAX_SEEDS:,} seeds in one sweep, got {text!r}")
     if not isinstance(text, str):
         try:
             seeds = [_integer(s) for s in text]
@@ -73,13 +75,23 @@ def parse_seeds(text: str | Iterable[int]) -> list[int]:
 def parse_grid(items: Sequence[str] | dict[str, Sequence[Any]]) -> dict[str, list[Any]]:
     """`["brain.vigilance=0.8,0.9"]` (or a dict of path to values) as path → values."""
     if isinstance(items, dict):
-        grid = {k: list(v) for k, v in items.items()}
+        grid = {}
+        for k, v in items.items():
+            if isinstance(v, (str, bytes, dict)) or not isinstance(v, Iterable):
+                raise parameter_error(f"grid.{k}", f"must be a list of values, got {v!r}")
+            grid[str(k)] = [_plain(x) for x in v]
+    elif isinstance(items, str) or not isinstance(items, Iterable):
+        raise parameter_error("grid", f"must be key.path=v1,v2,... items or a dict, got {items!r}")
     else:
         grid = {}
         for item in items:
-            path, eq, text = item.partition("=")
+            path, eq, text = str(item).partition("=")
             if not eq or not path.strip():
                 raise parameter_error("grid", f"takes key.path=v1,v2,..., got {item!r}")
+            if path.strip() in grid:  # a second item would silently replace the first
+                raise parameter_error(
+                    f"grid.{path.strip()}", "is given twice; give its values once"
+                )
             values = parse_value(f"[{text}]")
             if not isinstance(values, list):
                 values = [parse_value(v.strip()) for v in text.split(",")]
@@ -87,7 +99,15 @@ def parse_grid(items: Sequence[str] | dict[str, Sequence[Any]]) -> dict[str, lis
     for path, values in grid.items():
         if not values:
             raise parameter_error(f"grid.{path}", "has no values")
+        if path == "seed" or path.startswith("seed."):
+            raise parameter_error(f"grid.{path}", "a sweep's seeds are its seeds (--seeds)")
     return grid
+
+
+def _plain(v: Any) -> Any:
+    """A numpy scalar as the Python number it holds (the configuration's TOML takes no
+    numpy types)."""
+    return v.item() if hasattr(v, "item") and getattr(v, "shape", None) == () else v
 
 
 def plan(grid: dict[str, list[Any]], seeds: Sequence[int]) -> list[tuple[int, dict[str, Any], int]]:
