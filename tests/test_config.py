@@ -10,7 +10,7 @@ import pytest
 
 import animat
 from animat.cli import main
-from animat.config import dumps, parse_value, set_path
+from animat.config import dumps, parse_value, set_path, toml_value
 from animat.experiments import EXPERIMENTS, configure, run
 
 
@@ -173,3 +173,22 @@ def test_a_run_on_an_arena_file_repeats_from_its_folder_anywhere(tmp_path, monke
     strip = lambda s: {k: v for k, v in s.items() if not k.startswith("timing.")}  # noqa: E731
     assert strip(a) == strip(b)
     assert (first / "arena.toml").read_text() == (again / "arena.toml").read_text()
+
+
+def test_config_files_that_cannot_be_read_name_config_or_arena(tmp_path):
+    # A file that is not UTF-8 raised UnicodeDecodeError, a folder "Is a directory", a
+    # moved run folder's missing arena.toml no field; a table value in a sweep's grid
+    # was written as its first value only ("invalid type: floating point 0.1").
+    latin = tmp_path / "latin.toml"
+    latin.write_bytes(b'experiment = "explore"\n# caf\xe9\n')
+    for bad, field in ((latin, "config"), (tmp_path, "config")):
+        with pytest.raises(animat.ParameterError) as e:
+            configure(config=bad)
+        assert e.value.field == field
+    moved = tmp_path / "moved.toml"
+    moved.write_text('experiment = "explore"\narena = "arena.toml"\n')
+    with pytest.raises(animat.ParameterError, match="arena.toml") as e:
+        configure(config=moved)
+    assert e.value.field == "arena"
+    for value in ({"gamma0": 0.1}, {}, {"a b": 1, "c": {"d": [1, 2]}}):
+        assert parse_value(toml_value(value)) == value

@@ -147,8 +147,18 @@ def parse_value(text: str) -> Any:
 
 
 def toml_value(value: Any) -> str:
-    """`value` as TOML text, the inverse of `parse_value`."""
+    """`value` as TOML text, the inverse of `parse_value` (a table inline: `{a = 1}`)."""
+    if isinstance(value, dict):
+        items = ", ".join(f"{_key(k)} = {toml_value(v)}" for k, v in value.items())
+        return "{" + items + "}" if items else "{}"
     return tomli_w.dumps({"v": value}).partition("=")[2].strip()
+
+
+def _key(k: Any) -> str:
+    """A TOML key: bare when it can be, quoted otherwise."""
+    k = str(k)
+    bare = k and all(c.isalnum() or c in "-_" for c in k) and k.isascii()
+    return k if bare else tomli_w.dumps({"v": k}).partition("=")[2].strip()
 
 
 def set_path(d: dict[str, Any], path: str, value: Any) -> None:
@@ -179,10 +189,14 @@ def merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
 def load_toml(path: str | Path) -> dict[str, Any]:
     """A configuration file's tables (not yet validated)."""
     p = Path(path)
+    if p.is_dir():
+        raise parameter_error("config", f"{p} is a directory, not a configuration file")
     try:
-        return tomllib.loads(p.read_text())
+        return tomllib.loads(p.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise parameter_error("config", f"{p}: no such file") from None
+    except UnicodeDecodeError:
+        raise parameter_error("config", f"{p}: not TOML (not UTF-8 text)") from None
     except tomllib.TOMLDecodeError as e:
         raise parameter_error("config", f"{p}: not TOML: {e}") from None
 

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from pydantic import ValidationError
 
-from animat._animat import Arena, ParameterError, Trace, World
+from animat._animat import AnimatIOError, Arena, ParameterError, Trace, World
 from animat.brains import NATIVE, brain_class, build_brain, full_params
 from animat.config import (
     Config,
@@ -128,6 +128,8 @@ def configure(
         if field in ("name", "arena") and message.startswith(f"{field}: "):
             message = message[len(field) + 2 :]
         raise parameter_error("arena", message) from None
+    except AnimatIOError as e:  # a file named as the arena that cannot be read
+        raise parameter_error("arena", str(e)) from None
     return cfg.model_copy(update={"brain": brain})
 
 
