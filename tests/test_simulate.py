@@ -273,3 +273,17 @@ def test_steps_is_a_non_negative_integer(steps):
     with pytest.raises(animat.ParameterError) as e:
         animat.simulate(w, animat.RandomWalk(), steps)
     assert e.value.field == "steps"
+
+
+def test_cells_none_reads_none_and_a_front_end_that_is_not_a_name_is_named():
+    # Both were raw TypeErrors ("'NoneType' object is not iterable", "'None' is not an
+    # instance of 'str'").
+    world = animat.World(animat.Arena.preset("open-field"), seed=0)
+    assert len(animat.simulate(world, animat.RandomWalk(), 5, cells=None).step) == 5
+    with pytest.raises(animat.ParameterError) as e:
+        animat.simulate(world, animat.RandomWalk(), 5, cells=5)
+    assert e.value.field == "cells"
+    assert animat.TransitionBrain(front_end=None).front_end == "visual"  # the default
+    with pytest.raises(animat.ParameterError) as e:
+        animat.TransitionBrain(front_end=3)
+    assert e.value.field == "front_end"

@@ -662,7 +662,7 @@ class TransitionBrain:
     """
 
     def __init__(
-        self, *, seed: int | None = None, front_end: str = "visual", **params: Any
+        self, *, seed: int | None = None, front_end: str | None = None, **params: Any
     ) -> None: ...
     @property
     def params(self) -> dict[str, Any]:

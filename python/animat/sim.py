@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from animat import _animat
+from animat.config import parameter_error
 
 __all__ = ["simulate"]
 
@@ -66,7 +67,7 @@ def simulate(
         "camera_every": camera_every,
         "record_range": record_range,
         "stop_at": stop_at,
-        "cells": list(cells),
+        "cells": _cells(cells),
     }
     if not show:
         return _animat.simulate(world, brain, steps, **options)
@@ -81,3 +82,15 @@ def simulate(
 
         chunk = max(500, min(5000, steps // 100 or 1))
         return _animat.simulate(world, brain, steps, progress=report, chunk=chunk, **options)
+
+
+def _cells(cells: Any) -> list[Any]:
+    """The cell populations to read: None reads none; anything else must be a sequence."""
+    if cells is None:
+        return []
+    try:
+        return list(cells)
+    except TypeError:
+        raise parameter_error(
+            "cells", f"must be a sequence of cell populations, got {cells!r}"
+        ) from None

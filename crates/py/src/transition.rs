@@ -74,22 +74,34 @@ impl TransitionBrain {
     /// `patience` and `wander` (iterations), `cosine`. `TransitionBrain(**b.params)`
     /// builds `b` untrained.
     #[new]
-    #[pyo3(signature = (*, seed = None, front_end = "visual", **params))]
+    #[pyo3(signature = (*, seed = None, front_end = None, **params))]
     fn new(
         seed: Option<&Bound<'_, PyAny>>,
-        front_end: &str,
+        front_end: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let seed = seed
             .map(|s| crate::convert::seed(s, "seed"))
             .transpose()?
             .unwrap_or(0);
-        let kind = FrontEndKind::parse(front_end).ok_or_else(|| {
-            Error::parameter(
-                "front_end",
-                format!("must be \"visual\", \"landmarks\" or \"ideal\", got {front_end:?}"),
-            )
-        })?;
+        // None is the default, "visual"; anything but a known name is named.
+        let kind = match front_end {
+            None => FrontEndKind::Visual,
+            Some(f) => f
+                .extract::<String>()
+                .ok()
+                .as_deref()
+                .and_then(FrontEndKind::parse)
+                .ok_or_else(|| {
+                    Error::parameter(
+                        "front_end",
+                        format!(
+                            "must be \"visual\", \"landmarks\" or \"ideal\", got {}",
+                            f.repr().map(|r| r.to_string()).unwrap_or_default()
+                        ),
+                    )
+                })?,
+        };
         let p = crate::params::from_kwargs(&TransitionParams::for_front_end(kind), params)?;
         Ok(Self::wrap(Rust::new(p, seed)))
     }
