@@ -146,3 +146,18 @@ def test_bad_cli_values_fail_cleanly(tmp_path):
         text=True,
     )
     assert r.returncode == 2 and "steps" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize(
+    "argv, field",
+    [
+        (["run", "explore", "--set", "=3"], "set"),  # the field was ''
+        (["run", "explore", "--seed", "3", "--set", "seed=7"], "seed"),  # 7 won in silence
+        (["run", "explore", "--out", ""], "out"),  # the default folder in silence
+        (["show", ""], "arena"),  # "is a directory"
+        (["show", "open-field", "--out", ""], "out"),
+    ],
+)
+def test_empty_and_doubled_options_are_named(argv, field, capsys):
+    assert main(argv) != 0
+    assert f"animat: error: {field}: " in capsys.readouterr().err

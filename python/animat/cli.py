@@ -35,7 +35,11 @@ def _show(args: argparse.Namespace) -> int:
     from animat.experiments.common import resolve_arena
     from animat.plots import save_arena
 
+    if not str(args.arena).strip():
+        raise parameter_error("arena", "names no arena (a preset, a TOML file or generated:...)")
     arena = resolve_arena(args.arena)
+    if args.out is not None and not args.out.strip():
+        raise parameter_error("out", "must name an image file, got ''")
     out = Path(args.out or f"{arena.name}.png")
     if out.is_dir() or out.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise parameter_error("out", f"must be a .png, .svg or .pdf file, got {str(out)!r}")
@@ -93,6 +97,14 @@ def _run(args: argparse.Namespace) -> int:
         keywords["protocol"] = protocol
     if args.figures is not None:
         keywords["record"] = {"figures": args.figures}
+    from animat.config import parameter_error
+
+    for item in args.set or ():
+        # --seed and a --set of the seed: one would silently win over the other.
+        if "seed" in keywords and item.partition("=")[0].strip() == "seed":
+            raise parameter_error("seed", f"given twice: --seed and --set {item}")
+    if args.out is not None and not args.out.strip():
+        raise parameter_error("out", "must name a run folder, got ''")
     cfg = configure(args.experiment, config=args.config, sets=args.set or (), **keywords)
     if args.print_config:
         sys.stdout.write(dumps(cfg))
