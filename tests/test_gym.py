@@ -246,3 +246,13 @@ def test_actions_that_are_not_numbers_and_huge_frames_are_refused():
     with pytest.raises(ParameterError, match="give at most 68") as e:
         make(arena=maze, render_mode="rgb_array", render_scale=1000)
     assert e.value.field == "render_scale"
+
+
+def test_a_goal_smaller_than_a_grid_cell_says_so_and_bytes_are_no_senses():
+    # "no place its centre can take lies there" for a free point, and "unknown sense 114".
+    with pytest.raises(ParameterError, match="goal_radius of at least 0.071") as e:
+        make(goal=(3.5, 3.5), goal_radius=0.06)
+    assert e.value.field == "goal"
+    with pytest.raises(ParameterError) as e:
+        make(observations=b"range")
+    assert e.value.field == "observations"

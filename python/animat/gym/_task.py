@@ -77,7 +77,11 @@ def observations_of(observations: Any) -> list[str]:
     """The sense names asked for, checked against the known ones."""
     if isinstance(observations, str):
         observations = (observations,)
-    if not isinstance(observations, Sequence) or not observations:
+    if (
+        not isinstance(observations, Sequence)
+        or isinstance(observations, bytes)
+        or not observations
+    ):
         raise error(
             "observations",
             f"must be a non-empty sequence of {', '.join(NAVIGATE_SENSES)}, got {observations!r}",

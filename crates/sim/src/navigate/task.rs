@@ -163,8 +163,12 @@ impl Task {
                 "goal",
                 format!(
                     "{what} at ({}, {}) is out of the robot's reach: no place its centre can \
-                     take lies there",
-                    at[0], at[1]
+                     take lies there, on the {} m grid of `resolution` (a goal zone must hold a \
+                     free cell's centre: a goal_radius of at least {:.3} m, or a finer grid)",
+                    at[0],
+                    at[1],
+                    self.grid.resolution,
+                    self.grid.resolution * std::f64::consts::FRAC_1_SQRT_2
                 ),
             )
         })?;
