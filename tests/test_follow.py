@@ -317,7 +317,7 @@ def test_the_arena_must_have_the_ceiling_camera_and_the_sonars():
     brain = animat.FollowPersonBrain((640, 480))
     with pytest.raises(animat.ParameterError) as e:
         animat.simulate(animat.World(animat.Arena.preset("open-field")), brain, 5)
-    assert e.value.field == "image_size"
+    assert e.value.field == "ceiling_camera"  # the arena lacks it, not the brain
     assert "ceiling_camera" in str(e.value)
 
 

@@ -193,3 +193,14 @@ def test_bad_arguments_name_themselves():
     with pytest.raises(ParameterError) as e:
         vec.reset(options={"reset_mask": np.array([1, 0])})
     assert e.value.field == "options.reset_mask"
+
+
+def test_the_native_goal_zone_index_is_checked():
+    # A negative index raised OverflowError.
+    from animat._animat import NavigateVector
+
+    nav = NavigateVector(animat.Arena.preset("open-field"), 1, threads=1)
+    for bad in (-1, 2**70, 1):
+        with pytest.raises(animat.ParameterError) as e:
+            nav.goal_zone(bad)
+        assert e.value.field == "index"

@@ -268,7 +268,8 @@ impl NavigateVector {
 
     /// World `index`'s goal zone as a dict (`kind`, `at`, and `radius` or `size`), None
     /// before its first reset.
-    fn goal_zone<'py>(&self, py: Python<'py>, index: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn goal_zone<'py>(&self, py: Python<'py>, index: i128) -> PyResult<Bound<'py, PyAny>> {
+        let index = crate::convert::index(index, "index")?;
         let nav = self.nav.lock()?;
         let Some(e) = nav.episodes().get(index) else {
             let n = nav.num_envs();

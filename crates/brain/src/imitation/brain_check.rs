@@ -121,7 +121,7 @@ impl FollowPersonBrain {
     pub(super) fn check_arena_for(&self, arena: &ArenaInfo) -> Checked {
         let Some([w, h]) = arena.ceiling_camera else {
             return Err(FieldError::new(
-                "image_size",
+                "ceiling_camera",
                 "the brain watches the person and the robot through a ceiling camera, \
                  and this arena has no [ceiling_camera]",
             ));

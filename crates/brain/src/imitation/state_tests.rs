@@ -213,7 +213,7 @@ fn the_arena_needs_a_ceiling_camera_and_the_sonars_to_approach() {
         ..ArenaInfo::default()
     };
     let e = b.check_arena(&arena).unwrap_err();
-    assert_eq!(e.field, "image_size");
+    assert_eq!(e.field, "ceiling_camera");
     assert!(e.message.contains("ceiling_camera"), "{e}");
     arena.ceiling_camera = Some(b.params.image_size.map(|v| v as u32));
     assert_eq!(b.check_arena(&arena), Ok(()), "mapping reads no sonar");
