@@ -181,3 +181,14 @@ def test_a_killed_run_leaves_the_folder_absent_or_whole(tmp_path):
     # The next run cleans what the killed ones left behind.
     subprocess.run([*cmd, "--out", str(out)], check=True, capture_output=True, timeout=300)
     assert whole(out) and leftovers(tmp_path) == []
+
+
+def test_a_file_that_cannot_be_written_is_named_not_its_temporary_twin(tmp_path):
+    # `animat show --out /proc/x.png` said "/proc/.x.png.33b5ec30.tmp: No such file".
+    from animat.runfolder import atomic_write
+
+    (tmp_path / "a-file").write_text("")
+    target = tmp_path / "a-file" / "x.png"
+    with pytest.raises(animat.AnimatIOError, match="cannot write it") as e:
+        atomic_write(target, lambda tmp: tmp.write_text("x"))
+    assert e.value.field == str(target)

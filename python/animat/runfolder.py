@@ -15,6 +15,7 @@ the folder the experiment made when it returns (or removes it when it raises).
 
 from __future__ import annotations
 
+import contextlib
 import contextvars
 import functools
 import json
@@ -56,11 +57,18 @@ def atomic_write(path: Path | str, write: Callable[[Path], Any]) -> Path:
     `path`, which is then renamed onto it; a failure removes the temporary file and
     leaves any earlier `path` as it was."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
         write(tmp)
         os.replace(tmp, path)
+    except OSError as e:
+        with contextlib.suppress(OSError):  # there may be no folder to hold it
+            tmp.unlink(missing_ok=True)
+        if isinstance(e, AnimatIOError):
+            raise
+        # Named by the file asked for, not by its temporary twin.
+        raise _io_error(path, f"cannot write it ({e.strerror or e})") from None
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
