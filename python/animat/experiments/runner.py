@@ -93,8 +93,10 @@ def configure(
     given = merge(given, keywords)
     for item in sets:
         path, eq, text = item.partition("=")
-        if not eq or not path.strip():
+        if not path.strip():
             raise parameter_error("set", f"takes key.path=value, got {item!r}")
+        if not eq:
+            raise parameter_error(item, "a --set takes key.path=value")
         set_path(given, path.strip(), parse_value(text.strip()))
     name = experiment if experiment is not None else given.get("experiment")
     if experiment is not None and given.get("experiment", experiment) != experiment:
