@@ -201,13 +201,14 @@ def live(
     explored = 0
     xs, ps = [], []
     least, most = int(round(explore_s / dt)), int(round(explore_max_s / dt))
+    bout = max(1, int(round(100.0 / dt)))
     with run.progress.phase(f"{label}explore", most) as update:
         while explored < most:
             if explored >= least and all(brain.goals[k] for k in wanted):
                 break
             # Bouts of 100 s, the last one cut at explore_s and at explore_max_s.
             bound = least if explored < least else most
-            n = min(max(1, int(round(100.0 / dt))), bound - explored)
+            n = min(bout, bound - explored)
             tr = run.simulate(world, brain, n, phase="")
             explored += n
             xs.append(tr.pose[:, :2])
