@@ -252,3 +252,21 @@ def test_a_population_given_twice_to_simulate_is_named(world):
     with pytest.raises(animat.ParameterError, match="is cells\\[0\\] again") as e:
         animat.simulate(world, animat.RandomWalk(), 3, cells=[p, p])
     assert e.value.field == "cells[1]"
+
+
+def test_cells_are_read_only_in_a_world_of_their_arena(world):
+    cells = populations(world)
+    same = animat.World(world.arena, seed=9)  # another world, the same arena
+    other = animat.World(animat.Arena.preset("two-rooms"), seed=0)
+    for c in cells:
+        assert c.rates(same).shape == (len(c),)
+        for read in (lambda c=c: c.rates(other), lambda c=c: c.rate_map(other, 0.2)):
+            with pytest.raises(animat.ParameterError) as e:
+                read()
+            assert e.value.field == "world" and "built for arena" in str(e.value)
+    with pytest.raises(animat.ParameterError) as e:
+        animat.simulate(other, animat.RandomWalk(seed=0), 3, cells=[cells[0]])
+    assert e.value.field == "cells[0]"
+    # An obstacle added since keeps the arena: its cells still read (and see the wall).
+    world.add_obstacle((0.5, 0.5), (1.0, 0.5))
+    assert cells[3].rates(world).shape == (8,)

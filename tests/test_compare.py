@@ -475,3 +475,14 @@ def test_the_oracle_goes_round_a_new_obstacle_in_an_arena_too_large_for_a_fine_g
     )
     assert oracle["success_before"] == 1.0 and oracle["success_rate"] == 1.0
     assert oracle["detour_m"] > 0.05
+
+
+def test_a_goal_zone_the_robot_cannot_stand_in_names_what_named_it():
+    from animat.compare.adapters import MapAdapter
+
+    world = animat.World(animat.Arena.preset("open-field"))
+    adapter = MapAdapter(None, animat.MapBrain())
+    adapter.goal_field = "arena"  # the Tartarus maze's goal module
+    with pytest.raises(animat.ArenaError) as e:
+        adapter.set_goal(world, (0.0, 0.0), 0)  # the corner, inside the walls
+    assert e.value.field == "arena"

@@ -447,3 +447,11 @@ def test_a_mapping_too_short_to_clear_the_box_names_mapping_s():
     with pytest.raises(animat.ArenaError, match="a longer mapping") as e:
         animat.run("follow-person", protocol={"mapping_s": 3}, progress=False)
     assert e.value.field == "protocol.mapping_s"
+
+
+def test_a_mapping_too_short_for_the_trials_names_mapping_s():
+    # A 1 s walk spans a few centimetres: the pair's separation was blamed before.
+    with pytest.raises(animat.ArenaError) as e:
+        follow_person(mapping_s=1.0, trials=1, obstacle=False)
+    assert e.value.field == "protocol.mapping_s", e.value
+    assert "spans" in str(e.value)

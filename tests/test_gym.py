@@ -256,3 +256,17 @@ def test_a_goal_smaller_than_a_grid_cell_says_so_and_bytes_are_no_senses():
     with pytest.raises(ParameterError) as e:
         make(observations=b"range")
     assert e.value.field == "observations"
+
+
+def test_a_goal_covering_the_arena_names_its_radius_and_the_layout_is_the_arenas():
+    for goal in (None, (3.5, 3.5)):
+        kw = {} if goal is None else {"goal": goal}
+        with pytest.raises(ParameterError, match="covers every place") as e:
+            make(goal_radius=1000.0, min_goal_distance=0.0, **kw)
+        assert e.value.field == "goal_radius"
+    # The goal distances are the arena's: an obstacle added to the env's world is refused.
+    env = make(observations=("range",))
+    env.reset(seed=0)
+    with pytest.raises(ParameterError, match="add the wall to the arena") as e:
+        env.unwrapped.world.add_obstacle((1.0, 1.0), (2.0, 1.0))
+    assert e.value.field == "world"

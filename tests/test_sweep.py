@@ -172,3 +172,28 @@ def test_seeds_past_two_to_the_63_are_tabled_and_a_corrupt_run_is_run_again(tmp_
     with pytest.raises(animat.ParameterError, match="not a sweep's definition") as e:
         animat.sweep("explore", **kw)
     assert e.value.field == "out"
+
+
+def test_the_same_sets_in_another_order_are_the_same_sweep(tmp_path):
+    out = tmp_path / "sw"
+    sets = ["protocol.steps=40", "brain.speed=0.1"]
+    first = animat.sweep("explore", seeds="0:1", sets=sets, out=out, progress=False)
+    again = animat.sweep("explore", seeds="0:1", sets=sets[::-1], out=out, progress=False)
+    assert again.column("wall_s").to_pylist() == [None], "resumed, not run again"
+    assert again.column("summary.explore.distance_m").to_pylist() == (
+        first.column("summary.explore.distance_m").to_pylist()
+    )
+    # A set that configures the runs otherwise is another sweep.
+    with pytest.raises(animat.ParameterError, match="different sweep"):
+        animat.sweep(
+            "explore",
+            seeds="0:1",
+            sets=["protocol.steps=40", "brain.speed=0.2"],
+            out=out,
+            progress=False,
+        )
+    # So is the same key given twice, the last one differing (the last one wins).
+    with pytest.raises(animat.ParameterError, match="different sweep"):
+        animat.sweep(
+            "explore", seeds="0:1", sets=[*sets, "brain.speed=0.3"], out=out, progress=False
+        )

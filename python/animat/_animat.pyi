@@ -514,7 +514,8 @@ def simulate(
             (x, y).
         progress: Called with the steps done between chunks.
         chunk: Steps per chunk when `progress` is given.
-        cells: Cell populations whose rates are recorded every step into the trace.
+        cells: Cell populations whose rates are recorded every step into the trace, each
+            built for `world`'s arena (another arena's is refused, naming `cells[i]`).
 
     Returns:
         The trace of the recorded steps.
@@ -1257,13 +1258,16 @@ class PlaceCells:
         same population."""
     def __len__(self) -> int: ...
     def rates(self, world: World) -> npt.NDArray[np.float32]:
-        """The firing rates (Hz) at the robot's current pose in `world`, one per cell."""
+        """The firing rates (Hz) at the robot's current pose in `world`, one per cell; a
+        world of another arena than the one the cells were built for is a
+        `ParameterError` on `world`."""
     def rate_map(
         self, world: World, resolution: float = 0.05, *, heading: float = 0.0, threads: int = 0
     ) -> npt.NDArray[np.float32]:
         """Every cell's rate over the reachable free space at `resolution` (m), facing
         `heading` (rad), computed in parallel in Rust on `threads` threads (0: all cores):
-        an array (cells, rows, columns), NaN off the free space."""
+        an array (cells, rows, columns), NaN off the free space; `world` must be of the
+        arena the cells were built for."""
     def spikes(self, rates: npt.NDArray[np.floating], *, dt: float) -> npt.NDArray[np.uint32]:
         """Poisson spike counts for `rates` (Hz) over `dt` (s), from the population's own
         seeded stream."""
@@ -1312,13 +1316,16 @@ class GridCells:
         same population."""
     def __len__(self) -> int: ...
     def rates(self, world: World) -> npt.NDArray[np.float32]:
-        """The firing rates (Hz) at the robot's current pose in `world`, one per cell."""
+        """The firing rates (Hz) at the robot's current pose in `world`, one per cell; a
+        world of another arena than the one the cells were built for is a
+        `ParameterError` on `world`."""
     def rate_map(
         self, world: World, resolution: float = 0.05, *, heading: float = 0.0, threads: int = 0
     ) -> npt.NDArray[np.float32]:
         """Every cell's rate over the reachable free space at `resolution` (m), facing
         `heading` (rad), computed in parallel in Rust on `threads` threads (0: all cores):
-        an array (cells, rows, columns), NaN off the free space."""
+        an array (cells, rows, columns), NaN off the free space; `world` must be of the
+        arena the cells were built for."""
     def spikes(self, rates: npt.NDArray[np.floating], *, dt: float) -> npt.NDArray[np.uint32]:
         """Poisson spike counts for `rates` (Hz) over `dt` (s), from the population's own
         seeded stream."""
@@ -1366,13 +1373,16 @@ class BoundaryVectorCells:
         same population."""
     def __len__(self) -> int: ...
     def rates(self, world: World) -> npt.NDArray[np.float32]:
-        """The firing rates (Hz) at the robot's current pose in `world`, one per cell."""
+        """The firing rates (Hz) at the robot's current pose in `world`, one per cell; a
+        world of another arena than the one the cells were built for is a
+        `ParameterError` on `world`."""
     def rate_map(
         self, world: World, resolution: float = 0.05, *, heading: float = 0.0, threads: int = 0
     ) -> npt.NDArray[np.float32]:
         """Every cell's rate over the reachable free space at `resolution` (m), facing
         `heading` (rad), computed in parallel in Rust on `threads` threads (0: all cores):
-        an array (cells, rows, columns), NaN off the free space."""
+        an array (cells, rows, columns), NaN off the free space; `world` must be of the
+        arena the cells were built for."""
     def spikes(self, rates: npt.NDArray[np.floating], *, dt: float) -> npt.NDArray[np.uint32]:
         """Poisson spike counts for `rates` (Hz) over `dt` (s), from the population's own
         seeded stream."""
@@ -1410,13 +1420,16 @@ class HeadDirectionCells:
         same population."""
     def __len__(self) -> int: ...
     def rates(self, world: World) -> npt.NDArray[np.float32]:
-        """The firing rates (Hz) at the robot's current pose in `world`, one per cell."""
+        """The firing rates (Hz) at the robot's current pose in `world`, one per cell; a
+        world of another arena than the one the cells were built for is a
+        `ParameterError` on `world`."""
     def rate_map(
         self, world: World, resolution: float = 0.05, *, heading: float = 0.0, threads: int = 0
     ) -> npt.NDArray[np.float32]:
         """Every cell's rate over the reachable free space at `resolution` (m), facing
         `heading` (rad), computed in parallel in Rust on `threads` threads (0: all cores):
-        an array (cells, rows, columns), NaN off the free space."""
+        an array (cells, rows, columns), NaN off the free space; `world` must be of the
+        arena the cells were built for."""
     def spikes(self, rates: npt.NDArray[np.floating], *, dt: float) -> npt.NDArray[np.uint32]:
         """Poisson spike counts for `rates` (Hz) over `dt` (s), from the population's own
         seeded stream."""
@@ -1464,13 +1477,16 @@ class ObjectVectorCells:
         same population."""
     def __len__(self) -> int: ...
     def rates(self, world: World) -> npt.NDArray[np.float32]:
-        """The firing rates (Hz) at the robot's current pose in `world`, one per cell."""
+        """The firing rates (Hz) at the robot's current pose in `world`, one per cell; a
+        world of another arena than the one the cells were built for is a
+        `ParameterError` on `world`."""
     def rate_map(
         self, world: World, resolution: float = 0.05, *, heading: float = 0.0, threads: int = 0
     ) -> npt.NDArray[np.float32]:
         """Every cell's rate over the reachable free space at `resolution` (m), facing
         `heading` (rad), computed in parallel in Rust on `threads` threads (0: all cores):
-        an array (cells, rows, columns), NaN off the free space."""
+        an array (cells, rows, columns), NaN off the free space; `world` must be of the
+        arena the cells were built for."""
     def spikes(self, rates: npt.NDArray[np.floating], *, dt: float) -> npt.NDArray[np.uint32]:
         """Poisson spike counts for `rates` (Hz) over `dt` (s), from the population's own
         seeded stream."""

@@ -29,6 +29,9 @@ pub struct Inner {
     params: Value,
     seed: u64,
     spikes: Mutex<ChaCha8Rng>,
+    /// The arena the population was built for: its centres, fields and landmarks are
+    /// that arena's.
+    arena: animat_world::ArenaConfig,
 }
 
 /// The parameters as given back by `params`, with the spikes' seed among them (head
@@ -42,13 +45,41 @@ fn with_seed(mut params: Value, seed: u64) -> Value {
 }
 
 impl Inner {
-    fn new<P: serde::Serialize>(cells: Box<dyn Population>, params: &P, seed: u64) -> Self {
+    fn new<P: serde::Serialize>(
+        cells: Box<dyn Population>,
+        params: &P,
+        seed: u64,
+        world: &animat_world::World,
+    ) -> Self {
         Self {
             cells: Shared::new(cells, "cells"),
             params: with_seed(serde_json::to_value(params).unwrap_or(Value::Null), seed),
             seed,
             spikes: Mutex::new(animat_cells::spikes::stream(seed)),
+            arena: world.config().clone(),
         }
+    }
+
+    /// An error naming `field` when `world` is not of the arena the cells were built for
+    /// (obstacles added since are the same arena).
+    pub(crate) fn check_world(&self, world: &animat_world::World, field: &str) -> Result<()> {
+        let theirs = world.config();
+        if *theirs == self.arena {
+            return Ok(());
+        }
+        let (mine, other) = (&self.arena.arena.name, &theirs.arena.name);
+        let what = if mine == other {
+            format!("another layout of arena {mine:?}")
+        } else {
+            format!("arena {other:?}")
+        };
+        Err(Error::parameter(
+            field,
+            format!(
+                "these cells were built for arena {mine:?}, and this world is {what}: build \
+                 the population in a world of the arena it is read in"
+            ),
+        ))
     }
 }
 
@@ -65,13 +96,15 @@ pub(crate) fn map_array<'py>(
 /// The rate map of `cells` in `world` (GIL released).
 fn rate_map_of<'py>(
     py: Python<'py>,
-    cells: &Cells,
+    inner: &Inner,
     world: &World,
     resolution: f64,
     heading: f64,
     threads: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
     let w = world.lock()?;
+    inner.check_world(&w, "world")?;
+    let cells = &inner.cells;
     let map = cells.with(|c| {
         let wr: &animat_world::World = &w;
         let c: &mut dyn Population = &mut **c;
@@ -136,6 +169,7 @@ macro_rules! population_methods {
                 world: &World,
             ) -> Result<Bound<'py, PyArray1<f32>>> {
                 let w = world.lock()?;
+                self.inner.check_world(&w, "world")?;
                 let r = self.inner.cells.with(|c| Ok(c.rates(&w)?))?;
                 Ok(PyArray1::from_vec(py, r))
             }
@@ -156,7 +190,7 @@ macro_rules! population_methods {
                 threads: i128,
             ) -> PyResult<Bound<'py, PyAny>> {
                 let threads = crate::convert::index(threads, "threads")?;
-                rate_map_of(py, &self.inner.cells, world, resolution, heading, threads)
+                rate_map_of(py, &self.inner, world, resolution, heading, threads)
             }
 
             /// Poisson spike counts for `rates` (Hz, any shape: one bin per element, in
@@ -270,7 +304,7 @@ impl PlaceCells {
         let centres = cells.centres.clone();
         let params = cells.params.clone();
         Ok(Self {
-            inner: Inner::new(Box::new(cells), &params, params.seed),
+            inner: Inner::new(Box::new(cells), &params, params.seed, &w),
             centres,
         })
     }
@@ -308,9 +342,10 @@ impl GridCells {
     #[pyo3(signature = (world, **params))]
     fn new(world: &World, params: Option<&Bound<'_, PyDict>>) -> Result<Self> {
         let p = crate::params::from_kwargs(&GridCellParams::default(), params)?;
-        let cells = RustGrid::new(p.clone(), &*world.lock()?)?;
+        let w = world.lock()?;
+        let cells = RustGrid::new(p.clone(), &w)?;
         Ok(Self {
-            inner: Inner::new(Box::new(cells), &p, p.seed),
+            inner: Inner::new(Box::new(cells), &p, p.seed, &w),
         })
     }
 }
@@ -337,9 +372,10 @@ impl BoundaryVectorCells {
     #[pyo3(signature = (world, **params))]
     fn new(world: &World, params: Option<&Bound<'_, PyDict>>) -> Result<Self> {
         let p = crate::params::from_kwargs(&BoundaryVectorParams::default(), params)?;
-        let cells = RustBvc::new(p.clone(), &*world.lock()?)?;
+        let w = world.lock()?;
+        let cells = RustBvc::new(p.clone(), &w)?;
         Ok(Self {
-            inner: Inner::new(Box::new(cells), &p, p.seed),
+            inner: Inner::new(Box::new(cells), &p, p.seed, &w),
         })
     }
 }
@@ -371,9 +407,10 @@ impl HeadDirectionCells {
             .transpose()?
             .unwrap_or(0);
         let p = crate::params::from_kwargs(&HeadDirectionParams::default(), params)?;
-        let cells = RustHd::new(p.clone(), &*world.lock()?).map_err(Error::from)?;
+        let w = world.lock()?;
+        let cells = RustHd::new(p.clone(), &w).map_err(Error::from)?;
         Ok(Self {
-            inner: Inner::new(Box::new(cells), &p, seed),
+            inner: Inner::new(Box::new(cells), &p, seed, &w),
         })
     }
 }
@@ -399,21 +436,22 @@ impl ObjectVectorCells {
     #[pyo3(signature = (world, **params))]
     fn new(world: &World, params: Option<&Bound<'_, PyDict>>) -> Result<Self> {
         let p = crate::params::from_kwargs(&ObjectVectorParams::default(), params)?;
-        let cells = RustOvc::new(p.clone(), &*world.lock()?)?;
+        let w = world.lock()?;
+        let cells = RustOvc::new(p.clone(), &w)?;
         Ok(Self {
-            inner: Inner::new(Box::new(cells), &p, p.seed),
+            inner: Inner::new(Box::new(cells), &p, p.seed, &w),
         })
     }
 }
 population_methods!(ObjectVectorCells);
 
 /// The population inside one of this module's population objects, if it is one.
-pub fn cells_of<'a>(obj: &'a Bound<'_, PyAny>) -> Option<&'a Cells> {
+pub fn cells_of<'a>(obj: &'a Bound<'_, PyAny>) -> Option<&'a Inner> {
     macro_rules! first_of {
         ($($t:ty),*) => {
             $(
                 if let Ok(b) = obj.cast::<$t>() {
-                    return Some(&b.get().inner.cells);
+                    return Some(&b.get().inner);
                 }
             )*
         };

@@ -66,6 +66,7 @@ fn stop_at_arg(stop_at: Option<Bound<'_, PyAny>>) -> Result<Option<[f64; 3]>> {
 /// The populations of the `cells` argument, locked for the run.
 fn lock_cells<'a>(
     cells: &'a [Bound<'_, PyAny>],
+    world: &animat_world::World,
 ) -> Result<Vec<MutexGuard<'a, Box<dyn Population>>>> {
     let mut guards = Vec::with_capacity(cells.len());
     for (i, c) in cells.iter().enumerate() {
@@ -82,7 +83,8 @@ fn lock_cells<'a>(
                  HeadDirectionCells, ObjectVectorCells)",
             )
         })?;
-        guards.push(shared.lock()?);
+        shared.check_world(world, &format!("cells[{i}]"))?;
+        guards.push(shared.cells.lock()?);
     }
     Ok(guards)
 }
@@ -115,7 +117,7 @@ pub fn simulate(
         .ok_or_else(|| Error::parameter("chunk", "must be a positive step count"))?;
     let arg = brain_arg(brain)?;
     let mut w = world.lock()?;
-    let mut cell_guards = lock_cells(&cells)?;
+    let mut cell_guards = lock_cells(&cells, &w)?;
     let mut pops: Vec<&mut dyn Population> = cell_guards
         .iter_mut()
         .map(|g| &mut ***g as &mut dyn Population)

@@ -74,12 +74,29 @@ fn check(w: &WallConfig, size: [f64; 2]) -> Result<()> {
 }
 
 impl World {
+    /// Fixes this world's layout as its arena gives it: `add_obstacle` is refused from
+    /// now on, naming `owner` (what depends on the layout) in its error.
+    pub fn fix_layout(&mut self, owner: &'static str) {
+        self.layout_fixed_by = Some(owner);
+    }
+
     /// Adds an obstacle (a wall segment with a thickness, e.g. from
     /// [`WallConfig::rectangle`]) and returns its entity id. It must lie inside the arena
     /// and must not overlap the robot, nor the person unless it blocks only the robot.
     /// Ray casts, range sensors, cameras and collisions see it from the next call on
-    /// (the query structure is refreshed now), and the person replans around it.
+    /// (the query structure is refreshed now), and the person replans around it. A world
+    /// whose layout is fixed ([`World::fix_layout`]) refuses it, naming `world`.
     pub fn add_obstacle(&mut self, wall: WallConfig) -> Result<usize> {
+        if let Some(owner) = self.layout_fixed_by {
+            return Err(Error::value(
+                "world",
+                format!(
+                    "is stepped by {owner}, whose goal distances and rewards come from the \
+                     arena's layout and which rebuilds the world at every reset: add the wall \
+                     to the arena instead"
+                ),
+            ));
+        }
         check(&wall, self.config.arena.size)?;
         // The arena file's bound on its walls, for the walls and the added ones together.
         let limit = crate::limits::MAX_ITEMS;

@@ -57,6 +57,8 @@ pub struct World {
     pub(crate) ceiling: Option<(CeilingCamera, ChaCha8Rng)>,
     /// Obstacles added by `add_obstacle`, in order.
     pub(crate) added: Vec<WallConfig>,
+    /// What keeps this world's layout as its arena gives it (`fix_layout`), if anything.
+    pub(crate) layout_fixed_by: Option<&'static str>,
     /// The smaller of the robot's radius and the thinnest obstacle (m): what one
     /// physics sub-step may move the robot by a fraction of.
     pub(crate) thinnest: f64,
@@ -161,6 +163,7 @@ impl World {
             person,
             ceiling: None,
             added: Vec::new(),
+            layout_fixed_by: None,
             thinnest: 0.0,
             start: [start[0], start[1]],
             reach: std::sync::OnceLock::new(),

@@ -172,3 +172,15 @@ fn added_obstacles_count_against_the_arenas_bound_on_walls() {
     assert_eq!(e.field, "obstacle", "{e}");
     assert!(e.message.contains("at most 10000"), "{e}");
 }
+
+#[test]
+fn a_world_with_a_fixed_layout_refuses_an_obstacle() {
+    let mut w = room("");
+    w.fix_layout("a test's goal fields");
+    let e = w
+        .add_obstacle(WallConfig::rectangle([4.0, 1.5], [0.2, 1.0]))
+        .unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Value);
+    assert_eq!(e.field, "world");
+    assert!(e.message.contains("a test's goal fields"), "{}", e.message);
+}

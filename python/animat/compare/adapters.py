@@ -48,6 +48,8 @@ class Adapter:
         self.brain = brain
         self.goal: tuple[float, float] | None = None
         self.goals: list[tuple[float, float]] = []
+        #: What named a goal zone, for a goal zone's errors (`tasks` sets it).
+        self.goal_field = "protocol.goal"
 
     @classmethod
     def unable(cls, task: str) -> str | None:
@@ -238,7 +240,7 @@ class MapAdapter(Adapter):
     def set_goal(self, world: World, goal: tuple[float, float], zone: int | None) -> None:
         super().set_goal(world, goal, zone)
         if not _teleported(world, goal):
-            raise arena_error("protocol.goal", f"the robot does not fit at the goal {goal}")
+            raise arena_error(self.goal_field, f"the robot does not fit at the goal {goal}")
         place = _recognised(self.brain, world)
         if place is not None:
             self.brain.set_goal(place, 0)

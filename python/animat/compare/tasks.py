@@ -248,6 +248,7 @@ def _episode(
     walk = adapter.walked(parts)
     radius = adapter.goal_radius(p.goal_radius)
     learned_goal = adapter.learned_goal()
+    adapter.goal_field = zone_field
     adapter.set_goal(world, goal, zone)
     trial_starts = starts(world, goal, walk)
     outcomes, _ = run_trials(

@@ -100,14 +100,15 @@ impl Task {
     }
 
     /// A fresh world of this task, its noise seeded by `seed`, the robot at the arena's
-    /// start.
+    /// start; its layout is fixed (the goal fields are the arena's).
     pub fn world(&self, seed: u64) -> Result<World, NavigateError> {
         let options = WorldOptions {
             seed,
             dt: self.params.dt,
         };
-        let world = World::new(self.config.clone(), options)?;
+        let mut world = World::new(self.config.clone(), options)?;
         world.share_reach(self.reach.clone());
+        world.fix_layout("a navigation task (NavigateEnv, VectorNavigate)");
         Ok(world)
     }
 
@@ -187,6 +188,12 @@ impl Task {
             .filter(|&c| self.may_start(&target, c))
             .collect();
         if starts.is_empty() {
+            let field = if matches!(self.params.goal, Goal::Point(_)) {
+                "goal_radius"
+            } else {
+                "goal"
+            };
+            self.outside(&target, field)?;
             let far = self.reachable.iter().map(|&c| target.field[c]);
             let far = far.fold(0.0, f64::max);
             return Err(parameter(
@@ -230,6 +237,23 @@ impl Task {
         }
     }
 
+    /// An error naming `field` when the goal covers every reachable place, so that no
+    /// start lies outside it whatever `min_goal_distance` is.
+    fn outside(&self, target: &Target, field: &str) -> Result<(), NavigateError> {
+        let free = |&c: &usize| !in_zone(&target.zone, self.grid.centre(c));
+        if self.reachable.iter().any(free) {
+            return Ok(());
+        }
+        let what = match target.zone.radius {
+            Some(r) => format!("a goal of radius {r} m"),
+            None => "the goal zone".to_string(),
+        };
+        Err(parameter(
+            field,
+            format!("{what} covers every place the robot can reach: no start lies outside it"),
+        ))
+    }
+
     /// Drawn goals: the cells reachable from the arena's start, and a double sweep of
     /// geodesic distances to check that some pair is `min_goal_distance` apart.
     fn random_goals(&mut self, start: [f64; 3]) -> Result<(), NavigateError> {
@@ -246,6 +270,7 @@ impl Task {
         let target = self.disc_target(end);
         let span = target.field[farthest(&target.field, &self.reachable)];
         if !self.reachable.iter().any(|&c| self.may_start(&target, c)) {
+            self.outside(&target, "goal_radius")?;
             return Err(parameter(
                 "min_goal_distance",
                 format!(

@@ -252,6 +252,13 @@ fn bad_tasks_name_their_field() {
     let mut p = params(Goal::Random);
     p.min_goal_distance = 50.0;
     assert_eq!(field(p), "min_goal_distance");
+    // A goal covering the whole arena is the radius's fault, whatever the distance.
+    for goal in [Goal::Random, Goal::Point([3.0, 1.0])] {
+        let mut p = params(goal);
+        p.goal_radius = 1000.0;
+        p.min_goal_distance = 0.0;
+        assert_eq!(field(p), "goal_radius");
+    }
     let mut p = params(Goal::Random);
     p.observations = vec![Sense::Range, Sense::Range];
     assert_eq!(field(p), "observations[1]");

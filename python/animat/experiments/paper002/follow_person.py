@@ -174,6 +174,15 @@ def _pair(
         geo = world.geodesic_distance(start[:2], (px, py), resolution=grid(world, 0.05))
         if np.isfinite(geo) and geo >= min_separation:
             return {"person": [px, py], "start": list(start)}
+    span = float(np.hypot(*(track.max(axis=0) - track.min(axis=0)))) if len(track) else 0.0
+    if span < min_separation:
+        # A track that short cannot hold the pair whatever the arena: the mapping's fault.
+        raise arena_error(
+            "protocol.mapping_s",
+            f"the person's mapping track spans {span:.2f} m, under protocol.min_separation_m "
+            f"= {min_separation} m between the person and the robot's start: a longer "
+            "mapping walks more of the arena",
+        )
     raise arena_error(
         "protocol.min_separation_m",
         f"no two points of the person's track are {min_separation} m apart along free "
