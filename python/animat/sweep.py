@@ -29,9 +29,15 @@ from typing import Any
 
 import numpy as np
 
-from animat._animat import AnimatError
 from animat.config import parameter_error, toml_value
-from animat.sweep_plan import check_reachable, parse_grid, parse_seeds, plan
+from animat.sweep_plan import (
+    check_reachable,
+    parse_grid,
+    parse_seeds,
+    plan,
+    read_definition,
+    same_sweep,
+)
 
 __all__ = ["add_parser", "aggregate", "parse_backend", "parse_grid", "parse_seeds", "plan", "sweep"]
 
@@ -104,40 +110,6 @@ def _column(pa: Any, values: list[Any]) -> Any:
     if ints and all(type(v) is int for v in ints) and max(ints) >= 2**63 and min(ints) >= 0:
         return pa.array(values, type=pa.uint64())
     return pa.array(values)
-
-
-def _definition(path: Path) -> Any:
-    """The sweep a folder's `sweep.json` holds (a file that is not JSON holds none)."""
-    try:
-        return json.loads(path.read_text())
-    except (ValueError, OSError):
-        raise parameter_error(
-            "out", f"{path} is not a sweep's definition (not JSON); choose another --out"
-        ) from None
-
-
-def _same_sweep(known: Any, definition: dict[str, Any], base: Any) -> bool:
-    """Whether a folder's `sweep.json` content `known` is the sweep `definition`: the
-    same experiment, grid, seeds and base configuration, and fixed `sets` that configure
-    a run alike (the same items in another order are the same sweep)."""
-    from animat.experiments.runner import configure
-
-    mine = json.loads(json.dumps(definition))
-    if known == mine:
-        return True
-    if not isinstance(known, dict) or not isinstance(known.get("sets"), list):
-        return False
-    if any(known.get(k) != mine[k] for k in ("experiment", "grid", "seeds", "config")):
-        return False
-
-    def resolved(sets: list[Any]) -> Any:
-        run = configure(mine["experiment"], config=base, sets=[str(x) for x in sets], seed=0)
-        return run.model_dump(mode="json")
-
-    try:
-        return resolved(known["sets"]) == resolved(mine["sets"])
-    except AnimatError:
-        return False
 
 
 def _bootstrap(values: np.ndarray, rng: np.random.Generator, n: int = 1000) -> tuple[float, float]:
@@ -414,7 +386,7 @@ def sweep(
         raise parameter_error("out", f"{out} is a file, not a sweep folder")
     out.mkdir(parents=True, exist_ok=True)
     known = out / "sweep.json"
-    if known.is_file() and not _same_sweep(_definition(known), definition, base):
+    if known.is_file() and not same_sweep(read_definition(known), definition, base):
         raise parameter_error(
             "out", f"{out} holds a different sweep (see its sweep.json); choose another --out"
         )

@@ -1,18 +1,31 @@
 """A sweep's plan: its seeds, its grid of parameter values and their product, bounded
-before anything is built (`animat sweep --seeds`, `--grid`)."""
+before anything is built (`animat sweep --seeds`, `--grid`), and whether a folder's
+`sweep.json` is the same sweep."""
 
 from __future__ import annotations
 
 import itertools
+import json
 import math
 import operator
 import socket
 from collections.abc import Iterable, Sequence
+from pathlib import Path
 from typing import Any
 
+from animat._animat import AnimatError
 from animat.config import parameter_error, parse_value
 
-__all__ = ["MAX_RUNS", "MAX_SEEDS", "check_reachable", "parse_grid", "parse_seeds", "plan"]
+__all__ = [
+    "MAX_RUNS",
+    "MAX_SEEDS",
+    "check_reachable",
+    "parse_grid",
+    "parse_seeds",
+    "plan",
+    "read_definition",
+    "same_sweep",
+]
 
 
 #: The most seeds of one sweep (each is at least one run folder).
@@ -141,3 +154,37 @@ def check_reachable(address: str | None, timeout: float = CONNECT_TIMEOUT) -> No
         raise parameter_error(
             "backend", f"no Ray cluster answers at {address!r} within {timeout:g} s ({e})"
         ) from None
+
+
+def read_definition(path: Path) -> Any:
+    """The sweep a folder's `sweep.json` holds (a file that is not JSON holds none)."""
+    try:
+        return json.loads(path.read_text())
+    except (ValueError, OSError):
+        raise parameter_error(
+            "out", f"{path} is not a sweep's definition (not JSON); choose another --out"
+        ) from None
+
+
+def same_sweep(known: Any, definition: dict[str, Any], base: Any) -> bool:
+    """Whether a folder's `sweep.json` content `known` is the sweep `definition`: the
+    same experiment, grid, seeds and base configuration, and fixed `sets` that configure
+    a run alike (the same items in another order are the same sweep)."""
+    from animat.experiments.runner import configure
+
+    mine = json.loads(json.dumps(definition))
+    if known == mine:
+        return True
+    if not isinstance(known, dict) or not isinstance(known.get("sets"), list):
+        return False
+    if any(known.get(k) != mine[k] for k in ("experiment", "grid", "seeds", "config")):
+        return False
+
+    def resolved(sets: list[Any]) -> Any:
+        run = configure(mine["experiment"], config=base, sets=[str(x) for x in sets], seed=0)
+        return run.model_dump(mode="json")
+
+    try:
+        return resolved(known["sets"]) == resolved(mine["sets"])
+    except AnimatError:
+        return False
