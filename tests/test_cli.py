@@ -119,6 +119,11 @@ def test_a_walk_scaled_with_the_reachable_area(tmp_path):
     assert b["explore.free_area_m2"] < 0.7 * a["explore.free_area_m2"]
     with pytest.raises(animat.ParameterError, match="seconds_per_m2"):
         run("explore", arena=open_, protocol={"steps": 100, "seconds_per_m2": 1.0})
+    # The run folder's config.toml repeats the scaled walk (it held steps = 6000 too).
+    out = tmp_path / "scaled"
+    run("explore", arena=open_, protocol={"seconds_per_m2": 10.0}, seed=1, out=out)
+    again = run(config=out / "config.toml", out=tmp_path / "again")
+    assert again["steps"] == a["steps"] and again["explore.distance_m"] == a["explore.distance_m"]
 
 
 @pytest.mark.parametrize(

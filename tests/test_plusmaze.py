@@ -384,3 +384,20 @@ def test_a_robot_without_the_ir_rays_names_robot_range(tmp_path, fans, words):
     with pytest.raises(animat.ParameterError, match=words) as e:
         animat.run("plus-maze", arena=str(path), protocol={"trials": 1}, progress=False)
     assert e.value.field == "robot.range"
+
+
+def test_a_platform_reaching_into_the_intersection_is_an_arena_error():
+    # Was scored "found" whichever arm the robot took: a 0.8 m platform on a 0.5 m arm
+    # covered the intersection. The builder now keeps it in its arm; a hand-made one that
+    # reaches the centre is refused.
+    arena = plus_maze(arm_length=0.5, arm_width=0.5)
+    Maze.of(arena)  # fits now
+    d = arena.to_dict()
+    k = next(i for i, z in enumerate(d["zones"]) if z["kind"] == "platform")
+    d["zones"][k]["size"] = [0.8, 0.8]
+    with pytest.raises(ArenaError) as e:
+        Maze.of(animat.Arena.from_dict(d))
+    assert e.value.field == f"arena.zones[{k}]" and "any arm" in str(e.value)
+    # Arms a metre long and wide keep the 0.8 m platform 0.5 m from the end wall.
+    platform = [z for z in plus_maze(arm_length=1.0).to_dict()["zones"] if z["kind"] == "platform"]
+    assert platform[0]["size"] == [0.8, 0.8] and platform[0]["at"][0] == pytest.approx(0.5)

@@ -139,12 +139,19 @@ impl FreeGrid {
 
     /// Whether every grid sample along the segment p–q is free.
     pub fn line_free(&self, p: [f64; 2], q: [f64; 2]) -> bool {
+        self.line_free_from(p, q, [None, None])
+    }
+
+    /// [`FreeGrid::line_free`], the cells `ends` (those of the segment's ends) counting
+    /// as free.
+    fn line_free_from(&self, p: [f64; 2], q: [f64; 2], ends: [Option<usize>; 2]) -> bool {
         let len = (q[0] - p[0]).hypot(q[1] - p[1]);
         let n = (len / (0.25 * self.resolution)).ceil() as usize + 1;
         (0..=n).all(|k| {
             let t = k as f64 / n as f64;
             let (x, y) = (p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]));
-            self.cell(x, y).is_some_and(|c| self.free[c])
+            self.cell(x, y)
+                .is_some_and(|c| self.free[c] || ends.contains(&Some(c)))
         })
     }
 
@@ -224,7 +231,11 @@ impl FreeGrid {
     pub fn distance(&self, a: [f64; 2], b: [f64; 2]) -> Option<f64> {
         let ca = self.nearest_free(a[0], a[1])?;
         let cb = self.nearest_free(b[0], b[1])?;
-        if self.line_free(a, b) {
+        // An end a hair past the last free cell centre (4.8500000000000005 against a
+        // bound of 4.85) lies in a cell that is not free: the line leaving it counts as
+        // free there, or the grid's path would stand in for the straight line.
+        let ends = [self.cell(a[0], a[1]), self.cell(b[0], b[1])];
+        if self.line_free_from(a, b, ends) {
             return Some((b[0] - a[0]).hypot(b[1] - a[1]));
         }
         let field = self.distance_field(cb);
@@ -259,6 +270,22 @@ mod tests {
         let g = FreeGrid::new([4.0, 4.0], 0.05, |_, _| true);
         let d = g.distance([0.5, 0.5], [3.5, 2.5]).unwrap();
         assert!((d - 13f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn an_end_a_hair_past_the_last_free_centre_is_still_in_sight() {
+        // Free where a body of radius 0.15 fits in a 5 m square: centres in [0.15, 4.85].
+        let g = FreeGrid::new([5.0, 5.0], 0.05, |x, y| {
+            (0.15..=4.85).contains(&x) && (0.15..=4.85).contains(&y)
+        });
+        for a in [[4.850_000_000_000_000_5, 0.25], [0.15, 2.0]] {
+            let d = g.distance(a, [4.0, 4.0]).unwrap();
+            let straight = (4.0 - a[0]).hypot(4.0 - a[1]);
+            assert!(
+                (d - straight).abs() < 1e-12,
+                "{a:?}: {d} against {straight}"
+            );
+        }
     }
 
     #[test]

@@ -184,6 +184,18 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
 
     for (i, z) in cfg.zones.iter().enumerate() {
         let f = format!("zones[{i}]");
+        if let Some(name) = &z.name {
+            // Protocols find zones by name: two of one name would be read as one.
+            if let Some(j) = cfg.zones[..i]
+                .iter()
+                .position(|y| y.name.as_ref() == Some(name))
+            {
+                return Err(Error::arena(
+                    format!("{f}.name"),
+                    format!("{name:?} names zones[{j}] too: zone names must differ"),
+                ));
+            }
+        }
         let at = point(&format!("{f}.at"), z.at)?;
         inside(&format!("{f}.at"), at, size, 0.0)?;
         crate::outline::check_inside(cfg, &format!("{f}.at"), at)?;

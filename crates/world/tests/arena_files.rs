@@ -50,6 +50,11 @@ fn errors_name_the_field() {
         ("[arena]\nsize = [3.0, 3.0]\n[[walls]]\nfrom = [1.0, 1.0]\nto = [1.0, 1.0]\n", "walls[0].to"),
         ("[arena]\nsize = [3.0, 3.0]\n[[landmarks]]\nkind = \"pillar\"\nat = [4.0, 1.0]\ncolor = \"#ffffff\"\n", "landmarks[0].at"),
         ("[arena]\nsize = [3.0, 3.0]\n[robot]\nstart = [0.1, 1.0, 0.0]\n", "robot.start"),
+        (
+            "[arena]\nsize = [3.0, 3.0]\n[[zones]]\nkind = \"food\"\nname = \"src\"\nat = [1.0, 1.0]\n\
+             radius = 0.3\n[[zones]]\nkind = \"water\"\nname = \"src\"\nat = [2.0, 2.0]\nradius = 0.3\n",
+            "zones[1].name",
+        ),
     ];
     for (text, field) in cases {
         let e = ArenaConfig::from_toml(text).unwrap_err();

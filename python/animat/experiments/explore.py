@@ -21,12 +21,20 @@ __all__ = ["ExploreProtocol", "explore"]
 #: arena too large for it: `common.grid`).
 RESOLUTION = 0.1
 
+#: The walk's steps when neither `steps` nor `seconds_per_m2` is given.
+DEFAULT_STEPS = 6000
+
 
 class ExploreProtocol(Protocol):
-    """The walk: `steps` steps, or `seconds_per_m2` simulated seconds per square metre of
-    the reachable free space (a walk scaled with the arena)."""
+    """The walk: `steps` steps (6000 unless given), or `seconds_per_m2` simulated seconds
+    per square metre of the reachable free space (a walk scaled with the arena)."""
 
-    steps: int = Field(6000, gt=0, le=10**9, description="simulation steps of the walk")
+    steps: int | None = Field(
+        None,
+        gt=0,
+        le=10**9,
+        description=f"simulation steps of the walk (none: {DEFAULT_STEPS}, or seconds_per_m2)",
+    )
     seconds_per_m2: float | None = Field(
         None,
         gt=0,
@@ -45,8 +53,9 @@ def free_area(world: Any) -> float:
 def walk_steps(p: ExploreProtocol, area: float, dt: float) -> int:
     """The walk's steps: `p.steps`, or scaled with the reachable free `area` (m²)."""
     if p.seconds_per_m2 is None:
-        return p.steps
-    if "steps" in p.model_fields_set:
+        return DEFAULT_STEPS if p.steps is None else p.steps
+    # Unset, `steps` is None in the run folder's config.toml too, so --config repeats it.
+    if p.steps is not None:
         raise parameter_error("protocol.seconds_per_m2", "give steps or seconds_per_m2, not both")
     steps = int(round(p.seconds_per_m2 * area / dt))
     if not 0 < steps <= 10**9:

@@ -55,7 +55,8 @@ class Maze:
         """The maze of `arena`; an arena without `arm` zones (two at least) or without a
         `platform` zone is an `ArenaError` saying what is missing, and so is a platform
         in the intersection (nearer the arms' centroid than half the way to its arm's
-        zone: the brain feels it only at an arm's end)."""
+        zone: the brain feels it only at an arm's end), or one reaching into the
+        intersection (a robot taking any arm would cross it)."""
         zones = arena.to_dict().get("zones", [])
         have = ", ".join(sorted({z["kind"] for z in zones})) or "none"
         arms_z = [(k, z) for k, z in enumerate(zones) if z["kind"] == "arm"]
@@ -101,6 +102,17 @@ class Maze:
                 f"centroid ({cx:g}, {cy:g}), its nearest arm {own.name!r} ends {reach:.2f} m "
                 "from it); plus-maze's robot feels the platform at an arm's end: put it in "
                 "the outer half of an arm",
+            )
+        near = min(math.hypot(a.at[0] - cx, a.at[1] - cy) for a in arms)
+        gap = _gap(zones[k], (cx, cy))
+        if gap <= min(0.5, near / 4):
+            # The platform reaches into the intersection: every choice would cross it.
+            raise arena_error(
+                f"arena.zones[{k}]",
+                f"the platform {zones[k].get('name') or 'zone'!r} of {arena.name!r} reaches "
+                f"within {gap:.2f} m of the arms' centroid ({cx:g}, {cy:g}), into the "
+                "intersection, so a robot taking any arm would cross it: make it smaller "
+                "or put it farther out along its arm",
             )
         h = math.radians(own.heading)
         dx, dy = px - own.at[0], py - own.at[1]
@@ -152,6 +164,15 @@ def _label(name: str) -> str:
     return words[0] if len(words) == 1 else name
 
 
+def _gap(zone: dict, p: tuple[float, float]) -> float:
+    """How far `p` lies from the zone (a disc or a rectangle; 0 inside it)."""
+    (zx, zy), r = zone["at"], zone.get("radius")
+    if r is not None:
+        return max(0.0, math.hypot(p[0] - zx, p[1] - zy) - r)
+    hx, hy = zone["size"][0] / 2, zone["size"][1] / 2
+    return math.hypot(max(0.0, abs(p[0] - zx) - hx), max(0.0, abs(p[1] - zy) - hy))
+
+
 def _direction(a: tuple[float, float], b: tuple[float, float]) -> float:
     return math.degrees(math.atan2(b[1] - a[1], b[0] - a[0])) % 360.0
 
@@ -179,8 +200,8 @@ def plus_maze(
 ) -> Arena:
     """A plus maze like `plus-maze-front`: four arms `arm_length` m long (from the
     intersection's side) and `arm_width` m wide, a cue card at each end, an `arm` zone
-    0.7 m from each end wall, the platform at the end of arm `platform`, the robot's
-    front camera and IR ring."""
+    0.7 m from each end wall, the platform (0.8 m square, smaller in arms under 1 m long
+    or wide) at the end of arm `platform`, the robot's front camera and IR ring."""
     w, length = float(arm_width), float(arm_length)
     side = 2 * length + w
     c = side / 2
@@ -219,8 +240,11 @@ def plus_maze(
         at = (ex - inset * math.cos(h), ey - inset * math.sin(h))
         b.zone("arm", at, size=(0.6, 0.6), name=f"arm-{k + 1}-{arm}")
         if arm == platform:
-            p = (ex - 0.5 * math.cos(h), ey - 0.5 * math.sin(h))
-            b.zone("platform", p, size=(0.8, 0.8), name=f"platform-{arm}")
+            # The preset's 0.8 m square 0.5 m from the end, smaller in short or narrow
+            # arms so that it stays in its arm's outer part, out of the intersection.
+            s, back = min(0.8, 0.8 * length, 0.8 * w), min(0.5, length / 2)
+            p = (ex - back * math.cos(h), ey - back * math.sin(h))
+            b.zone("platform", p, size=(s, s), name=f"platform-{arm}")
     b.robot(
         start=(c, min(0.7, length / 2), 90.0),
         radius=0.15,
