@@ -117,6 +117,7 @@ def test_load_reads_files_and_reports_missing(tmp_path, box_text):
     with pytest.raises(animat.AnimatIOError) as info:
         animat.Arena.load(tmp_path / "missing.toml")
     assert isinstance(info.value, OSError)
+    assert info.value.field == "path" and "missing.toml" in str(info.value)
 
 
 def test_presets_all_load_and_round_trip():

@@ -282,11 +282,17 @@ def test_save_load_round_trip(tmp_path):
     w2 = animat.World(animat.Arena.preset("open-field"), seed=9)
     t1, t2 = animat.simulate(w1, b, 500), animat.simulate(w2, c, 500)
     assert np.array_equal(t1.pose, t2.pose)
-    with pytest.raises(animat.AnimatIOError):
+    with pytest.raises(animat.AnimatIOError) as e:
         animat.TransitionBrain.load(tmp_path / "missing.json")
+    assert e.value.field == "path" and "missing.json" in str(e.value)
     (tmp_path / "bad.json").write_text("{}")
     with pytest.raises(animat.ParameterError):
         animat.TransitionBrain.load(tmp_path / "bad.json")
+    # A state with something after it (two saves in one file, garbage) is not a brain.
+    for kind in (animat.TransitionBrain, animat.MapBrain, animat.PerAcBrain):
+        with pytest.raises(animat.ParameterError, match="trailing"):
+            kind.from_json(kind().to_json() + "GARBAGE{[")
+        assert kind.from_json(kind().to_json() + " \n") == kind()
 
 
 def test_same_seed_same_brain():

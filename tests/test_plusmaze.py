@@ -315,6 +315,9 @@ gain = 2
     with pytest.raises(ParameterError) as e:
         n.run(1, learn=True, reward="maybe")
     assert e.value.field == "reward"
+    with pytest.raises(ParameterError, match="learn=True") as e:
+        n.run(1, reward="positive")  # was run without learning, the reward dropped
+    assert e.value.field == "reward"
     with pytest.raises(ParameterError) as e:
         n.run(10**9)
     assert e.value.field == "cycles"
@@ -401,3 +404,13 @@ def test_a_platform_reaching_into_the_intersection_is_an_arena_error():
     # Arms a metre long and wide keep the 0.8 m platform 0.5 m from the end wall.
     platform = [z for z in plus_maze(arm_length=1.0).to_dict()["zones"] if z["kind"] == "platform"]
     assert platform[0]["size"] == [0.8, 0.8] and platform[0]["at"][0] == pytest.approx(0.5)
+
+
+def test_network_text_that_is_not_valid_toml_says_so():
+    # "[[[" and "[[areas]]" were read as file names ("No such file"), and a syntax error
+    # named `network.(toml)` or `network..`.
+    for text, field in (("[[[", "network"), ("[[areas]]", "network.areas[0]"), ("a\nb", "network")):
+        with pytest.raises(ParameterError) as e:
+            RateNetwork(text)
+        assert e.value.field == field, (text, e.value)
+        assert "No such file" not in str(e.value)

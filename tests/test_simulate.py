@@ -287,3 +287,38 @@ def test_cells_none_reads_none_and_a_front_end_that_is_not_a_name_is_named():
     with pytest.raises(animat.ParameterError) as e:
         animat.TransitionBrain(front_end=3)
     assert e.value.field == "front_end"
+
+
+def test_run_batch_names_the_item_at_fault():
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    with pytest.raises(animat.ParameterError) as e:
+        animat.run_batch([w], [None], 10)  # was blamed on `brain`
+    assert e.value.field == "brains[0]" and "NoneType" in str(e.value)
+    with pytest.raises(animat.ParameterError) as e:
+        animat.run_batch([w, w], [animat.RandomWalk(), animat.RandomWalk()], 10)
+    assert e.value.field == "worlds[1]" and "worlds[0] again" in str(e.value)
+    b = animat.RandomWalk()
+    other = animat.World(animat.Arena.preset("open-field"), seed=1)
+    with pytest.raises(animat.ParameterError) as e:
+        animat.run_batch([w, other], [b, b], 10)
+    assert e.value.field == "brains[1]"
+
+
+def test_numpy_numbers_are_numbers_to_the_brains_and_the_arena_builder():
+    # Were `ParameterError` on `params` ("not plain data") for a np.float32 keyword.
+    assert animat.RandomWalk(speed=np.float32(0.25)).params["speed"] == pytest.approx(0.25)
+    assert animat.MapBrain(period=np.float64(0.4)).params["period"] == 0.4
+    arena = (
+        animat.ArenaBuilder("np", size=(3, 3), wall_height=np.float32(1.5))
+        .robot(start=(1, 1, 0), radius=np.float32(0.2))
+        .build()
+    )
+    assert arena.to_dict()["robot"]["radius"] == pytest.approx(0.2)
+    with pytest.raises(animat.ParameterError) as e:
+        animat.RandomWalk(speed=np.float32(-1.0))
+    assert e.value.field == "speed"
+    # PerAc takes a seed as every brain does, checked alike.
+    for bad in (-1, 1.5, True):
+        with pytest.raises(animat.ParameterError) as e:
+            animat.PerAcBrain(seed=bad)
+        assert e.value.field == "seed"

@@ -1195,7 +1195,7 @@ class RateNetwork:
     def run(self, cycles: int = 1, *, learn: bool = False, reward: str | None = None) -> None:
         """Runs `cycles` cycles (eqs 2–5, at most 1,000,000 a call); with `learn`, one
         learning step after each, with `reward` (None, `"none"`, `"positive"`,
-        `"negative"`)."""
+        `"negative"`); a reward other than none without `learn` is a `ParameterError`."""
     def reset_activity(self) -> None:
         """Silences every area (the weights are kept)."""
     def activity(self, area: str) -> npt.NDArray[np.float32]:

@@ -195,6 +195,7 @@ impl Arena {
             let message = format!("must be a dict shaped like the arena file, got {kind}");
             return Err(arena_error("", message).into());
         }
+        let data = &crate::convert::without_numpy(data, 0)?;
         plain(data, "", 0)?;
         let json = py.import("json")?;
         let text: String = match json.call_method1("dumps", (data,)) {

@@ -2,6 +2,7 @@
 
 use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyTuple};
 
 use crate::errors::{Error, Result};
 
@@ -20,6 +21,40 @@ pub fn f64_2d<'py>(obj: &Bound<'py, PyAny>, field: &str) -> PyResult<PyReadonlyA
         .cast_into::<PyArray2<f64>>()
         .map_err(|_| Error::parameter(field, "must be a float64 array"))?;
     Ok(arr.readonly())
+}
+
+/// `v` with numpy's scalars and arrays made Python numbers and lists (their `tolist`),
+/// inside dicts, lists and tuples: a `np.float32(0.2)` is the number a numpy user means.
+/// Anything else is left as it is, for the caller's own checks.
+pub fn without_numpy<'py>(v: &Bound<'py, PyAny>, depth: usize) -> PyResult<Bound<'py, PyAny>> {
+    let py = v.py();
+    if depth > 32 {
+        return Ok(v.clone());
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        let out = PyDict::new(py);
+        for (k, item) in d.iter() {
+            out.set_item(k, without_numpy(&item, depth + 1)?)?;
+        }
+        return Ok(out.into_any());
+    }
+    let tuple = v.is_instance_of::<PyTuple>();
+    if tuple || v.is_instance_of::<PyList>() {
+        let items = v
+            .try_iter()?
+            .map(|i| i.and_then(|i| without_numpy(&i, depth + 1)))
+            .collect::<PyResult<Vec<_>>>()?;
+        return Ok(if tuple {
+            PyTuple::new(py, items)?.into_any()
+        } else {
+            PyList::new(py, items)?.into_any()
+        });
+    }
+    let numpy = v.get_type().module().is_ok_and(|m| m == "numpy");
+    if numpy && v.hasattr("tolist")? {
+        return without_numpy(&v.call_method0("tolist")?, depth + 1);
+    }
+    Ok(v.clone())
 }
 
 /// A seed: any integer in [0, 2^64).

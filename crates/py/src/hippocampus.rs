@@ -13,13 +13,13 @@ use crate::errors::{Error, Result};
 use crate::shared::{saved_brain, Shared};
 
 /// A network description from `network=`: None (the paper's Tables A1–A3), TOML text
-/// (a str holding a newline or "="), or a path to a TOML file.
+/// (a str holding a newline or "=", or starting with "["), or a path to a TOML file.
 pub(crate) fn description(network: Option<&Bound<'_, PyAny>>) -> PyResult<NetworkDescription> {
     let Some(obj) = network else {
         return Ok(NetworkDescription::paper003());
     };
     let text = match obj.extract::<String>() {
-        Ok(s) if s.contains('\n') || s.contains('=') => s,
+        Ok(s) if s.contains('\n') || s.contains('=') || s.trim_start().starts_with('[') => s,
         _ => {
             let path: std::path::PathBuf = obj.extract().map_err(|_| {
                 Error::parameter("network", "must be TOML text or a path to a TOML file")
@@ -35,8 +35,15 @@ pub(crate) fn description(network: Option<&Bound<'_, PyAny>>) -> PyResult<Networ
             })?
         }
     };
-    NetworkDescription::from_toml(&text)
-        .map_err(|e| Error::parameter(format!("network.{}", e.field), e.message).into())
+    NetworkDescription::from_toml(&text).map_err(|e| {
+        // The whole text (a syntax error, no areas) is `network` itself.
+        let field = match e.field.trim_matches('.') {
+            "" => "network".to_string(),
+            f if f.starts_with('(') => "network".to_string(),
+            f => format!("network.{f}"),
+        };
+        Error::parameter(field, e.message).into()
+    })
 }
 
 /// A camera image: a (rows, columns, 3) uint8 array, as `Senses.panorama`.

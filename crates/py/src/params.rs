@@ -21,8 +21,11 @@ where
     let mut value =
         serde_json::to_value(defaults).map_err(|e| Error::parameter("params", e.to_string()))?;
     if let Some(kw) = overrides {
-        reject_non_finite(kw.as_any(), "")?;
-        let given: Value = pythonize::depythonize(kw.as_any()).map_err(|e| {
+        // numpy's numbers read as Python's (a failure leaves them for depythonize).
+        let kw =
+            crate::convert::without_numpy(kw.as_any(), 0).unwrap_or_else(|_| kw.as_any().clone());
+        reject_non_finite(&kw, "")?;
+        let given: Value = pythonize::depythonize(&kw).map_err(|e| {
             Error::parameter(
                 "params",
                 format!("must be plain numbers, strings, lists and dicts: {e}"),

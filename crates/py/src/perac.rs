@@ -73,8 +73,11 @@ impl PerAcBrain {
     /// `seed` is taken as every brain takes it and unused: PerAc draws no random numbers.
     #[new]
     #[pyo3(signature = (*, seed = None, **params))]
-    fn new(seed: Option<u64>, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let _ = seed;
+    fn new(seed: Option<&Bound<'_, PyAny>>, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        // Checked as every brain checks it, though PerAc draws no random numbers.
+        if let Some(s) = seed.filter(|s| !s.is_none()) {
+            crate::convert::seed(s, "seed")?;
+        }
         let p = crate::params::from_kwargs(&PerAcBrainParams::default(), params)?;
         Ok(Self::wrap(Rust::new(p)))
     }

@@ -9,11 +9,12 @@ use animat_brain::check::Validate;
 
 use crate::errors::{Error, Kind, Result};
 
+/// A file error on the argument `path`, the file named in the message.
 fn io(path: &Path, e: std::io::Error) -> Error {
     Error {
         kind: Kind::Io,
-        field: path.display().to_string(),
-        message: e.to_string(),
+        field: "path".into(),
+        message: format!("{}: {e}", path.display()),
     }
 }
 
@@ -34,6 +35,13 @@ pub fn from_json<T: DeserializeOwned + Validate>(text: &str, kind: &str) -> Resu
             field: if path == "." { String::new() } else { path },
             message: format!("not a saved {kind}: {}", e.inner()),
         }
+    })?;
+    // A saved state and nothing after it: a file with two states, or a state and
+    // garbage, is not one brain.
+    de.end().map_err(|e| Error {
+        kind: Kind::Parameter,
+        field: String::new(),
+        message: format!("not a saved {kind}: {e} after the saved state"),
     })?;
     state.validate().map_err(|e| Error {
         kind: Kind::Parameter,

@@ -68,6 +68,12 @@ impl RateNetwork {
     fn run(&self, cycles: i64, learn: bool, reward: Option<&str>) -> Result<()> {
         animat_brain::check::count("cycles", cycles, 0, MAX_RUN_CYCLES)?;
         let r = reward_of(reward)?;
+        if !learn && !matches!(reward, None | Some("none")) {
+            return Err(Error::parameter(
+                "reward",
+                format!("{reward:?} is a learning step's reward: give learn=True with it"),
+            ));
+        }
         self.inner.with(|n| {
             n.run(cycles as u64, learn.then_some(r));
             Ok(())

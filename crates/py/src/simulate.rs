@@ -211,12 +211,26 @@ pub fn run_batch(
         .into());
     }
     for (i, b) in brains.iter().enumerate() {
-        if !matches!(brain_arg(b)?, BrainArg::Native) {
+        if !crate::native::is_native(b) {
             return Err(Error::parameter(
                 format!("brains[{i}]"),
-                "run_batch needs native brains; run a Python brain with simulate()",
+                format!(
+                    "run_batch needs native brains, got a {}; run a Python brain with \
+                     simulate()",
+                    b.get_type().name()?
+                ),
             )
             .into());
+        }
+        if let Some(j) = brains[..i].iter().position(|c| c.is(b)) {
+            let message = format!("is brains[{j}] again: give each run its own brain");
+            return Err(Error::parameter(format!("brains[{i}]"), message).into());
+        }
+    }
+    for (i, w) in worlds.iter().enumerate() {
+        if let Some(j) = worlds[..i].iter().position(|v| v.is(w)) {
+            let message = format!("is worlds[{j}] again: give each run its own world");
+            return Err(Error::parameter(format!("worlds[{i}]"), message).into());
         }
     }
     let mut wguards = Vec::with_capacity(worlds.len());

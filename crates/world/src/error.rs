@@ -43,11 +43,11 @@ impl Error {
         }
     }
 
-    /// A file-system error about `path`.
-    pub fn io(path: impl Into<String>, message: impl Into<String>) -> Self {
+    /// A file-system error on the argument `field` (the file named in `message`).
+    pub fn io(field: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
             kind: ErrorKind::Io,
-            field: path.into(),
+            field: field.into(),
             message: message.into(),
         }
     }

@@ -42,7 +42,7 @@ impl ArenaConfig {
     /// Reads an arena file (TOML).
     pub fn load(path: &std::path::Path) -> Result<Self> {
         let bytes = std::fs::read(path)
-            .map_err(|e| Error::io(path.display().to_string(), e.to_string()))?;
+            .map_err(|e| Error::io("path", format!("{}: {e}", path.display())))?;
         let text = String::from_utf8(bytes).map_err(|e| {
             let valid = e.utf8_error().valid_up_to();
             let before = std::str::from_utf8(&e.as_bytes()[..valid]).unwrap_or("");
