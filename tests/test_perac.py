@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import json
 import math
 
@@ -252,3 +253,20 @@ def test_the_obstacle_wall_fits_the_arena_it_is_put_in():
     with pytest.raises(animat.ParameterError, match="midway between the goals") as e:
         with_obstacle(ell, (1.0, 6.0), (6.0, 1.0))  # the middle, (3.5, 3.5), is off the L
     assert e.value.field == "protocol.obstacle"
+
+
+@pytest.mark.parametrize("b", [[2.0, 2.0], [2.01, 2.0], [2.39, 2.0]])
+def test_goals_too_close_for_the_obstacle_are_refused_before_anything_runs(b, monkeypatch):
+    # They stopped after the open trials, in the obstacle's wall: a bare ZeroDivisionError
+    # for the same goal twice, "walls[0].to: the wall is 0.004 m long" for goals 1 cm
+    # apart, "robot.start: ... overlaps walls[0]" for goals 0.39 m apart.
+    module = importlib.import_module("animat.experiments.paper001.perac")
+
+    def no_teaching(*_a, **_k):
+        raise AssertionError("taught before the goals were checked")
+
+    monkeypatch.setattr(module, "teach", no_teaching)
+    with pytest.raises(animat.ParameterError, match="at least 0.4 m apart") as e:
+        run("perac", protocol={"goals": [[2.0, 2.0], b], "goal_separation": 0, "trials": 2})
+    assert e.value.field == "protocol.goals"
+    assert module.with_obstacle(animat.Arena.preset("open-field"), (2.0, 2.0), (2.4, 2.0))

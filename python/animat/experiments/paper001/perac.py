@@ -35,6 +35,20 @@ from animat.experiments.trials import (
 
 __all__ = ["PerAcProtocol", "default_goals", "perac", "teach", "with_obstacle"]
 
+#: The shortest wall the world takes (m): `MIN_FEATURE` in crates/world/src/limits.rs.
+MIN_WALL = 0.02
+#: The obstacle wall's thickness (m), and the fractions of its length tried in turn (it is
+#: shortened where it would cut the goals apart).
+THICKNESS = 0.1
+_SCALES = (1.0, 0.8, 0.6, 0.4)
+
+
+def obstacle_separation(arena: Arena) -> float:
+    """How far apart the goals must be for the obstacle (m): the robot, put at A, clears
+    the wall midway, and the shortest wall tried (16 % of |AB|) is one the world takes."""
+    radius = float(arena.to_dict()["robot"]["radius"])
+    return max(2 * radius + THICKNESS, MIN_WALL / (0.4 * _SCALES[-1]))
+
 
 class PerAcProtocol(Protocol):
     """Teaching around two goals, then homing trials in the open and past an obstacle."""
@@ -127,7 +141,7 @@ def with_obstacle(arena: Arena, a: tuple[float, float], b: tuple[float, float]) 
     vx, vy = b[0] - a[0], b[1] - a[1]
     n = float(np.hypot(vx, vy))
     px, py = -vy / n, vx / n
-    thickness, step = 0.1, 0.02
+    thickness, step = THICKNESS, 0.02
     if not _inside(d, mx, my, thickness):
         raise parameter_error(
             "protocol.obstacle",
@@ -147,8 +161,10 @@ def with_obstacle(arena: Arena, a: tuple[float, float], b: tuple[float, float]) 
     d["arena"] = {**d["arena"], "name": f"{d['arena'].get('name', 'arena')}+obstacle"}
     walls = list(d.get("walls", []))
     # A wall that cuts the goals apart (across a corridor) is shortened until it does not.
-    for scale in (1.0, 0.8, 0.6, 0.4):
+    for scale in _SCALES:
         lo, hi = -scale * reach[0], scale * reach[1]
+        if hi - lo < MIN_WALL:
+            continue
         wall = {
             "from": [mx + lo * px, my + lo * py],
             "to": [mx + hi * px, my + hi * py],
@@ -209,7 +225,16 @@ def _goals(run: Any, world: World) -> list[tuple[float, float]]:
             resolve_goal(run.arena, g, field=f"protocol.goals[{k}]") for k, g in enumerate(p.goals)
         ]
     (ax, ay), (bx, by) = goals
-    if np.hypot(ax - bx, ay - by) < p.goal_separation:
+    apart = float(np.hypot(ax - bx, ay - by))
+    need = obstacle_separation(run.arena)
+    if p.obstacle and apart < need:
+        raise parameter_error(
+            "protocol.goals",
+            f"A and B are {apart:.3g} m apart ({goals}): the obstacle (a wall midway between "
+            f"them, {THICKNESS:g} m thick, which the robot put at A must clear) needs them at "
+            f"least {need:.3g} m apart (give goals farther apart, or obstacle = false)",
+        )
+    if apart < p.goal_separation:
         raise parameter_error(
             "protocol.goals",
             f"A and B must be at least protocol.goal_separation = {p.goal_separation} m apart, "
