@@ -147,3 +147,34 @@ def test_the_map_gets_a_goal_place_only_where_it_recognises_one(recognition, goa
     MapAdapter(None, brain).set_needs(world, [((2.0, 2.0), 0), ((5.0, 5.0), 1)])
     assert brain.goals == [(p, k) for k in (0, 1) for p, _ in goals]
     assert set(brain.places) == {0, 1}
+
+
+def test_the_tartarus_task_recognises_its_maze_and_names_the_arena_otherwise(tmp_path):
+    # A file named "tartarus-maze" was a bare ValueError (int('maze')); an L-room named
+    # "tartarus-3" ran, then failed naming "x, y"; open-field's error had no field.
+    from animat.compare import tartarus
+
+    ell = {
+        "arena": {
+            "size": [6.0, 6.0],
+            "outline": [[0, 0], [6, 0], [6, 3], [3, 3], [3, 6], [0, 6]],
+        },
+        "robot": {"start": [1.0, 1.0, 0.0]},
+        "landmarks": [{"kind": "pillar", "at": [1.0, 2.0], "radius": 0.1, "color": "#20d020"}],
+    }
+    square = {**ell, "arena": {"size": [5.0, 5.0]}}
+    for name, d in (("tartarus-maze", ell), ("tartarus-3", ell), ("tartarus-0", square)):
+        path = tmp_path / f"{name}.toml"
+        path.write_text(Arena.from_dict({**d, "arena": {**d["arena"], "name": name}}).to_toml())
+        with pytest.raises(animat.ArenaError, match="is not a Tartarus maze") as e:
+            run("compare-tartarus", arena=str(path), brain={"class": "RandomWalk"})
+        assert e.value.field == "arena"
+    with pytest.raises(animat.ArenaError, match="is not a Tartarus maze") as e:
+        run("compare-tartarus", arena="open-field", brain={"class": "RandomWalk"})
+    assert e.value.field == "arena"
+    # The family's mazes, and one saved from it, are recognised.
+    assert tartarus.recognise(tartarus.arena(13)) == (13, 0.5)
+    assert tartarus.recognise(tartarus.arena(4, 0.7)) == (4, pytest.approx(0.7))
+    saved = tmp_path / "saved.toml"
+    saved.write_text(tartarus.arena(2).to_toml())
+    assert tartarus.recognise(Arena.load(str(saved))) == (2, 0.5)

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from animat._animat import Arena
+from animat._animat import Arena, ArenaError, ParameterError
 from animat.arenas._parts import Builder, Param, Plan, Styles, cards_along, error
 from animat.arenas.generate import FAMILIES, from_spec
 
@@ -41,6 +41,7 @@ __all__ = [
     "cell_centre",
     "data",
     "published",
+    "recognise",
     "spec",
     "starts",
     "time_limit",
@@ -171,6 +172,46 @@ def with_goal(arena: Arena, module: float) -> tuple[Arena, int]:
 
 
 FAMILIES["tartarus"] = (_family, PARAMS)
+
+
+def _blocks(d: dict[str, Any]) -> list[tuple[float, ...]]:
+    return sorted(
+        tuple(round(float(v), 6) for v in (*w["from"], *w["to"], w["thickness"]))
+        for w in d.get("walls", [])
+    )
+
+
+def recognise(arena: Arena) -> tuple[int, float]:
+    """The configuration (1..25) and the module (m) of a Tartarus maze: an arena of the
+    family (`generated:tartarus:SEED`, or one saved from it), named `tartarus-SEED...`,
+    square, with exactly the configuration's blocks. Any other arena is an `ArenaError`
+    on `arena`."""
+
+    def refuse(why: str) -> ArenaError:
+        e = ArenaError(
+            f"arena: {arena.name!r} is not a Tartarus maze ({why}; use generated:tartarus:SEED, "
+            "configuration SEED + 1, or an arena saved from one)"
+        )
+        e.field = "arena"
+        return e
+
+    parts = arena.name.split("-")
+    if parts[0] != "tartarus" or len(parts) < 2 or not parts[1].isdigit():
+        raise refuse("its name is not tartarus-SEED")
+    k = configuration_of(int(parts[1]))
+    rows, cols = data()["grid"]
+    d = arena.to_dict()
+    w, h = arena.size
+    module = float(w) / cols
+    if d["arena"].get("outline") or not np.isclose(h, rows * module):
+        raise refuse(f"it is not a {cols} x {rows} grid of square modules")
+    try:
+        expected = from_spec(f"generated:tartarus:{k - 1}:module={module:.12g}").to_dict()
+    except (ArenaError, ParameterError) as e:
+        raise refuse(f"no maze has its modules of {module:g} m: {e}") from None
+    if _blocks(d) != _blocks(expected):
+        raise refuse(f"its walls are not configuration {k}'s removed modules")
+    return k, module
 
 
 def spec(k: int, module: float = 0.5) -> str:

@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import ArenaError, ParameterError
+from animat._animat import ParameterError
 from animat.compare import tartarus
 from animat.compare.adapters import adapter_class
 from animat.config import Protocol
@@ -376,13 +376,7 @@ def rooms(run: Any) -> dict[str, Any]:
 def tartarus_task(run: Any) -> dict[str, Any]:
     """Walk, the goal module, the ten published starts in order."""
     p: TartarusProtocol = run.protocol
-    parts = run.arena.name.split("-")
-    if parts[0] != "tartarus":
-        raise ArenaError(
-            f"arena: {run.arena.name!r} is not a Tartarus maze (use generated:tartarus:K)"
-        )
-    k = tartarus.configuration_of(int(parts[1]))
-    module = float(run.arena.size[0]) / tartarus.data()["grid"][1]
+    k, module = tartarus.recognise(run.arena)
     arena, _ = tartarus.with_goal(run.arena, module)
     limit = p.time_limit_s if p.time_limit_s is not None else tartarus.time_limit(module)
 
