@@ -178,3 +178,12 @@ def test_the_tartarus_task_recognises_its_maze_and_names_the_arena_otherwise(tmp
     saved = tmp_path / "saved.toml"
     saved.write_text(tartarus.arena(2).to_toml())
     assert tartarus.recognise(Arena.load(str(saved))) == (2, 0.5)
+
+
+@pytest.mark.parametrize("task", ["compare-two-needs", "compare-homing", "compare-new-obstacle"])
+def test_a_brain_that_cannot_run_a_task_is_an_error_on_brain_class(task):
+    # The message began "brain.class:", but the error's field was None.
+    with pytest.raises(animat.ParameterError, match="cannot run") as e:
+        run(task, brain={"class": "HippocampusBrain"}, protocol={"explore_s": 1}, progress=False)
+    assert e.value.field == "brain.class"
+    assert not str(e.value).startswith("brain.class: brain.class")

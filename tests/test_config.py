@@ -192,3 +192,11 @@ def test_config_files_that_cannot_be_read_name_config_or_arena(tmp_path):
     assert e.value.field == "arena"
     for value in ({"gamma0": 0.1}, {}, {"a b": 1, "c": {"d": [1, 2]}}):
         assert parse_value(toml_value(value)) == value
+
+
+def test_a_bad_seed_names_seed():
+    from animat.experiments.common import split_seed
+
+    with pytest.raises(animat.ParameterError, match="non-negative") as e:
+        split_seed(-1)
+    assert e.value.field == "seed"

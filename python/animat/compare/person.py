@@ -31,10 +31,10 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from animat._animat import AnimatError, Arena, ArenaError, Trace, World
+from animat._animat import AnimatError, Arena, Trace, World
 from animat.compare.adapters import Adapter, register
 from animat.config import parameter_error
-from animat.experiments.common import grid
+from animat.experiments.common import arena_error, grid
 
 __all__ = ["FollowPersonAdapter", "ceiling_camera", "person_start", "with_person"]
 
@@ -96,9 +96,10 @@ def person_start(arena: Arena, rng: np.random.Generator) -> list[tuple[float, fl
     room &= field > 2 * radius + START_ROOM
     iy, ix = np.nonzero(room)
     if len(iy) == 0:
-        raise ArenaError(
-            f"arena: {arena.name!r} has no room for a person of the robot's size in the free "
-            "space reachable from the robot's start"
+        raise arena_error(
+            "arena",
+            f"{arena.name!r} has no room for a person of the robot's size in the free "
+            "space reachable from the robot's start",
         )
     order = rng.permutation(len(iy))[:START_TRIES]
     return [((ix[i] + 0.5) * res, (iy[i] + 0.5) * res) for i in order]
@@ -130,7 +131,7 @@ def with_person(arena: Arena, rng: np.random.Generator) -> Arena:
             error = e
             continue
         return out
-    raise ArenaError(f"arena: no start found for the person in {arena.name!r} ({error})")
+    raise arena_error("arena", f"no start found for the person in {arena.name!r} ({error})")
 
 
 def densify(track: np.ndarray, every: int) -> np.ndarray:
@@ -237,8 +238,8 @@ def _stand(world: World, goal: tuple[float, float], radius: float) -> None:
     try:
         world.set_person_stand(*goal)
     except AnimatError as e:
-        raise ArenaError(
-            f"protocol.goal: the person cannot stand on the goal {goal}: {e}"
+        raise arena_error(
+            "protocol.goal", f"the person cannot stand on the goal {goal}: {e}"
         ) from None
 
 

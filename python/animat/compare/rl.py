@@ -24,9 +24,10 @@ from typing import Any
 
 import numpy as np
 
-from animat._animat import Arena, ArenaError
+from animat._animat import Arena
 from animat.compare.adapters import Adapter, _teleported, register
 from animat.config import parameter_error
+from animat.experiments.common import arena_error
 
 __all__ = ["PPOAdapter", "PPOPolicy", "with_walls"]
 
@@ -234,7 +235,7 @@ class PPOAdapter(Adapter):
 
     def move_goal(self, world: Any, goal: tuple[float, float]) -> None:
         if not _teleported(world, goal):
-            raise ArenaError(f"protocol.move_distance: the robot does not fit at {goal}")
+            raise arena_error("protocol.move_distance", f"the robot does not fit at {goal}")
         self._retrain(world, goal)
 
     def _retrain(self, world: Any, goal: tuple[float, float]) -> None:

@@ -38,10 +38,9 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from animat._animat import ParameterError
 from animat.compare import tartarus
 from animat.compare.adapters import adapter_class
-from animat.config import Protocol
+from animat.config import Protocol, parameter_error
 from animat.experiments.common import grid
 from animat.experiments.registry import experiment
 from animat.experiments.trials import GOAL_RADIUS, draw_starts, resolve_goal, run_trials
@@ -206,7 +205,7 @@ def walk_first(run: Any, task: str, **overrides: Any) -> Walked:
     adapter_type = adapter_class(name)
     reason = adapter_type.unable(task)
     if reason is not None:
-        raise ParameterError(f"brain.class: {name} cannot run {task}: {reason}")
+        raise parameter_error("brain.class", f"{name} cannot run {task}: {reason}")
     world, adapter = adapter_type.build(run, **overrides)
     t0 = time.perf_counter()
     parts = adapter.explore(world, int(round(run.protocol.explore_s / world.dt)), None)
@@ -235,7 +234,7 @@ def _episode(
     adapter_type = adapter_class(name)
     reason = adapter_type.unable(task)
     if reason is not None:
-        raise ParameterError(f"brain.class: {name} cannot run {task}: {reason}")
+        raise parameter_error("brain.class", f"{name} cannot run {task}: {reason}")
     arena = arena if arena is not None else run.arena
     goal, zone = (None, None) if zone_goal is None else _goal_zone(arena, zone_goal, zone_field)
     world, adapter = adapter_type.build(run, arena)

@@ -60,7 +60,9 @@ def resolve_arena(arena: str | Path | Arena) -> Arena:
 def split_seed(seed: int, n: int = 3) -> list[int]:
     """Independent 64-bit seeds for the world, the brain and the protocol, from one seed."""
     if not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ParameterError(f"seed: must be a non-negative integer, got {seed!r}")
+        e = ParameterError(f"seed: must be a non-negative integer, got {seed!r}")
+        e.field = "seed"
+        raise e
     states = np.random.SeedSequence(int(seed)).spawn(n)
     return [int(s.generate_state(1, np.uint64)[0]) for s in states]
 
