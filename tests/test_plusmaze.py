@@ -384,3 +384,13 @@ def test_a_robot_without_the_ir_rays_names_robot_range(tmp_path, fans, words):
     with pytest.raises(animat.ParameterError, match=words) as e:
         animat.run("plus-maze", arena=str(path), protocol={"trials": 1}, progress=False)
     assert e.value.field == "robot.range"
+
+
+def test_a_platform_zone_the_protocol_sets_is_refused():
+    # It ran with the arena's platform instead, while config.toml recorded 99.
+    platform = Maze.of(animat.Arena.preset("plus-maze-front")).platform
+    with pytest.raises(ParameterError, match="sets it from the arena's platform zone") as e:
+        animat.run("plus-maze", protocol={"trials": 1}, brain={"platform_zone": 99})
+    assert e.value.field == "brain.platform_zone"
+    s = animat.run("plus-maze", protocol={"trials": 1}, brain={"platform_zone": platform})
+    assert s["plusmaze.trials"] == 1

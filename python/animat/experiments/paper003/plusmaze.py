@@ -31,7 +31,7 @@ import numpy as np
 from pydantic import Field
 
 from animat._animat import World
-from animat.config import Protocol
+from animat.config import Protocol, parameter_error
 from animat.experiments.paper003.maze import Maze
 from animat.experiments.registry import experiment
 
@@ -114,6 +114,15 @@ def plusmaze(run: Any) -> dict[str, Any]:
     p: PlusMazeProtocol = run.protocol
     maze = Maze.of(run.arena)
     t0 = time.perf_counter()
+    given = run.config.brain.get("platform_zone")
+    # Unset, the brain's default (every config.toml writes it) or the platform's own zone.
+    if given is not None and given not in (0, maze.platform):
+        raise parameter_error(
+            "brain.platform_zone",
+            f"the protocol sets it from the arena's platform zone (zone {maze.platform} of "
+            f"{run.arena.name!r}), got {given!r} (leave it unset, or move the arena's "
+            "platform zone)",
+        )
     brain = run.brain(platform_zone=maze.platform)
     ca1_shape = brain.activity("CA1").shape
     mhdg_n = brain.activity("Mhdg").size
