@@ -78,3 +78,10 @@ def test_a_contrast_that_cannot_be_taught_places_names_protocol_contrast(tmp_pat
     with pytest.raises(animat.ParameterError, match="taught places round the goal") as e:
         _detour(tmp_path, f"protocol.contrast={contrast}")
     assert e.value.field == "protocol.contrast"
+
+
+def test_a_world_step_longer_than_the_maps_period_is_refused():
+    # --dt 1 against MapBrain's 0.5 s reported 100 iterations and ran 50.
+    with pytest.raises(animat.ParameterError, match="longer than brain.period") as e:
+        run("detour", dt=1.0, protocol={"explore_iterations": 100, "trials": 1})
+    assert e.value.field == "dt"

@@ -270,3 +270,11 @@ def test_goals_too_close_for_the_obstacle_are_refused_before_anything_runs(b, mo
         run("perac", protocol={"goals": [[2.0, 2.0], b], "goal_separation": 0, "trials": 2})
     assert e.value.field == "protocol.goals"
     assert module.with_obstacle(animat.Arena.preset("open-field"), (2.0, 2.0), (2.4, 2.0))
+
+
+def test_a_world_step_longer_than_the_brains_period_is_refused(monkeypatch):
+    module = importlib.import_module("animat.experiments.paper001.perac")
+    monkeypatch.setattr(module, "teach", lambda *_a, **_k: pytest.fail("taught"))
+    with pytest.raises(animat.ParameterError, match="longer than brain.period") as e:
+        run("perac", dt=1.0, protocol={"trials": 2})
+    assert e.value.field == "dt"

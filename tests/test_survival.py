@@ -240,3 +240,11 @@ def test_the_exploration_stops_at_explore_max_s():
     # It ran in whole bouts of 100 s: 200 s for explore_max_s = 120.
     s = run("survival", protocol={"hours": 0.01, "explore_s": 30, "explore_max_s": 50}, seed=0)
     assert 30 <= s["survival.explore_s"] <= 50
+
+
+@pytest.mark.parametrize("name", ["survival", "danger", "t-maze"])
+def test_a_world_step_longer_than_the_maps_period_is_refused(name):
+    # It was accepted: the map iterated once a step, less often than at its period.
+    with pytest.raises(ParameterError, match="longer than brain.map.period") as e:
+        run(name, dt=1.0, protocol={"hours": 0.01})
+    assert e.value.field == "dt"

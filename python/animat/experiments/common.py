@@ -3,13 +3,22 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.arenas import from_spec
 
-__all__ = ["GRID_CELLS", "arena_error", "geodesic", "grid", "resolve_arena", "split_seed"]
+__all__ = [
+    "GRID_CELLS",
+    "arena_error",
+    "brain_period",
+    "geodesic",
+    "grid",
+    "resolve_arena",
+    "split_seed",
+]
 
 #: The most cells of one of the world's grids (`MAX_GRID_CELLS` in
 #: crates/world/src/bounds.rs; tests/test_world.py checks the two agree).
@@ -72,3 +81,30 @@ def arena_error(field: str, message: str) -> ArenaError:
     e = ArenaError(f"{field}: {message}")
     e.field = field
     return e
+
+
+def brain_period(
+    dt: float,
+    params: Any,
+    consequence: str,
+    *,
+    key: str = "period",
+    default: float | None = None,
+) -> float | None:
+    """The period (s) at which a brain iterates, `params[key]` (`key` a dotted path in
+    its parameters: `period`, `map.period`), or `default` for a brain without one. A world
+    step `dt` longer than it is a `ParameterError` on `dt`: the brain iterates at most once
+    a step, so `consequence` (what the protocol would then count wrong)."""
+    node = params
+    for part in key.split("."):
+        node = node.get(part) if isinstance(node, dict) else None
+    ok = isinstance(node, (int, float)) and not isinstance(node, bool) and node > 0
+    period = float(node) if ok else default
+    if period is not None and dt > period:
+        e = ParameterError(
+            f"dt: the world's step, {dt:g} s, is longer than brain.{key} = {period:g} s: the "
+            f"network iterates at most once a step, so {consequence} (give dt <= {period:g})"
+        )
+        e.field = "dt"
+        raise e
+    return period

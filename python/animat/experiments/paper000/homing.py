@@ -20,7 +20,7 @@ from pydantic import Field
 
 from animat._animat import Arena
 from animat.config import Protocol, parameter_error
-from animat.experiments.common import grid
+from animat.experiments.common import brain_period, grid
 from animat.experiments.registry import experiment
 from animat.experiments.traces import concat_traces
 from animat.experiments.trials import (
@@ -102,27 +102,17 @@ class HomingProtocol(Protocol):
     )
 
 
-def _period(brain: Any) -> float:
-    params = getattr(brain, "params", None)
-    if isinstance(params, dict):
-        period = params.get("period")
-        if isinstance(period, (int, float)) and not isinstance(period, bool) and period > 0:
-            return float(period)
-    return DEFAULT_PERIOD
-
-
 def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
     """The exploration's length: (iterations, world steps). `protocol.iterations`, or
     `protocol.iterations_per_m2` times the free area reachable from the start if that is
     more."""
     p: HomingProtocol = run.protocol
-    if run.config.dt > _period(brain):
-        raise parameter_error(
-            "dt",
-            f"the world's step, {run.config.dt:g} s, is longer than brain.period = "
-            f"{_period(brain):g} s: the network iterates at most once a step, so the walk "
-            "would run fewer iterations than protocol.iterations",
-        )
+    period = brain_period(
+        run.config.dt,
+        getattr(brain, "params", None),
+        "the walk would run fewer iterations than protocol.iterations",
+        default=DEFAULT_PERIOD,
+    )
     iterations = p.iterations
     if p.iterations_per_m2 > 0:
         x, y, _ = world.pose
@@ -130,7 +120,7 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
         reach = np.isfinite(world.distance_field((x, y), resolution=res))
         area = float(reach.sum()) * res * res
         iterations = max(iterations, int(np.ceil(p.iterations_per_m2 * area)))
-    steps = int(round(iterations * _period(brain) / run.config.dt))
+    steps = int(round(iterations * period / run.config.dt))
     return iterations, max(1, steps)
 
 

@@ -24,7 +24,7 @@ from pydantic import Field
 
 from animat._animat import ArenaError, ParameterError, World
 from animat.config import Protocol, parameter_error
-from animat.experiments.common import grid
+from animat.experiments.common import brain_period, grid
 from animat.experiments.paper001.perac import teach
 from animat.experiments.registry import experiment
 from animat.experiments.trials import (
@@ -194,6 +194,11 @@ def detour(run: Any) -> dict[str, Any]:
     p: DetourProtocol = run.protocol
     t0 = time.perf_counter()
     require_landmarks(run.arena, run.config.brain.get("front_end") or "landmarks")
+    brain_period(
+        run.config.dt,
+        run.config.brain,
+        "the exploration would run fewer iterations than it reports",
+    )
     world = run.world()
     goal = resolve_goal(run.arena, p.goal)
     starts = _starts(run, world, goal)

@@ -18,6 +18,7 @@ from pydantic import Field
 
 from animat._animat import Arena, ArenaError
 from animat.config import Protocol, parameter_error
+from animat.experiments.common import brain_period
 from animat.experiments.trials import zone_reachable
 
 __all__ = [
@@ -109,6 +110,12 @@ def animat(run: Any, kinds: dict[str, list[int]], *, danger: bool = True, seed: 
     zone lists the configuration leaves empty (the default) are the arena's zones of that
     kind; `danger=False` gives it no dangerous zone (no negative reward)."""
     given = run.config.brain
+    brain_period(
+        run.config.dt,
+        given,
+        "the map would iterate less often than at its period",
+        key="map.period",
+    )
     zones = {k: list(given.get(k) or kinds[k]) for k in KINDS if k in given or k in kinds}
     if not danger:
         zones["danger"] = []

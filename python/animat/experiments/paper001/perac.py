@@ -22,7 +22,7 @@ from pydantic import Field
 
 from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.config import Protocol, parameter_error
-from animat.experiments.common import grid
+from animat.experiments.common import brain_period, grid
 from animat.experiments.registry import experiment
 from animat.experiments.trials import (
     GOAL_RADIUS,
@@ -317,6 +317,11 @@ def perac(run: Any) -> dict[str, Any]:
 
     p: PerAcProtocol = run.protocol
     t0 = time.perf_counter()
+    brain_period(
+        run.config.dt,
+        run.config.brain,
+        "the brain would iterate less often in a trial than at its period",
+    )
     world = run.world()
     goals = _goals(run, world)
     brain = run.brain()
