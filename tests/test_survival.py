@@ -248,3 +248,38 @@ def test_a_world_step_longer_than_the_maps_period_is_refused(name):
     with pytest.raises(ParameterError, match="longer than brain.map.period") as e:
         run(name, dt=1.0, protocol={"hours": 0.01})
     assert e.value.field == "dt"
+
+
+NO_LANDMARKS = """
+[arena]
+name = "nolm"
+size = [5.0, 5.0]
+[[zones]]
+kind = "food"
+at = [1.0, 4.0]
+radius = 0.3
+[[zones]]
+kind = "water"
+at = [4.0, 1.0]
+radius = 0.3
+[[zones]]
+kind = "nest"
+at = [1.0, 1.0]
+radius = 0.3
+[[zones]]
+kind = "danger"
+at = [2.5, 4.0]
+radius = 0.4
+[robot]
+start = [2.5, 2.5, 0.0]
+"""
+
+
+@pytest.mark.parametrize("name", ["survival", "danger"])
+def test_an_arena_without_landmarks_is_an_arena_error_on_arena(name, tmp_path):
+    # It was a ParameterError on map.front_end, from the brain's first step.
+    path = tmp_path / "nolm.toml"
+    path.write_text(NO_LANDMARKS)
+    with pytest.raises(ArenaError, match="brain.map.front_end = landmarks") as e:
+        run(name, arena=str(path), protocol={"hours": 0.01})
+    assert e.value.field == "arena"

@@ -71,3 +71,17 @@ def test_a_water_zone_whose_centre_is_too_near_a_wall_is_still_an_arm_end():
     del d["zones"][2]  # nor the water beside the food
     with pytest.raises(animat.ArenaError, match="water zone the robot can reach"):
         arms(animat.Arena.from_dict(d))
+
+
+def test_an_arena_without_landmarks_is_an_arena_error_on_arena(tmp_path) -> None:
+    # It was a ParameterError on map.front_end, from the brain's first step.
+    zones = [
+        {"kind": kind, "at": at, "radius": 0.3}
+        for kind, at in (("food", [1.0, 4.0]), ("water", [4.0, 1.0]), ("nest", [1.0, 1.0]))
+    ]
+    arena = Arena.from_dict({"arena": {"name": "nolm", "size": [5.0, 5.0]}, "zones": zones})
+    path = tmp_path / "nolm.toml"
+    path.write_text(arena.to_toml())
+    with pytest.raises(ArenaError, match="has no cards and no pillars") as e:
+        run("t-maze", arena=str(path), protocol={"hours": 0.01})
+    assert e.value.field == "arena"

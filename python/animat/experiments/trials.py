@@ -102,17 +102,16 @@ def zone_mask(zone: dict, shape: tuple[int, int], resolution: float) -> np.ndarr
     return inside
 
 
-def require_landmarks(arena: Arena, front_end: str | None) -> None:
+def require_landmarks(arena: Arena, front_end: str | None, option: str = "brain.front_end") -> None:
     """Landmarks to see (cards or pillars) for a front end that reads them: `landmarks`
-    (the landmark sensor) and `visual` (the views of cue cards and pillars). An arena
-    without any is an `ArenaError` on `arena`, before anything runs."""
+    (the landmark sensor) and `visual` (the views of cue cards and pillars), given as
+    `option`. An arena without any is an `ArenaError` on `arena`, before anything runs."""
     kinds = [lm["kind"] for lm in arena.to_dict().get("landmarks", [])]
     if kinds.count("card") + kinds.count("pillar") > 0:
         return
     what = {
-        "landmarks": "the landmark front end (brain.front_end = landmarks) reads the landmark "
-        "sensor",
-        "visual": "the visual front end (brain.front_end = visual) learns its places from the "
+        "landmarks": f"the landmark front end ({option} = landmarks) reads the landmark sensor",
+        "visual": f"the visual front end ({option} = visual) learns its places from the "
         "views of cue cards and pillars",
     }.get(front_end or "")
     if what is None:

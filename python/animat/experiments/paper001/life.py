@@ -19,7 +19,7 @@ from pydantic import Field
 from animat._animat import Arena, ArenaError
 from animat.config import Protocol, parameter_error
 from animat.experiments.common import brain_period
-from animat.experiments.trials import zone_reachable
+from animat.experiments.trials import require_landmarks, zone_reachable
 
 __all__ = [
     "MODES",
@@ -116,6 +116,9 @@ def animat(run: Any, kinds: dict[str, list[int]], *, danger: bool = True, seed: 
         "the map would iterate less often than at its period",
         key="map.period",
     )
+    cognitive_map = given.get("map")
+    if isinstance(cognitive_map, dict):
+        require_landmarks(run.arena, cognitive_map.get("front_end"), "brain.map.front_end")
     zones = {k: list(given.get(k) or kinds[k]) for k in KINDS if k in given or k in kinds}
     if not danger:
         zones["danger"] = []
