@@ -283,3 +283,19 @@ def test_an_arena_without_landmarks_is_an_arena_error_on_arena(name, tmp_path):
     with pytest.raises(ArenaError, match="brain.map.front_end = landmarks") as e:
         run(name, arena=str(path), protocol={"hours": 0.01})
     assert e.value.field == "arena"
+
+
+@pytest.mark.parametrize(
+    "name, brain, field, match",
+    [
+        ("survival", {"food": [99]}, "brain.food[0]", "zone 99 does not exist"),
+        ("survival", {"food": [1]}, "brain.food[0]", "zone 1 of 'survival' is a water zone"),
+        ("survival", {"water": [1, 2]}, "brain.water[1]", "is a food zone, not a water"),
+        ("danger", {"danger": [0]}, "brain.danger[0]", "is a nest zone, not a danger zone"),
+    ],
+)
+def test_a_zone_list_names_the_brains_option(name, brain, field, match):
+    # The field was the brain's own, food[0], from its first step.
+    with pytest.raises(ParameterError, match=match) as e:
+        run(name, brain=brain, protocol={"hours": 0.01})
+    assert e.value.field == field

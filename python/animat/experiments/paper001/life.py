@@ -105,6 +105,34 @@ def require(arena: Arena, kinds: Sequence[str], experiment: str) -> dict[str, li
     return found
 
 
+def _check_zones(arena: Arena, given: dict[str, Any]) -> None:
+    """The zones the configuration gives the brain (`brain.food = [2]`, ...) are zones of
+    the arena of their kind: else a `ParameterError` on the item (`brain.food[0]`)."""
+    zones = arena.to_dict().get("zones", [])
+    for kind in KINDS:
+        listed = given.get(kind)
+        if not isinstance(listed, (list, tuple)):
+            continue  # the brain says what is wrong with it
+        have = [i for i, z in enumerate(zones) if z["kind"] == kind]
+        hint = f"the arena's {kind} zones: {have}" if have else f"it has no {kind} zone"
+        for i, zone in enumerate(listed):
+            if isinstance(zone, bool) or not isinstance(zone, int):
+                continue
+            if not 0 <= zone < len(zones):
+                raise parameter_error(
+                    f"brain.{kind}[{i}]",
+                    f"zone {zone} does not exist: the arena {arena.name!r} has {len(zones)} "
+                    f"zone(s), numbered from 0 ({hint}; or leave brain.{kind} empty for them "
+                    "all)",
+                )
+            if zones[zone]["kind"] != kind:
+                raise parameter_error(
+                    f"brain.{kind}[{i}]",
+                    f"zone {zone} of {arena.name!r} is a {zones[zone]['kind']} zone, not a "
+                    f"{kind} zone ({hint}; or leave brain.{kind} empty for them all)",
+                )
+
+
 def animat(run: Any, kinds: dict[str, list[int]], *, danger: bool = True, seed: int | None = None):
     """A newborn survival brain of the run's configuration for the arena's zones: the
     zone lists the configuration leaves empty (the default) are the arena's zones of that
@@ -119,6 +147,7 @@ def animat(run: Any, kinds: dict[str, list[int]], *, danger: bool = True, seed: 
     cognitive_map = given.get("map")
     if isinstance(cognitive_map, dict):
         require_landmarks(run.arena, cognitive_map.get("front_end"), "brain.map.front_end")
+    _check_zones(run.arena, given)
     zones = {k: list(given.get(k) or kinds[k]) for k in KINDS if k in given or k in kinds}
     if not danger:
         zones["danger"] = []
