@@ -200,3 +200,35 @@ def test_a_bad_seed_names_seed():
     with pytest.raises(animat.ParameterError, match="non-negative") as e:
         split_seed(-1)
     assert e.value.field == "seed"
+
+
+def test_a_protocols_own_check_names_its_field_once():
+    # It was field "protocol", "protocol: value error, protocol.explore_max_s: ... got {...}".
+    for name in ("survival", "danger"):
+        with pytest.raises(animat.ParameterError) as e:
+            configure(name, protocol={"explore_s": 100, "explore_max_s": 50})
+        assert e.value.field == "protocol.explore_max_s"
+        assert str(e.value) == (
+            "protocol.explore_max_s: must be at least protocol.explore_s = 100.0, got 50.0"
+        )
+
+
+@pytest.mark.parametrize(
+    "argv, field, match",
+    [
+        (["--goal", "nan,1"], "protocol.goal", r"item \[0\] must be a finite number"),
+        (["--goal", "1,2,3"], "protocol.goal", "at most 2 items"),
+        (["--set", "protocol.goal=[1]"], "protocol.goal", r"item \[1\] is required"),
+        (["--set", "protocol.goal={a = 1}"], "protocol.goal", "must be a valid tuple"),
+        (["--set", "protocol.goal-radius=1"], "protocol.goal-radius", "is not an option"),
+    ],
+)
+def test_a_unions_member_type_is_not_part_of_a_field(argv, field, match):
+    # The fields were protocol.goal.tuple[float, float][0] and the like.
+    from animat.cli import parser
+
+    args = parser().parse_args(["run", "homing", *argv, "--print-config"])
+    with pytest.raises(animat.ParameterError, match=match) as e:
+        args.func(args)
+    assert e.value.field == field
+    assert "tuple[" not in str(e.value)

@@ -111,6 +111,16 @@ def _path(loc: tuple[Any, ...]) -> str:
     return out
 
 
+#: The names pydantic gives the members of a union in an error's location, besides those
+#: with brackets (`tuple[float, float]`, `list[float]`, `function-after[...]`).
+_MEMBER_TAGS = {"str", "int", "float", "bool", "none", "bytes", "list", "dict", "tuple", "set"}
+
+
+def _member(part: Any) -> bool:
+    """Whether a location's part names a union's member (not a field, key or index)."""
+    return isinstance(part, str) and ("[" in part or part in _MEMBER_TAGS)
+
+
 def parameter_error(field: str, message: str) -> ParameterError:
     """A `ParameterError` about `field` (a dotted path)."""
     e = ParameterError(f"{field}: {message}" if field else message)
@@ -120,10 +130,28 @@ def parameter_error(field: str, message: str) -> ParameterError:
 
 def validation_error(e: ValidationError, prefix: str = "") -> ParameterError:
     """The first error of a pydantic `ValidationError` as a `ParameterError` naming its
-    path (under `prefix`)."""
-    err = e.errors()[0]
-    field = _path(tuple(x for x in (prefix, *err["loc"]) if x != ""))
-    kind = err["type"]
+    path (under `prefix`): an option's own path, never a union member's type (an error in
+    one of `tuple[float, float] | str`'s members is the option's), and for a model's own
+    check that raised an `AnimatError`, the field and message it gave."""
+    errors = e.errors()
+    err = errors[0]
+    cause = (err.get("ctx") or {}).get("error")
+    if err["type"] == "value_error" and getattr(cause, "field", None):
+        out = ParameterError(str(cause))
+        out.field = cause.field
+        return out
+    loc, kind = tuple(err["loc"]), err["type"]
+    tags = [k for k, part in enumerate(loc) if _member(part)]
+    if kind == "extra_forbidden" and tags and tags[-1] == len(loc) - 1:
+        tags.pop()  # the unknown key itself, as given
+    inner: tuple[Any, ...] = ()
+    given = err.get("input", ...)
+    if tags:
+        loc, inner = loc[: tags[0]], tuple(x for x in loc[tags[0] + 1 :] if not _member(x))
+        # The whole value given for the union, as its shallowest member's error has it.
+        whole = [x for x in errors if len(x["loc"]) == len(loc) + 1 and x["loc"][:-1] == loc]
+        given = whole[0].get("input", given) if whole else given
+    field = _path(tuple(x for x in (prefix, *loc) if x != ""))
     if kind == "extra_forbidden":
         message = "is not an option here"
     elif kind == "missing":
@@ -131,9 +159,11 @@ def validation_error(e: ValidationError, prefix: str = "") -> ParameterError:
     else:
         msg = err["msg"]
         message = msg[0].lower() + msg[1:] if msg else "is not valid"
-        message = message.replace("input should be", "must be")
-        if "input" in err:
-            message += f", got {err['input']!r}"
+        message = message.replace("input should be", "must be").removeprefix("value error, ")
+    if inner:
+        message = f"item {_path(inner)} {message}"
+    if given is not ... and (tags or kind not in ("extra_forbidden", "missing")):
+        message += f", got {given!r}"
     return parameter_error(field, message)
 
 
