@@ -187,3 +187,12 @@ def test_a_brain_that_cannot_run_a_task_is_an_error_on_brain_class(task):
         run(task, brain={"class": "HippocampusBrain"}, protocol={"explore_s": 1}, progress=False)
     assert e.value.field == "brain.class"
     assert not str(e.value).startswith("brain.class: brain.class")
+
+
+def test_the_command_line_takes_two_needs_as_a_list_of_names(capsys):
+    # "protocol.needs: must be a valid tuple, got 'food,water'".
+    from animat.cli import main
+
+    argv = ["run", "compare-two-needs", "--needs", "water,food", "--print-config"]
+    assert main(argv) == 0
+    assert 'needs = [\n    "water",\n    "food",\n]' in capsys.readouterr().out

@@ -462,3 +462,12 @@ def test_path_integration_takes_the_visual_map_through_three_look_alike_rooms():
 
     on, off = success(1.5), success(0.0)
     assert on >= 0.9 and off <= 0.75, (on, off)
+
+
+def test_the_command_line_takes_none_as_its_help_shows_it(capsys):
+    # --help shows "(default: none)", but --goal none looked for a zone named 'none'.
+    from animat.cli import main
+
+    assert main(["run", "homing", "--goal", "none", "--print-config"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "goal_radius = 0.3" in lines and not [x for x in lines if x.startswith("goal =")]

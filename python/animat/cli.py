@@ -52,15 +52,30 @@ def _flag(name: str) -> str:
     return "--" + name.replace("_", "-")
 
 
+class _Unset:
+    """A flag given as `none` (as `--help` shows an option whose default is none)."""
+
+    def __repr__(self) -> str:
+        return "none"
+
+
+#: `none` on the command line: the option's value is None (TOML has no null).
+NONE = _Unset()
+
+
 def _flag_value(text: str) -> Any:
-    """A flag's value: a TOML value, `x,y` for a pair, or the text itself."""
+    """A flag's value: a TOML value, `x,y` for a pair (`food,water` for two names), `none`
+    for none, or the text itself."""
     from animat.config import parse_value
 
+    if text.strip() == "none":
+        return NONE
     v = parse_value(text)
     if isinstance(v, str) and "," in v and not v.startswith("["):
         pair = parse_value(f"[{v}]")
         if isinstance(pair, list):
             return pair
+        return [parse_value(item.strip()) for item in v.split(",")]
     return v
 
 
@@ -91,7 +106,9 @@ def _run(args: argparse.Namespace) -> int:
         if getattr(args, key, None) is not None:
             keywords[key] = getattr(args, key)
     protocol = {
-        k[len("p_") :]: v for k, v in vars(args).items() if k.startswith("p_") and v is not None
+        k[len("p_") :]: None if v is NONE else v
+        for k, v in vars(args).items()
+        if k.startswith("p_") and v is not None
     }
     if protocol:
         keywords["protocol"] = protocol
