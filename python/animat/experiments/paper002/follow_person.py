@@ -38,6 +38,13 @@ from pydantic import Field
 from animat._animat import AnimatError, ArenaError, World
 from animat.config import Protocol, parameter_error
 from animat.experiments.common import arena_error, grid
+from animat.experiments.paper002.checks import (
+    check_obstacle_size,
+    check_person_reachable,
+    check_reach,
+    check_separation,
+    needs,
+)
 from animat.experiments.registry import experiment
 from animat.experiments.trials import draw_starts, run_trials
 
@@ -86,44 +93,6 @@ class FollowPersonProtocol(Protocol):
     obstacle_height: float = Field(
         0.4, gt=0, le=10, description="the box's height (m; low: the camera sees over it)"
     )
-
-
-def _needs(world: World, arena: Any) -> None:
-    """The arena has the person, the ceiling camera and the robot's sonars."""
-    d = arena.to_dict()
-    if world.person_pose is None:
-        raise arena_error(
-            "arena.person",
-            f"the arena {arena.name!r} has no [person]; follow-person needs a person to "
-            "watch while mapping and to walk to",
-        )
-    if world.ceiling_image_size is None:
-        raise arena_error(
-            "arena.ceiling_camera",
-            f"the arena {arena.name!r} has no [ceiling_camera]; follow-person's brain sees "
-            "the person and the robot only through it",
-        )
-    fans = [r.get("name") for r in d.get("robot", {}).get("range", [])]
-    if "sonar" not in fans:
-        raise arena_error(
-            "arena.robot.range",
-            f"the robot of {arena.name!r} has no range fan named 'sonar' (its fans: "
-            f"{', '.join(str(f) for f in fans) or 'the default IR ring'}); the sonar "
-            "interaction of paper 002 reads it",
-        )
-
-
-def _check_reach(arena: Any, reach: float) -> None:
-    """`reach_m` beyond the robot's and the person's radii (their centres come no closer)."""
-    d = arena.to_dict()
-    person, robot = float(d["person"]["radius"]), float(d["robot"]["radius"])
-    if reach <= person + robot:
-        raise parameter_error(
-            "protocol.reach_m",
-            f"must exceed the person's radius plus the robot's ({person:g} + {robot:g} = "
-            f"{person + robot:g} m in {arena.name!r}: their centres come no closer), got "
-            f"{reach:g}",
-        )
 
 
 def _mapping(
@@ -406,8 +375,12 @@ def follow_person(run: Any) -> dict[str, Any]:
     p: FollowPersonProtocol = run.protocol
     t0 = time.perf_counter()
     world = run.world()
-    _needs(world, run.arena)
-    _check_reach(run.arena, p.reach_m)
+    needs(world, run.arena)
+    check_person_reachable(world)
+    check_reach(run.arena, p.reach_m)
+    check_separation(world, p.min_separation_m)
+    if p.obstacle:
+        check_obstacle_size(p)
     brain = _brain(run, world)
     box = _box(world, p) if p.obstacle else None  # a box that does not fit: before mapping
     world.set_person_walking()
