@@ -414,3 +414,13 @@ def test_network_text_that_is_not_valid_toml_says_so():
             RateNetwork(text)
         assert e.value.field == field, (text, e.value)
         assert "No such file" not in str(e.value)
+
+
+def test_a_platform_zone_the_protocol_sets_is_refused():
+    # It ran with the arena's platform instead, while config.toml recorded 99.
+    platform = Maze.of(animat.Arena.preset("plus-maze-front")).platform
+    with pytest.raises(ParameterError, match="sets it from the arena's platform zone") as e:
+        animat.run("plus-maze", protocol={"trials": 1}, brain={"platform_zone": 99})
+    assert e.value.field == "brain.platform_zone"
+    s = animat.run("plus-maze", protocol={"trials": 1}, brain={"platform_zone": platform})
+    assert s["plusmaze.trials"] == 1

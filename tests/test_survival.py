@@ -240,3 +240,62 @@ def test_the_exploration_stops_at_explore_max_s():
     # It ran in whole bouts of 100 s: 200 s for explore_max_s = 120.
     s = run("survival", protocol={"hours": 0.01, "explore_s": 30, "explore_max_s": 50}, seed=0)
     assert 30 <= s["survival.explore_s"] <= 50
+
+
+@pytest.mark.parametrize("name", ["survival", "danger", "t-maze"])
+def test_a_world_step_longer_than_the_maps_period_is_refused(name):
+    # It was accepted: the map iterated once a step, less often than at its period.
+    with pytest.raises(ParameterError, match="longer than brain.map.period") as e:
+        run(name, dt=1.0, protocol={"hours": 0.01})
+    assert e.value.field == "dt"
+
+
+NO_LANDMARKS = """
+[arena]
+name = "nolm"
+size = [5.0, 5.0]
+[[zones]]
+kind = "food"
+at = [1.0, 4.0]
+radius = 0.3
+[[zones]]
+kind = "water"
+at = [4.0, 1.0]
+radius = 0.3
+[[zones]]
+kind = "nest"
+at = [1.0, 1.0]
+radius = 0.3
+[[zones]]
+kind = "danger"
+at = [2.5, 4.0]
+radius = 0.4
+[robot]
+start = [2.5, 2.5, 0.0]
+"""
+
+
+@pytest.mark.parametrize("name", ["survival", "danger"])
+def test_an_arena_without_landmarks_is_an_arena_error_on_arena(name, tmp_path):
+    # It was a ParameterError on map.front_end, from the brain's first step.
+    path = tmp_path / "nolm.toml"
+    path.write_text(NO_LANDMARKS)
+    with pytest.raises(ArenaError, match="brain.map.front_end = landmarks") as e:
+        run(name, arena=str(path), protocol={"hours": 0.01})
+    assert e.value.field == "arena"
+
+
+@pytest.mark.parametrize(
+    "name, brain, field, match",
+    [
+        ("survival", {"food": [99]}, "brain.food[0]", "zone 99 does not exist"),
+        ("survival", {"food": [1]}, "brain.food[0]", "zone 1 of 'survival' is a water zone"),
+        ("survival", {"water": [1, 2]}, "brain.water[1]", "is a food zone, not a water"),
+        ("danger", {"danger": [0]}, "brain.danger[0]", "is a nest zone, not a danger zone"),
+    ],
+)
+def test_a_zone_list_names_the_brains_option(name, brain, field, match):
+    # The field was the brain's own, food[0], from its first step.
+    with pytest.raises(ParameterError, match=match) as e:
+        run(name, brain=brain, protocol={"hours": 0.01})
+    assert e.value.field == field
