@@ -99,6 +99,19 @@ def test_syntax_error_is_an_arena_error():
         animat.Arena.parse("[arena]\nsize = [4.0, 3.0\n")
 
 
+def test_a_text_too_broken_to_name_a_field_names_the_document():
+    # Were fields "[[" and the bytes themselves; a missing table was named by its neighbour.
+    for text, field in (
+        ("[[[", "document"),
+        ("\u00ff\u00fe", "document"),
+        ("[robot]\nradius = 0.1\n", "arena"),
+        ("[arena]\nsize = [3, 3]\n[[walls]]\nfrom = [1, 1]\n", "walls[0].to"),
+    ):
+        with pytest.raises(animat.ArenaError) as e:
+            animat.Arena.parse(text)
+        assert e.value.field == field, (text, e.value)
+
+
 def test_missing_required_key():
     with pytest.raises(animat.ArenaError, match="size"):
         animat.Arena.parse("[arena]\nname = 'x'\n")

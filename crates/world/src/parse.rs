@@ -172,10 +172,30 @@ fn toml_error(text: &str, path: &str, e: &toml::de::Error) -> Error {
             format!("{msg} (line {line})"),
         ),
     };
-    let field = if field.is_empty() {
+    let field = if field.is_empty() || msg.starts_with("missing field `") {
+        // A missing field is named by itself, not by the table its span points at.
         serde_field(path, &msg)
+    } else if !field_like(&field) {
+        // A header too broken to name a table (`[[[`, bytes that are not text).
+        DOCUMENT.to_string()
     } else {
         field
     };
     Error::arena(field, message)
+}
+
+/// Whether `s` reads as a field path: keys of letters, digits, `_` and `-`, joined by
+/// `.`, each maybe indexed (`walls[2].to`).
+fn field_like(s: &str) -> bool {
+    s.split('.').all(|part| {
+        let key = part.split('[').next().unwrap_or("");
+        !key.is_empty()
+            && key
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+            && part[key.len()..].split_terminator(']').all(|i| {
+                i.strip_prefix('[')
+                    .is_some_and(|n| n.chars().all(|c| c.is_ascii_digit()))
+            })
+    })
 }
