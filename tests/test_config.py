@@ -192,3 +192,29 @@ def test_config_files_that_cannot_be_read_name_config_or_arena(tmp_path):
     assert e.value.field == "arena"
     for value in ({"gamma0": 0.1}, {}, {"a b": 1, "c": {"d": [1, 2]}}):
         assert parse_value(toml_value(value)) == value
+
+
+def test_a_configuration_of_another_experiment_is_refused_by_run():
+    # run("homing", config=configure("explore")) ran explore.
+    cfg = configure("explore", sets=["protocol.steps=20"])
+    for sets in ((), ["protocol.steps=30"]):
+        with pytest.raises(animat.ParameterError, match="'explore', not 'homing'") as e:
+            run("homing", config=cfg, sets=sets)
+        assert e.value.field == "experiment"
+
+
+def test_sets_and_config_of_the_wrong_kind_name_themselves():
+    # A string for sets was read letter by letter (field 'b'); config=5 raised
+    # "'int' object is not iterable".
+    for sets, field in (("brain.speed=0.1", "sets"), (5, "sets"), (["seed=1", 2], "sets[1]")):
+        with pytest.raises(animat.ParameterError, match="a list of 'key=value' strings") as e:
+            configure("explore", sets=sets)
+        assert e.value.field == field
+    with pytest.raises(animat.ParameterError, match="a list of 'key=value'") as e:
+        animat.sweep("explore", sets="protocol.steps=20", out="/nonexistent/sweep")
+    assert e.value.field == "sets"
+    for config in (5, ["seed=1"]):
+        with pytest.raises(animat.ParameterError, match="a TOML file's path or a dict") as e:
+            configure("explore", config=config)
+        assert e.value.field == "config"
+    assert configure("explore", sets=("protocol.steps=20",)).protocol.steps == 20

@@ -342,11 +342,12 @@ def sweep(
     """
     import os
 
-    from animat.experiments.runner import configure
+    from animat.experiments.runner import check_sets, configure
     from animat.runfolder import atomic_write
 
     grid_ = parse_grid(grid)
     seeds_ = parse_seeds(seeds)
+    sets = check_sets(sets)
     for item in sets:
         if str(item).partition("=")[0].strip() == "seed":
             raise parameter_error("sets", f"{item!r}: a sweep's seeds are its seeds (--seeds)")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import sys
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +40,21 @@ def _experiment(name: Any) -> Experiment:
         known = ", ".join(sorted(EXPERIMENTS))
         raise parameter_error("experiment", f"no experiment {name!r}; the experiments are {known}")
     return EXPERIMENTS[name]
+
+
+def check_sets(sets: Any) -> list[str]:
+    """`sets` as a list of `key.path=value` strings; a lone string (which would be read
+    letter by letter) or an item that is not a string is a `ParameterError` on `sets`."""
+    hint = "give a list of 'key=value' strings"
+    if isinstance(sets, (str, bytes)):
+        raise parameter_error("sets", f"{hint}, e.g. [{sets!r}], got the string {sets!r}")
+    if not isinstance(sets, Iterable) or isinstance(sets, Mapping):
+        raise parameter_error("sets", f"{hint}, got {sets!r}")
+    items = list(sets)
+    for k, item in enumerate(items):
+        if not isinstance(item, str):
+            raise parameter_error(f"sets[{k}]", f"{hint}, got {item!r}")
+    return items
 
 
 def _beside(given: dict[str, Any], folder: Path) -> dict[str, Any]:
@@ -85,6 +100,11 @@ def configure(
         )
     if isinstance(keywords.get("arena"), Path):
         keywords["arena"] = str(keywords["arena"])
+    sets = check_sets(sets)
+    if config is not None and not isinstance(config, (str, Path, Mapping)):
+        raise parameter_error(
+            "config", f"must be a TOML file's path or a dict of its tables, got {config!r}"
+        )
     given: dict[str, Any] = {}
     if config is not None:
         given = load_toml(config) if isinstance(config, (str, Path)) else dict(config)
@@ -284,6 +304,12 @@ def run(
     `connect` also stream the recording to a Rerun viewer.
     """
     if isinstance(config, Config):
+        if experiment is not None and experiment != config.experiment:
+            raise parameter_error(
+                "experiment",
+                f"the configuration is for {config.experiment!r}, not {experiment!r}; "
+                "give one of them (or configure the experiment you name)",
+            )
         if keywords or sets:
             cfg = configure(config=config.model_dump(mode="json"), sets=sets, **keywords)
         else:
