@@ -297,3 +297,21 @@ def test_a_path_that_cannot_be_written_is_an_io_error_naming_it(tmp_path):
         assert e.value.field == "path"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
     assert animat.record(trace, w.arena, path=tmp_path / "new" / "r.rrd").stat().st_size > 0
+
+
+def test_a_bad_connect_url_is_refused_before_anything_runs(tmp_path, monkeypatch):
+    # Rerun's gRPC sink raised a bare RuntimeError ('invalid endpoint "bogus"'), and
+    # animat.run only reached it after the whole simulation, losing the run folder.
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    trace = animat.simulate(w, animat.RandomWalk(), 5)
+    for bad in ("not a url", "http://127.0.0.1:9876/proxy", "rerun+http://h:9876/x", 5):
+        with pytest.raises(animat.ParameterError, match="rerun\\+http://127.0.0.1:9876/proxy") as e:
+            animat.record(trace, w.arena, path=tmp_path / "r.rrd", connect=bad)
+        assert e.value.field == "connect"
+    from animat.experiments.runner import Run
+
+    monkeypatch.setattr(Run, "simulate", lambda *a, **k: pytest.fail("the run started"))
+    with pytest.raises(animat.ParameterError, match="not a Rerun gRPC URL") as e:
+        animat.run("explore", connect="bogus", out=tmp_path / "run", progress=False)
+    assert e.value.field == "connect"
+    assert list(tmp_path.iterdir()) == []

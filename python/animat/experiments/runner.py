@@ -316,6 +316,10 @@ def run(
             cfg = config
     else:
         cfg = configure(experiment, config=config, sets=sets, **keywords)
+    if connect is not None:  # before anything runs (Rerun's sink refused it at the end)
+        from animat.recording._common import check_connect
+
+        check_connect(connect)
     if out is not None:
         check_target(out)
     r = Run(cfg, out=out, progress=progress, spawn=spawn, connect=connect)

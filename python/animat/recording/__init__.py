@@ -70,7 +70,7 @@ from animat._animat import AnimatIOError
 from animat.config import parameter_error
 from animat.recording._arena import _log_arena
 from animat.recording._blueprint import _default_blueprint
-from animat.recording._common import spawn_viewer
+from animat.recording._common import check_connect, spawn_viewer
 from animat.recording._inputs import _read_arena, _read_trace, _Run, _Scene
 from animat.recording._motion import _log_motion
 from animat.recording._plots import _log_channels, _log_events, _log_panoramas, _log_plots
@@ -162,8 +162,8 @@ def record(
         raise parameter_error(
             "panorama_every", f"must be an integer of at least 1, got {panorama_every!r}"
         )
-    if connect is not None and not isinstance(connect, str):
-        raise parameter_error("connect", f"must be a URL string, got {connect!r}")
+    if connect is not None:
+        check_connect(connect)
     if not isinstance(blueprint, (bool, rrb.Blueprint)) and blueprint is not None:
         raise parameter_error(
             "blueprint", f"must be True, False or a rerun Blueprint, got {blueprint!r}"

@@ -57,3 +57,24 @@ def spawn_viewer(rec: rr.RecordingStream, port: int) -> bool:
         warnings.warn(f"could not start the Rerun viewer {exe}: {e}", RuntimeWarning, stacklevel=3)
         return False
     return True
+
+
+def check_connect(url: object) -> None:
+    """Refuses a `connect` URL Rerun would not stream to, as a `ParameterError` on
+    `connect`, before anything runs (Rerun's gRPC sink raised a bare RuntimeError, after
+    the run). Parsing the URL opens no connection."""
+    from animat.config import parameter_error
+
+    example = "rerun+http://127.0.0.1:9876/proxy"
+    if not isinstance(url, str):
+        raise parameter_error("connect", f"must be a URL string such as {example}, got {url!r}")
+    try:
+        rr.GrpcSink(url)
+    except (RuntimeError, ValueError) as e:
+        reason = str(e).removeprefix(f"invalid endpoint {url!r}: ")
+        reason = reason.removeprefix(f'invalid endpoint "{url}": ')
+        raise parameter_error(
+            "connect",
+            f"{url!r} is not a Rerun gRPC URL ({reason}); give one such as {example} "
+            "(its path is /proxy)",
+        ) from None
