@@ -185,8 +185,10 @@ def test_panorama_pixels_round_trip(rrd: Path, trace: Any) -> None:
 
 
 def test_panorama_every_subsamples(trace: Any, arena: Any, tmp_path: Path) -> None:
-    path = animat.record(trace, arena, path=tmp_path / "sub.rrd", panorama_every=100)
-    assert read_rrd(path)["camera/panorama"].steps == {0, 100, 200}
+    # A numpy integer is an integer ("must be an integer of at least 1, got np.int64(100)").
+    for every in (100, np.int64(100)):
+        path = animat.record(trace, arena, path=tmp_path / "sub.rrd", panorama_every=every)
+        assert read_rrd(path)["camera/panorama"].steps == {0, 100, 200}
 
 
 def test_no_target_raises(trace: Any, arena: Any, tmp_path: Path) -> None:
@@ -273,6 +275,8 @@ def test_channel_of_changing_width_is_a_bar_chart(trace: Any, arena: Any, tmp_pa
     [
         ({"panorama_every": 1.5}, "panorama_every"),  # was truncated to 1
         ({"panorama_every": float("nan")}, "panorama_every"),  # "cannot convert float NaN"
+        ({"panorama_every": True}, "panorama_every"),
+        ({"panorama_every": np.int64(0)}, "panorama_every"),
         ({"path": ""}, "path"),  # "PosixPath('.') has an empty name"
         ({"blueprint": "x"}, "blueprint"),  # an AttributeError
     ],

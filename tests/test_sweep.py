@@ -197,3 +197,22 @@ def test_the_same_sets_in_another_order_are_the_same_sweep(tmp_path):
         animat.sweep(
             "explore", seeds="0:1", sets=[*sets, "brain.speed=0.3"], out=out, progress=False
         )
+
+
+def test_workers_may_be_a_numpy_integer_but_not_a_bool(tmp_path):
+    # workers=np.int64(1) was "must be a positive count, got np.int64(1)"; True ran as 1.
+    np = pytest.importorskip("numpy")
+    table = animat.sweep(
+        "explore",
+        seeds="0",
+        sets=["protocol.steps=20"],
+        workers=np.int64(1),
+        out=tmp_path / "sw",
+        progress=False,
+    )
+    assert table.column("status").to_pylist() == ["ok"]
+    for bad in (True, np.int64(0), 1.0):
+        with pytest.raises(animat.ParameterError, match="positive count") as e:
+            animat.sweep("explore", seeds="0", workers=bad, out=tmp_path / "no", progress=False)
+        assert e.value.field == "workers"
+    assert not (tmp_path / "no").exists()

@@ -353,8 +353,11 @@ def sweep(
             raise parameter_error("sets", f"{item!r}: a sweep's seeds are its seeds (--seeds)")
     kind, address = parse_backend(backend)
     cores = os.cpu_count() or 1
-    if workers is not None and (not isinstance(workers, int) or workers < 1 or workers > 4096):
-        raise parameter_error("workers", f"must be a positive count, got {workers!r}")
+    if workers is not None:  # a numpy integer too, not a bool
+        count = isinstance(workers, (int, np.integer)) and not isinstance(workers, bool)
+        if not count or workers < 1 or workers > 4096:
+            raise parameter_error("workers", f"must be a positive count, got {workers!r}")
+        workers = int(workers)
     base = (
         dict(config) if isinstance(config, dict) else (str(config) if config is not None else None)
     )

@@ -63,6 +63,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
@@ -158,10 +159,15 @@ def record(
         raise parameter_error("path", "record: give path=, spawn=True or connect=URL")
     if path is not None and not str(path).strip():
         raise parameter_error("path", f"must name an .rrd file, got {str(path)!r}")
-    if panorama_every is not None and (type(panorama_every) is not int or panorama_every < 1):
-        raise parameter_error(
-            "panorama_every", f"must be an integer of at least 1, got {panorama_every!r}"
+    if panorama_every is not None:  # a numpy integer too, not a bool or a float
+        integer = isinstance(panorama_every, (int, np.integer)) and not isinstance(
+            panorama_every, (bool, np.bool_)
         )
+        if not integer or panorama_every < 1:
+            raise parameter_error(
+                "panorama_every", f"must be an integer of at least 1, got {panorama_every!r}"
+            )
+        panorama_every = int(panorama_every)
     if connect is not None:
         check_connect(connect)
     if not isinstance(blueprint, (bool, rrb.Blueprint)) and blueprint is not None:
