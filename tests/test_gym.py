@@ -270,3 +270,22 @@ def test_a_goal_covering_the_arena_names_its_radius_and_the_layout_is_the_arenas
     with pytest.raises(ParameterError, match="add the wall to the arena") as e:
         env.unwrapped.world.add_obstacle((1.0, 1.0), (2.0, 1.0))
     assert e.value.field == "world"
+
+
+def test_complex_actions_and_a_grid_too_coarse_for_the_goal_are_named():
+    # A complex action was stepped with its imaginary part dropped (numpy's ComplexWarning);
+    # resolution=5 was refused on goal_radius, which is fine on a finer grid.
+    env = make()
+    env.reset(seed=0)
+    for bad in (np.array([0.3 + 1j, 0.0]), [0.3 + 0j, 0.0]):
+        with pytest.raises(ParameterError, match="real, not complex") as e:
+            env.step(bad)
+        assert e.value.field == "action"
+    for kw in ({"resolution": 5.0}, {"goal": (2.0, 2.0), "resolution": 0.5}):
+        with pytest.raises(ParameterError, match="too coarse for this goal") as e:
+            make(**kw)
+        assert e.value.field == "resolution"
+    # A goal that fails on every grid still names the goal's own argument.
+    with pytest.raises(ParameterError, match="covers every place") as e:
+        make(goal_radius=1000.0, min_goal_distance=0.0, resolution=0.5)
+    assert e.value.field == "goal_radius"

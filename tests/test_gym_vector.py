@@ -204,3 +204,14 @@ def test_the_native_goal_zone_index_is_checked():
         with pytest.raises(animat.ParameterError) as e:
             nav.goal_zone(bad)
         assert e.value.field == "index"
+
+
+def test_complex_actions_and_a_grid_too_coarse_for_the_goal_are_named():
+    with pytest.raises(ParameterError) as e:
+        VectorNavigate(num_envs=2, resolution=5.0)
+    assert e.value.field == "resolution"
+    envs = VectorNavigate(num_envs=2)
+    envs.reset(seed=0)
+    with pytest.raises(ParameterError, match="real, not complex") as e:
+        envs.step(np.array([[0.3 + 1j, 0.0], [0.0, 0.0]]))
+    assert e.value.field == "actions"

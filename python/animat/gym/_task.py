@@ -12,7 +12,14 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
-from animat._animat import NAVIGATE_SENSES, AnimatIOError, Arena, ArenaError, ParameterError
+from animat._animat import (
+    NAVIGATE_SENSES,
+    AnimatIOError,
+    Arena,
+    ArenaError,
+    NavigateVector,
+    ParameterError,
+)
 from animat.experiments.common import resolve_arena
 
 __all__ = [
@@ -20,6 +27,7 @@ __all__ = [
     "action_space",
     "episode_seed",
     "error",
+    "native",
     "native_kwargs",
     "observation_space",
 ]
@@ -127,6 +135,35 @@ def native_kwargs(
     return arena_of(arena), kwargs
 
 
+#: The envs' default grid (m), on which a goal that fails on a coarser one is tried again.
+DEFAULT_RESOLUTION = 0.1
+
+
+def native(arena: Arena, num_envs: int, threads: int, kwargs: dict[str, Any]) -> NavigateVector:
+    """The native worlds; a goal the grid cannot place (on `goal`, `goal_radius` or
+    `min_goal_distance`) is named `resolution` when the same task holds on the default
+    grid: a 5 m grid leaves a goal of 0.3 m no start outside it, and the cause is the grid."""
+    try:
+        return NavigateVector(arena, num_envs, threads=threads, **kwargs)
+    except ParameterError as e:
+        field = getattr(e, "field", None)
+        resolution = kwargs.get("resolution")
+        if field not in ("goal", "goal_radius", "min_goal_distance") or not (
+            isinstance(resolution, int | float | np.floating) and resolution > DEFAULT_RESOLUTION
+        ):
+            raise
+        try:
+            NavigateVector(arena, 1, threads=1, **{**kwargs, "resolution": DEFAULT_RESOLUTION})
+        except ParameterError:
+            raise e from None
+        message = str(e).removeprefix(f"{field}: ")
+        raise error(
+            "resolution",
+            f"a {resolution} m grid is too coarse for this goal ({field}: {message}); the "
+            f"same task holds on a finer grid, e.g. resolution={DEFAULT_RESOLUTION} (the default)",
+        ) from None
+
+
 def observation_space(bounds: dict[str, tuple[np.ndarray, np.ndarray]]) -> spaces.Dict:
     """The `Dict` space of one world's observation, from the native bounds."""
     parts = {}
@@ -153,9 +190,13 @@ def actions(value: Any, field: str) -> np.ndarray:
     """`value` as float32 actions, or a `ParameterError` naming `field`: numbers only
     (not text, not complex), and finite before the cast (1e39 is not "inf")."""
     try:
-        a = np.asarray(value, dtype=np.float64)
+        complex_ = np.iscomplexobj(value)  # numpy would drop the imaginary part, warning
+        a = np.asarray(value, dtype=np.float64) if not complex_ else None
     except (TypeError, ValueError):
-        raise error(field, f"must be numbers (forward, turn), got {value!r}") from None
+        complex_, a = False, None
+    if a is None:
+        kind = " (real, not complex)" if complex_ else ""
+        raise error(field, f"must be numbers{kind} (forward, turn), got {value!r}")
     if not np.all(np.isfinite(a)) or np.any(np.abs(a) > np.finfo(np.float32).max):
         raise error(field, f"must be finite numbers, got {a.tolist()}")
     return np.ascontiguousarray(a, dtype=np.float32)

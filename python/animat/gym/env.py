@@ -9,7 +9,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from animat._animat import Arena, NavigateVector, World
+from animat._animat import Arena, World
 from animat.gym import _task
 from animat.gym.render import VIEWS, TopView, check_top
 
@@ -92,7 +92,7 @@ class NavigateEnv(gym.Env):
         if render_mode is not None and render_view == "top":
             check_top(arena_, render_scale)
         # One world, stepped on the calling thread; the time limit is gymnasium's.
-        self._native = NavigateVector(arena_, 1, threads=1, **kwargs)
+        self._native = _task.native(arena_, 1, 1, kwargs)
         self.observation_space = _task.observation_space(self._native.observation_bounds)
         self.action_space = _task.action_space(self._native.action_limits)
         self.metadata = {**self.metadata, "render_fps": round(1.0 / dt)}

@@ -11,7 +11,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from animat._animat import Arena, NavigateVector, World
+from animat._animat import Arena, World
 from animat.gym import _task
 from animat.gym.env import check_render, render_world
 from animat.gym.render import TopView, check_top
@@ -102,7 +102,7 @@ class VectorNavigate(VectorEnv):
         )
         if render_mode is not None and render_view == "top":
             check_top(arena_, render_scale)
-        self._native = NavigateVector(arena_, int(num_envs), threads=int(threads), **kwargs)
+        self._native = _task.native(arena_, int(num_envs), int(threads), kwargs)
         self.num_envs = int(num_envs)
         self.copy = bool(copy)
         self.single_observation_space = _task.observation_space(self._native.observation_bounds)
