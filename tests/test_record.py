@@ -295,8 +295,10 @@ def test_a_path_that_cannot_be_written_is_an_io_error_naming_it(tmp_path):
     w = animat.World(animat.Arena.preset("open-field"), seed=0)
     trace = animat.simulate(w, animat.RandomWalk(), 5)
     (tmp_path / "a-file").write_text("")
-    for bad in (tmp_path / "a-file" / "r.rrd", tmp_path):
-        with pytest.raises(animat.AnimatIOError, match="cannot write the recording") as e:
+    # A path under a file said "(File exists)".
+    under_a_file = tmp_path / "a-file" / "r.rrd"
+    for bad, why in ((under_a_file, "a-file is a file, not a folder"), (tmp_path, "")):
+        with pytest.raises(animat.AnimatIOError, match=f"cannot write the recording.*{why}") as e:
             animat.record(trace, w.arena, path=bad)
         assert e.value.field == "path"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]

@@ -93,11 +93,14 @@ def test_bad_targets_are_refused_before_the_experiment_starts(tmp_path):
         (other, "not an animat run folder"),
         (a_file, "is a file"),
         (tmp_path / ("x" * 300), "longer than"),
-        (a_file / "under" / "run", "cannot be created"),
+        (a_file / "under" / "run", "cannot be created: .*file.txt is a file, not a folder"),
     ]:
         with pytest.raises(animat.AnimatIOError, match=words) as e:
             fake_experiment(out=target, files=["a"], started=started)
-        assert str(target).startswith(e.value.field)
+        assert e.value.field == "out", "the argument, not the path (was the path's value)"
+    with pytest.raises(animat.AnimatIOError, match="is a file") as e:
+        animat.run("explore", out=a_file, sets=["protocol.steps=5"], progress=False)
+    assert e.value.field == "out"
     assert started == [], "no work is done for a bad target"
     assert (other / "notes.txt").read_text() == "keep me"
 
@@ -189,6 +192,9 @@ def test_a_file_that_cannot_be_written_is_named_not_its_temporary_twin(tmp_path)
 
     (tmp_path / "a-file").write_text("")
     target = tmp_path / "a-file" / "x.png"
-    with pytest.raises(animat.AnimatIOError, match="cannot write it") as e:
+    with pytest.raises(animat.AnimatIOError, match="cannot write it: .*a-file is a file") as e:
         atomic_write(target, lambda tmp: tmp.write_text("x"))
-    assert e.value.field == str(target)
+    assert e.value.field == "out"  # a run or sweep folder's file, unless told
+    with pytest.raises(animat.AnimatIOError) as e:
+        atomic_write(target, lambda tmp: tmp.write_text("x"), field="path")
+    assert e.value.field == "path"

@@ -34,6 +34,7 @@ __all__ = [
     "RunFolder",
     "atomic_write",
     "check_target",
+    "file_in_the_way",
     "flat_table",
     "is_run_folder",
     "staged",
@@ -46,16 +47,28 @@ _STAGING = ".animat-staging-"
 _OLD = ".animat-old-"
 
 
-def _io_error(path: Path | str, why: str) -> AnimatIOError:
+def _io_error(path: Path | str, why: str, field: str = "out") -> AnimatIOError:
+    """An `AnimatIOError` about `path`, on the argument `field` that named it (a run or
+    sweep folder's `out`, unless told)."""
     e = AnimatIOError(f"{path}: {why}")
-    e.field = str(path)
+    e.field = field
     return e
 
 
-def atomic_write(path: Path | str, write: Callable[[Path], Any]) -> Path:
+def file_in_the_way(path: Path | str) -> Path | None:
+    """The nearest existing ancestor of `path` when it is a file, not a folder (the
+    folder `path` needs cannot be made there: mkdir says only "File exists")."""
+    for up in Path(path).absolute().parents:
+        if up.exists():
+            return None if up.is_dir() else up
+    return None
+
+
+def atomic_write(path: Path | str, write: Callable[[Path], Any], *, field: str = "out") -> Path:
     """Writes a file whole or not at all: `write(tmp)` fills a temporary file beside
     `path`, which is then renamed onto it; a failure removes the temporary file and
-    leaves any earlier `path` as it was."""
+    leaves any earlier `path` as it was. A failure is an `AnimatIOError` on `field`, the
+    argument that named the file or its folder."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
     try:
@@ -67,8 +80,12 @@ def atomic_write(path: Path | str, write: Callable[[Path], Any]) -> Path:
             tmp.unlink(missing_ok=True)
         if isinstance(e, AnimatIOError):
             raise
+        blocker = file_in_the_way(path)
+        if blocker is not None:
+            why = f"cannot write it: {blocker} is a file, not a folder"
+            raise _io_error(path, why, field) from None
         # Named by the file asked for, not by its temporary twin.
-        raise _io_error(path, f"cannot write it ({e.strerror or e})") from None
+        raise _io_error(path, f"cannot write it ({e.strerror or e})", field) from None
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
@@ -144,6 +161,10 @@ def check_target(path: Path | str) -> Path:
     try:
         parent.mkdir(parents=True, exist_ok=True)
     except OSError as e:
+        blocker = file_in_the_way(p)
+        if blocker is not None:
+            why = f"cannot be created: {blocker} is a file, not a folder"
+            raise _io_error(p, why) from None
         raise _io_error(parent, f"cannot be created ({e.strerror or e})") from None
     if not os.access(parent, os.W_OK | os.X_OK):
         raise _io_error(parent, "is not writable")

@@ -75,6 +75,7 @@ from animat.recording._common import check_connect, spawn_viewer
 from animat.recording._inputs import _read_arena, _read_trace, _Run, _Scene
 from animat.recording._motion import _log_motion
 from animat.recording._plots import _log_channels, _log_events, _log_panoramas, _log_plots
+from animat.runfolder import file_in_the_way
 
 __all__ = ["record"]
 
@@ -91,7 +92,9 @@ def _writable(final: Path, tmp: Path) -> None:
         final.parent.mkdir(parents=True, exist_ok=True)
         tmp.open("xb").close()
     except OSError as e:
-        err = AnimatIOError(f"{final}: cannot write the recording here ({e.strerror or e})")
+        blocker = file_in_the_way(final)
+        why = f"{blocker} is a file, not a folder" if blocker is not None else e.strerror or e
+        err = AnimatIOError(f"{final}: cannot write the recording here ({why})")
         err.field = "path"
         raise err from None
 
