@@ -3,6 +3,7 @@
 import math
 import tomllib
 
+import numpy as np
 import pytest
 
 import animat
@@ -262,3 +263,36 @@ def test_a_list_longer_than_its_field_is_refused_not_cut(text, field):
     with pytest.raises(animat.ArenaError) as info:
         animat.Arena.from_dict(tomllib.loads(text))
     assert info.value.field == field and "more items than it takes" in str(info.value)
+
+
+def test_arena_and_panorama_figures_name_their_bad_arguments(tmp_path):
+    # A preset name was an AttributeError, an unknown suffix matplotlib's ValueError, an
+    # empty image a ZeroDivisionError; a path under a file said "File exists".
+    from animat import plots
+
+    arena = animat.Arena.preset("open-field")
+    (tmp_path / "a-file").write_text("")
+    png = tmp_path / "x.png"
+    for bad, path, field in (
+        (arena, tmp_path / "x.xyz", "path"),
+        ("no-such-arena", png, "arena"),
+        (tmp_path / "missing.toml", png, "arena"),
+        (5, png, "arena"),
+    ):
+        with pytest.raises(animat.ParameterError) as e:
+            plots.save_arena(bad, path)
+        assert e.value.field == field, str(e.value)
+    with pytest.raises(animat.AnimatIOError, match="a-file is a file, not a folder") as e:
+        plots.save_arena(arena, tmp_path / "a-file" / "x.png")
+    assert e.value.field == "path"
+    for image, kw, field in (
+        (np.zeros((0, 0, 3), np.uint8), {}, "image"),
+        (np.zeros((4, 8, 5), np.uint8), {}, "image"),
+        (np.zeros((4, 8, 3), np.uint8), {"fov": 0}, "fov"),
+    ):
+        with pytest.raises(animat.ParameterError) as e:
+            plots.save_panorama(image, tmp_path / "p.png", **kw)
+        assert e.value.field == field
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
+    assert plots.save_arena("open-field", tmp_path / "a.png").stat().st_size > 0
+    assert plots.save_arena(arena.to_dict(), tmp_path / "a.svg").stat().st_size > 0

@@ -270,3 +270,43 @@ def test_cells_are_read_only_in_a_world_of_their_arena(world):
     # An obstacle added since keeps the arena: its cells still read (and see the wall).
     world.add_obstacle((0.5, 0.5), (1.0, 0.5))
     assert cells[3].rates(world).shape == (8,)
+
+
+def test_bad_figure_arguments_name_the_argument(world, tmp_path):
+    # A 2-D maps was a ValueError, units=[100] an IndexError, resolution=0 a ValueError,
+    # at=100 silently drew row 100 % steps, an unknown suffix matplotlib's ValueError after
+    # drawing; and an .svg was written as a PNG.
+    pc = PlaceCells(world, n=4, seed=1)
+    maps = pc.rate_map(world, 0.25)
+    rates = np.random.default_rng(0).random((20, 4))
+    good = tmp_path / "m.png"
+    for kw, field in (
+        ({"maps": maps[0]}, "maps"),
+        ({"units": [100]}, "units"),
+        ({"units": [-1]}, "units"),
+        ({"units": []}, "units"),
+        ({"resolution": 0}, "resolution"),
+        ({"columns": 0}, "columns"),
+        ({"path": tmp_path / "m.xyz"}, "path"),
+    ):
+        args = {"maps": maps, "path": good, "resolution": 0.25, **kw}
+        with pytest.raises(animat.ParameterError) as e:
+            plots.save_rate_maps(args.pop("maps"), args.pop("path"), **args)
+        assert e.value.field == field, str(e.value)
+    for kw, field in (
+        ({"at": 100}, "at"),
+        ({"at": 1.5}, "at"),
+        ({"dt": 0}, "dt"),
+        ({"centres": pc.centres[:2]}, "centres"),
+        ({"positions": np.zeros((3, 2))}, "positions"),
+        ({"rates": rates[0]}, "rates"),
+    ):
+        args = {"rates": rates, "dt": 0.05, "centres": pc.centres, **kw}
+        with pytest.raises(animat.ParameterError) as e:
+            plots.save_population_vector(args.pop("rates"), tmp_path / "v.png", **args)
+        assert e.value.field == field, str(e.value)
+    assert list(tmp_path.iterdir()) == []
+    svg = plots.save_rate_maps(maps, tmp_path / "m.svg", resolution=0.25, units=np.array([0, 1]))
+    assert svg.read_bytes().lstrip().startswith(b"<?xml")
+    v = plots.save_population_vector(rates, tmp_path / "v.pdf", dt=0.05, centres=pc.centres, at=-1)
+    assert v.read_bytes().startswith(b"%PDF")

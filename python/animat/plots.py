@@ -13,8 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from animat._cell_plots import save_population_vector, save_rate_maps
+from animat._cell_plots import figure_path, positive, save_population_vector, save_rate_maps
 from animat.arenas.outline import outer_ring
+from animat.config import parameter_error
 
 __all__ = [
     "arena_figure",
@@ -124,12 +125,39 @@ def _save(fig: Any, path: Path, dpi: int = 200) -> Path:
 
     from animat.runfolder import atomic_write
 
-    path = Path(path)
-    fig.tight_layout()
-    fmt = path.suffix.lstrip(".") or "png"
-    atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format=fmt))
-    plt.close(fig)
+    try:
+        path, fmt = figure_path(path)
+        fig.tight_layout()
+        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format=fmt), field="path")
+    finally:
+        plt.close(fig)
     return path
+
+
+def _arena_dict(arena: Any) -> dict[str, Any]:
+    """`arena`'s dict: an `Arena`, its dict, or what names one (a preset, a TOML file,
+    `generated:KIND:SEED`), else a `ParameterError` on `arena`."""
+    from animat._animat import AnimatIOError, ArenaError, ParameterError
+
+    if isinstance(arena, dict):
+        return arena
+    if hasattr(arena, "to_dict"):
+        return arena.to_dict()
+    if isinstance(arena, (str, Path)):
+        from animat.experiments.common import resolve_arena
+
+        try:
+            return resolve_arena(arena).to_dict()
+        except (ParameterError, ArenaError, AnimatIOError) as e:
+            message = str(e).removeprefix(f"{getattr(e, 'field', None)}: ")
+            if str(arena) not in message:
+                message = f"{str(arena)!r}: {message}"
+            raise parameter_error("arena", message) from None
+    raise parameter_error(
+        "arena",
+        "must be an Arena, its dict, a preset name, an arena TOML file or "
+        f"generated:KIND:SEED, got {type(arena).__name__}",
+    )
 
 
 def arena_figure(arena: Any, *, start: bool = True) -> Any:
@@ -142,7 +170,7 @@ def arena_figure(arena: Any, *, start: bool = True) -> Any:
     Returns:
         A matplotlib `Figure` (the caller closes it, or saves it with `save_arena`).
     """
-    d = arena.to_dict()
+    d = _arena_dict(arena)
     fig, ax = _figure(tuple(d["arena"]["size"]))
     draw_arena(ax, d)
     robot = d.get("robot", {})
@@ -176,6 +204,7 @@ def save_arena(arena: Any, path: Path, *, start: bool = True) -> Path:
     Returns:
         `path`.
     """
+    figure_path(path)  # checked before the figure is drawn
     return _save(arena_figure(arena, start=start), path)
 
 
@@ -191,7 +220,7 @@ def trajectory_figure(arena: Any, trace: Any) -> Any:
     Returns:
         A matplotlib `Figure`.
     """
-    d = arena.to_dict()
+    d = _arena_dict(arena)
     fig, ax = _figure(tuple(d["arena"]["size"]))
     draw_arena(ax, d)
     pose = trace.pose
@@ -218,6 +247,7 @@ def trajectory_figure(arena: Any, trace: Any) -> Any:
 def save_trajectory(arena: Any, trace: Any, path: Path) -> Path:
     """Saves `trajectory_figure(arena, trace)` to `path` (format by its suffix),
     atomically, and returns `path`."""
+    figure_path(path)
     return _save(trajectory_figure(arena, trace), path)
 
 
@@ -239,6 +269,20 @@ def panorama_figure(image: np.ndarray, *, title: str = "panorama", fov: float = 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    try:
+        image = np.asarray(image)
+    except (TypeError, ValueError):  # a ragged list
+        image = np.zeros((0,))
+    colour = image.ndim == 3 and image.shape[2] in (3, 4)
+    if not (colour or image.ndim == 2) or 0 in image.shape or image.dtype.kind not in "buif":
+        raise parameter_error(
+            "image",
+            "must be a (rows, columns, 3) image of at least one pixel, as Senses.panorama "
+            f"gives, got {'shape ' + str(image.shape) if image.dtype != object else 'no array'}",
+        )
+    fov = positive(fov, "fov")
+    if fov > 360:
+        raise parameter_error("fov", f"must be at most 360 degrees, got {fov!r}")
     rows, cols = image.shape[:2]
     fig, ax = plt.subplots(figsize=(10, 10 * rows / cols + 0.9), dpi=110)
     ax.imshow(
@@ -256,4 +300,5 @@ def save_panorama(
 ) -> Path:
     """Saves `panorama_figure(image, title=title, fov=fov)` to `path` (format by its
     suffix), atomically, and returns `path`."""
+    figure_path(path)
     return _save(panorama_figure(image, title=title, fov=fov), path)
