@@ -217,4 +217,5 @@ def test_sets_and_config_of_the_wrong_kind_name_themselves():
         with pytest.raises(animat.ParameterError, match="a TOML file's path or a dict") as e:
             configure("explore", config=config)
         assert e.value.field == "config"
-    assert configure("explore", sets=("protocol.steps=20",)).protocol.steps == 20
+    cfg = configure("explore", sets=("protocol.steps=20",))
+    assert cfg.protocol.steps == 20 and configure(config=cfg, seed=2).protocol.steps == 20

@@ -101,6 +101,8 @@ def configure(
     if isinstance(keywords.get("arena"), Path):
         keywords["arena"] = str(keywords["arena"])
     sets = check_sets(sets)
+    if isinstance(config, Config):  # a configuration made before, as its tables
+        config = config.model_dump(mode="json")
     if config is not None and not isinstance(config, (str, Path, Mapping)):
         raise parameter_error(
             "config", f"must be a TOML file's path or a dict of its tables, got {config!r}"
