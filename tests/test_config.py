@@ -232,3 +232,30 @@ def test_a_unions_member_type_is_not_part_of_a_field(argv, field, match):
         args.func(args)
     assert e.value.field == field
     assert "tuple[" not in str(e.value)
+
+
+def test_a_configuration_of_another_experiment_is_refused_by_run():
+    # run("homing", config=configure("explore")) ran explore.
+    cfg = configure("explore", sets=["protocol.steps=20"])
+    for sets in ((), ["protocol.steps=30"]):
+        with pytest.raises(animat.ParameterError, match="'explore', not 'homing'") as e:
+            run("homing", config=cfg, sets=sets)
+        assert e.value.field == "experiment"
+
+
+def test_sets_and_config_of_the_wrong_kind_name_themselves():
+    # A string for sets was read letter by letter (field 'b'); config=5 raised
+    # "'int' object is not iterable".
+    for sets, field in (("brain.speed=0.1", "sets"), (5, "sets"), (["seed=1", 2], "sets[1]")):
+        with pytest.raises(animat.ParameterError, match="a list of 'key=value' strings") as e:
+            configure("explore", sets=sets)
+        assert e.value.field == field
+    with pytest.raises(animat.ParameterError, match="a list of 'key=value'") as e:
+        animat.sweep("explore", sets="protocol.steps=20", out="/nonexistent/sweep")
+    assert e.value.field == "sets"
+    for config in (5, ["seed=1"]):
+        with pytest.raises(animat.ParameterError, match="a TOML file's path or a dict") as e:
+            configure("explore", config=config)
+        assert e.value.field == "config"
+    cfg = configure("explore", sets=("protocol.steps=20",))
+    assert cfg.protocol.steps == 20 and configure(config=cfg, seed=2).protocol.steps == 20

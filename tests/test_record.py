@@ -185,8 +185,10 @@ def test_panorama_pixels_round_trip(rrd: Path, trace: Any) -> None:
 
 
 def test_panorama_every_subsamples(trace: Any, arena: Any, tmp_path: Path) -> None:
-    path = animat.record(trace, arena, path=tmp_path / "sub.rrd", panorama_every=100)
-    assert read_rrd(path)["camera/panorama"].steps == {0, 100, 200}
+    # A numpy integer is an integer ("must be an integer of at least 1, got np.int64(100)").
+    for every in (100, np.int64(100)):
+        path = animat.record(trace, arena, path=tmp_path / "sub.rrd", panorama_every=every)
+        assert read_rrd(path)["camera/panorama"].steps == {0, 100, 200}
 
 
 def test_no_target_raises(trace: Any, arena: Any, tmp_path: Path) -> None:
@@ -273,6 +275,8 @@ def test_channel_of_changing_width_is_a_bar_chart(trace: Any, arena: Any, tmp_pa
     [
         ({"panorama_every": 1.5}, "panorama_every"),  # was truncated to 1
         ({"panorama_every": float("nan")}, "panorama_every"),  # "cannot convert float NaN"
+        ({"panorama_every": True}, "panorama_every"),
+        ({"panorama_every": np.int64(0)}, "panorama_every"),
         ({"path": ""}, "path"),  # "PosixPath('.') has an empty name"
         ({"blueprint": "x"}, "blueprint"),  # an AttributeError
     ],
@@ -291,9 +295,29 @@ def test_a_path_that_cannot_be_written_is_an_io_error_naming_it(tmp_path):
     w = animat.World(animat.Arena.preset("open-field"), seed=0)
     trace = animat.simulate(w, animat.RandomWalk(), 5)
     (tmp_path / "a-file").write_text("")
-    for bad in (tmp_path / "a-file" / "r.rrd", tmp_path):
-        with pytest.raises(animat.AnimatIOError, match="cannot write the recording") as e:
+    # A path under a file said "(File exists)".
+    under_a_file = tmp_path / "a-file" / "r.rrd"
+    for bad, why in ((under_a_file, "a-file is a file, not a folder"), (tmp_path, "")):
+        with pytest.raises(animat.AnimatIOError, match=f"cannot write the recording.*{why}") as e:
             animat.record(trace, w.arena, path=bad)
         assert e.value.field == "path"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
     assert animat.record(trace, w.arena, path=tmp_path / "new" / "r.rrd").stat().st_size > 0
+
+
+def test_a_bad_connect_url_is_refused_before_anything_runs(tmp_path, monkeypatch):
+    # Rerun's gRPC sink raised a bare RuntimeError ('invalid endpoint "bogus"'), and
+    # animat.run only reached it after the whole simulation, losing the run folder.
+    w = animat.World(animat.Arena.preset("open-field"), seed=0)
+    trace = animat.simulate(w, animat.RandomWalk(), 5)
+    for bad in ("not a url", "http://127.0.0.1:9876/proxy", "rerun+http://h:9876/x", 5):
+        with pytest.raises(animat.ParameterError, match="rerun\\+http://127.0.0.1:9876/proxy") as e:
+            animat.record(trace, w.arena, path=tmp_path / "r.rrd", connect=bad)
+        assert e.value.field == "connect"
+    from animat.experiments.runner import Run
+
+    monkeypatch.setattr(Run, "simulate", lambda *a, **k: pytest.fail("the run started"))
+    with pytest.raises(animat.ParameterError, match="not a Rerun gRPC URL") as e:
+        animat.run("explore", connect="bogus", out=tmp_path / "run", progress=False)
+    assert e.value.field == "connect"
+    assert list(tmp_path.iterdir()) == []

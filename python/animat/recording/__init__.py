@@ -63,6 +63,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
@@ -70,10 +71,11 @@ from animat._animat import AnimatIOError
 from animat.config import parameter_error
 from animat.recording._arena import _log_arena
 from animat.recording._blueprint import _default_blueprint
-from animat.recording._common import spawn_viewer
+from animat.recording._common import check_connect, spawn_viewer
 from animat.recording._inputs import _read_arena, _read_trace, _Run, _Scene
 from animat.recording._motion import _log_motion
 from animat.recording._plots import _log_channels, _log_events, _log_panoramas, _log_plots
+from animat.runfolder import file_in_the_way
 
 __all__ = ["record"]
 
@@ -90,7 +92,9 @@ def _writable(final: Path, tmp: Path) -> None:
         final.parent.mkdir(parents=True, exist_ok=True)
         tmp.open("xb").close()
     except OSError as e:
-        err = AnimatIOError(f"{final}: cannot write the recording here ({e.strerror or e})")
+        blocker = file_in_the_way(final)
+        why = f"{blocker} is a file, not a folder" if blocker is not None else e.strerror or e
+        err = AnimatIOError(f"{final}: cannot write the recording here ({why})")
         err.field = "path"
         raise err from None
 
@@ -158,12 +162,17 @@ def record(
         raise parameter_error("path", "record: give path=, spawn=True or connect=URL")
     if path is not None and not str(path).strip():
         raise parameter_error("path", f"must name an .rrd file, got {str(path)!r}")
-    if panorama_every is not None and (type(panorama_every) is not int or panorama_every < 1):
-        raise parameter_error(
-            "panorama_every", f"must be an integer of at least 1, got {panorama_every!r}"
+    if panorama_every is not None:  # a numpy integer too, not a bool or a float
+        integer = isinstance(panorama_every, (int, np.integer)) and not isinstance(
+            panorama_every, (bool, np.bool_)
         )
-    if connect is not None and not isinstance(connect, str):
-        raise parameter_error("connect", f"must be a URL string, got {connect!r}")
+        if not integer or panorama_every < 1:
+            raise parameter_error(
+                "panorama_every", f"must be an integer of at least 1, got {panorama_every!r}"
+            )
+        panorama_every = int(panorama_every)
+    if connect is not None:
+        check_connect(connect)
     if not isinstance(blueprint, (bool, rrb.Blueprint)) and blueprint is not None:
         raise parameter_error(
             "blueprint", f"must be True, False or a rerun Blueprint, got {blueprint!r}"
