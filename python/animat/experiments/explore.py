@@ -26,14 +26,16 @@ DEFAULT_STEPS = 6000
 
 
 class ExploreProtocol(Protocol):
-    """The walk: `steps` steps (6000 unless given), or `seconds_per_m2` simulated seconds
-    per square metre of the reachable free space (a walk scaled with the arena)."""
+    """The walk: `steps` steps, or `seconds_per_m2` simulated seconds per square metre of
+    the reachable free space (a walk scaled with the arena; `steps` must then keep its
+    default, as a run folder's config.toml writes it)."""
 
-    steps: int | None = Field(
-        None,
+    steps: int = Field(
+        DEFAULT_STEPS,
         gt=0,
         le=10**9,
-        description=f"simulation steps of the walk (none: {DEFAULT_STEPS}, or seconds_per_m2)",
+        description="simulation steps of the walk (not with seconds_per_m2, but for the "
+        "default a run folder's config.toml writes beside it)",
     )
     seconds_per_m2: float | None = Field(
         None,
@@ -53,9 +55,10 @@ def free_area(world: Any) -> float:
 def walk_steps(p: ExploreProtocol, area: float, dt: float) -> int:
     """The walk's steps: `p.steps`, or scaled with the reachable free `area` (m²)."""
     if p.seconds_per_m2 is None:
-        return DEFAULT_STEPS if p.steps is None else p.steps
-    # Unset, `steps` is None in the run folder's config.toml too, so --config repeats it.
-    if p.steps is not None:
+        return p.steps
+    # A run folder's config.toml writes every default, steps = 6000 among them: that one
+    # stands beside seconds_per_m2, so that --config repeats the scaled walk.
+    if p.steps != DEFAULT_STEPS:
         raise parameter_error("protocol.seconds_per_m2", "give steps or seconds_per_m2, not both")
     steps = int(round(p.seconds_per_m2 * area / dt))
     if not 0 < steps <= 10**9:
