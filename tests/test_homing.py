@@ -477,3 +477,17 @@ def test_the_command_line_takes_none_as_its_help_shows_it(capsys):
     assert main(["run", "homing", "--goal", "none", "--print-config"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert "goal_radius = 0.3" in lines and not [x for x in lines if x.startswith("goal =")]
+
+
+def test_a_walk_past_a_billion_steps_names_the_period():
+    # brain.period = 1e30 raised OverflowError ("while processing 'camera_every'"), and
+    # 1e12 a memory error on `steps`, an option nobody gave.
+    for period in (1e30, 1e12):
+        with pytest.raises(animat.ParameterError) as e:
+            animat.run(
+                "homing",
+                protocol={"iterations": 1, "trials": 1},
+                brain={"period": period},
+                progress=False,
+            )
+        assert e.value.field == "brain.period", e.value

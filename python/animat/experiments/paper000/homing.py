@@ -102,6 +102,10 @@ class HomingProtocol(Protocol):
     )
 
 
+#: The longest walk (world steps), as `explore` bounds its `protocol.steps`.
+MAX_WALK_STEPS = 10**9
+
+
 def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
     """The exploration's length: (iterations, world steps). `protocol.iterations`, or
     `protocol.iterations_per_m2` times the free area reachable from the start if that is
@@ -120,8 +124,16 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
         reach = np.isfinite(world.distance_field((x, y), resolution=res))
         area = float(reach.sum()) * res * res
         iterations = max(iterations, int(np.ceil(p.iterations_per_m2 * area)))
-    steps = int(round(iterations * period / run.config.dt))
-    return iterations, max(1, steps)
+    steps = iterations * period / run.config.dt
+    if not steps <= MAX_WALK_STEPS:
+        # Past a float's integers (brain.period = 1e30) the count is no count at all.
+        raise parameter_error(
+            "brain.period",
+            f"{iterations} iterations of {period:g} s at dt = {run.config.dt:g} s make "
+            f"{steps:.3g} world steps, more than {MAX_WALK_STEPS:.0e}: a shorter period or "
+            "fewer protocol.iterations",
+        )
+    return iterations, max(1, int(round(steps)))
 
 
 #: What homing needs from an arena for a front end: landmarks to see, for the landmark and
