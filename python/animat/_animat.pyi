@@ -1510,4 +1510,6 @@ def brain_rate_map(
     neurons of FollowPersonBrain (eq 5, the robot seen by the ceiling camera where it
     stands; the arena needs the camera); CA1 of HippocampusBrain (the network settled on
     the view there, from rest, without learning, on a copy of the brain). The robot is put
-    back where it stood."""
+    back where it stood by `World.teleport` (its pose to the physics' float32 precision,
+    its odometry restarted there), so a run continued after the map is not the run that
+    would have gone on without it."""

@@ -87,7 +87,8 @@ fn brain_map(
 /// over the free space the robot of `world` can reach: an array (units, rows,
 /// columns) laid out as `rate_map`'s, NaN off the free space. Computed in Rust with the
 /// GIL released, point by point (the robot senses at each); without learning. The robot
-/// is back at its pose afterwards, its odometry restarted there.
+/// is back at its pose afterwards (by `teleport`: to float32 precision), its odometry
+/// restarted there.
 #[pyfunction]
 #[pyo3(signature = (world, brain, resolution = 0.05, *, heading = 0.0))]
 pub fn brain_rate_map<'py>(
