@@ -51,3 +51,14 @@ def test_a_separation_the_arena_cannot_hold_names_min_separation(nothing_runs):
     with pytest.raises(animat.ParameterError, match="farthest two places") as e:
         animat.run("follow-person", protocol={**QUICK, "min_separation_m": 50.0}, progress=False)
     assert e.value.field == "protocol.min_separation_m"
+
+
+def test_a_ceiling_camera_that_sees_neither_start_is_an_arena_error(tmp_path, nothing_runs):
+    # A focal length of 10^6 px puts the room off the image: it mapped blind (0 GNG nodes).
+    d = animat.Arena.preset("follow-person").to_dict()
+    d["ceiling_camera"]["focal"] = 1e6
+    path = tmp_path / "blind.toml"
+    path.write_text(animat.Arena.from_dict(d).to_toml())
+    with pytest.raises(animat.ArenaError, match="does not see the robot's start") as e:
+        animat.run("follow-person", arena=str(path), protocol=QUICK, progress=False)
+    assert e.value.field == "arena.ceiling_camera"

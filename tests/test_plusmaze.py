@@ -424,3 +424,13 @@ def test_a_platform_zone_the_protocol_sets_is_refused():
     assert e.value.field == "brain.platform_zone"
     s = animat.run("plus-maze", protocol={"trials": 1}, brain={"platform_zone": platform})
     assert s["plusmaze.trials"] == 1
+
+
+def test_two_arm_zones_the_same_way_from_the_centre_are_an_arena_error():
+    # Were both given heading 0 and scheduled as goals: a choice cannot tell them apart.
+    d = animat.Arena.preset("plus-maze-front").to_dict()
+    east = next(z for z in d["zones"] if z["kind"] == "arm" and "east" in z.get("name", ""))
+    d["zones"].append({**east, "name": "arm-x", "at": [east["at"][0] - 0.3, east["at"][1]]})
+    with pytest.raises(ArenaError) as e:
+        Maze.of(animat.Arena.from_dict(d))
+    assert e.value.field == "arena.zones" and "apart" in str(e.value)

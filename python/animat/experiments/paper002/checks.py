@@ -42,6 +42,19 @@ def needs(world: World, arena: Any) -> None:
             f"the arena {arena.name!r} has no [ceiling_camera]; follow-person's brain sees "
             "the person and the robot only through it",
         )
+    # The camera must see where the agents start: else the map is learned blind.
+    w, h = world.ceiling_image_size
+    for who, (x, y) in (("robot", world.pose[:2]), ("person", world.person_pose[:2])):
+        uv = world.ceiling_project(float(x), float(y))
+        if uv is None or not (0 <= uv[0] < w and 0 <= uv[1] < h):
+            where = "nowhere" if uv is None else f"at ({uv[0]:.0f}, {uv[1]:.0f}) px"
+            raise arena_error(
+                "arena.ceiling_camera",
+                f"the ceiling camera of {arena.name!r} does not see the {who}'s start "
+                f"({float(x):g}, {float(y):g}): it falls {where}, outside its {w} × {h} px "
+                "image; follow-person's brain learns the room through the camera (check its "
+                "position, height and focal length)",
+            )
     fans = [r.get("name") for r in d.get("robot", {}).get("range", [])]
     if "sonar" not in fans:
         raise arena_error(

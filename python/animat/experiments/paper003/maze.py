@@ -90,6 +90,17 @@ class Maze:
             )
             for k, z in arms_z
         )
+        for i, a in enumerate(arms):
+            for b in arms[:i]:
+                if _angle(a.heading, b.heading) < MIN_ARM_ANGLE:
+                    # Choices are read by direction: two such arms would be one.
+                    raise arena_error(
+                        "arena.zones",
+                        f"the 'arm' zones {b.name!r} and {a.name!r} of {arena.name!r} lie "
+                        f"{_angle(a.heading, b.heading):.0f}° apart as seen from the arms' "
+                        f"centroid ({cx:g}, {cy:g}); plus-maze tells arms apart by "
+                        f"direction: at least {MIN_ARM_ANGLE:g}° apart",
+                    )
         k = platforms[0]
         px, py = zones[k]["at"]
         own = min(arms, key=lambda a: _angle(a.heading, _direction((cx, cy), (px, py))))
@@ -154,6 +165,9 @@ class Maze:
         ]
         return Arena.from_dict(d)
 
+
+#: The least angle (degrees) between two arms' directions from the intersection.
+MIN_ARM_ANGLE = 20.0
 
 #: The compass words an arm's zone name may carry.
 COMPASS = ("east", "north", "west", "south")
