@@ -310,3 +310,15 @@ def test_arena_and_panorama_figures_name_their_bad_arguments(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
     assert plots.save_arena("open-field", tmp_path / "a.png").stat().st_size > 0
     assert plots.save_arena(arena.to_dict(), tmp_path / "a.svg").stat().st_size > 0
+
+
+def test_an_arena_without_a_start_is_drawn_with_the_robot_where_the_world_puts_it():
+    # `to_dict` leaves a defaulted start out; the figure drew no robot.
+    from matplotlib.patches import Circle
+
+    from animat import plots
+
+    arena = animat.Arena.parse('[arena]\nname = "x"\nsize = [3.0, 2.0]\n')
+    fig = plots.arena_figure(arena, start=True)
+    discs = [p for p in fig.axes[0].patches if isinstance(p, Circle)]
+    assert [tuple(c.center) for c in discs] == [animat.World(arena).pose[:2]]

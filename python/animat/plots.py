@@ -174,8 +174,10 @@ def arena_figure(arena: Any, *, start: bool = True) -> Any:
     fig, ax = _figure(tuple(d["arena"]["size"]))
     draw_arena(ax, d)
     robot = d.get("robot", {})
-    if start and robot.get("start") is not None:
-        x, y, hd = robot["start"]
+    if start:
+        # No start given: the world puts the robot at the frame's centre, facing east.
+        w, h = d["arena"]["size"]
+        x, y, hd = robot.get("start") or (w / 2, h / 2, 0.0)
         from matplotlib.patches import Circle
 
         ax.add_patch(Circle((x, y), robot["radius"], color=robot["color"], zorder=5))
