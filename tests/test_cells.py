@@ -310,3 +310,15 @@ def test_bad_figure_arguments_name_the_argument(world, tmp_path):
     assert svg.read_bytes().lstrip().startswith(b"<?xml")
     v = plots.save_population_vector(rates, tmp_path / "v.pdf", dt=0.05, centres=pc.centres, at=-1)
     assert v.read_bytes().startswith(b"%PDF")
+
+
+def test_given_centres_rebuild_from_params_and_n_must_agree(world):
+    # `n` was dropped in silence, and `PlaceCells(world, **c.params)` refused "given".
+    c = PlaceCells(world, centres=[(0.5, 0.5), (1.0, 1.0)], widths=0.3)
+    again = PlaceCells(world, **c.params)
+    assert np.array_equal(again.centres, c.centres) and len(again) == 2
+    assert np.array_equal(again.rates(world), c.rates(world))
+    assert len(PlaceCells(world, centres=[(0.5, 0.5)], n=1)) == 1
+    with pytest.raises(animat.ParameterError) as e:
+        PlaceCells(world, centres=[(0.5, 0.5), (1.0, 1.0)], n=5)
+    assert e.value.field == "n" and "2 centres" in str(e.value)

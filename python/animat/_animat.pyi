@@ -450,8 +450,8 @@ class RandomWalk:
     ) -> None: ...
     @property
     def params(self) -> dict[str, Any]:
-        """Its parameters, every default filled in: `RandomWalk(**w.params)` is the same
-        walk."""
+        """Its parameters, every default filled in: `RandomWalk(seed=w.seed, **w.params)`
+        is the same walk (the seed is not a parameter)."""
     @property
     def seed(self) -> int:
         """Its seed."""

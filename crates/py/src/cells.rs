@@ -296,17 +296,34 @@ impl PlaceCells {
                 Some(points)
             }
         };
+        if let (Some(c), Some(n)) = (
+            &centres,
+            params.and_then(|d| d.get_item("n").ok().flatten()),
+        ) {
+            // One cell per centre: an `n` that says otherwise would be dropped in silence.
+            if n.extract::<i128>().ok() != Some(c.len() as i128) {
+                return Err(Error::parameter(
+                    "n",
+                    format!("is {n}, but {} centres are given (one cell each)", c.len()),
+                ));
+            }
+        }
         let w = world.lock()?;
+        let given = centres.is_some();
         let cells = match centres {
             Some(c) => RustPlace::with_centres(p, c, &w)?,
             None => RustPlace::new(p, &w)?,
         };
         let centres = cells.centres.clone();
         let params = cells.params.clone();
-        Ok(Self {
-            inner: Inner::new(Box::new(cells), &params, params.seed, &w),
-            centres,
-        })
+        let mut inner = Inner::new(Box::new(cells), &params, params.seed, &w);
+        if given {
+            // `PlaceCells(world, **c.params)` rebuilds it: the centres are a keyword too.
+            if let Value::Object(m) = &mut inner.params {
+                m.insert("centres".into(), serde_json::json!(centres));
+            }
+        }
+        Ok(Self { inner, centres })
     }
 
     /// The centres (m): an array (n, 2).
