@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 import animat
@@ -85,3 +87,20 @@ def test_a_world_step_longer_than_the_maps_period_is_refused():
     with pytest.raises(animat.ParameterError, match="longer than brain.period") as e:
         run("detour", dt=1.0, protocol={"explore_iterations": 100, "trials": 1})
     assert e.value.field == "dt"
+
+
+def test_a_goal_zone_whose_centre_the_robot_cannot_stand_on_is_read_where_it_can():
+    # A goal zone in a corner: the protocols took its centre and failed teleporting there
+    # ("x, y: not free space", "robot.start: outside the arena").
+    from animat.experiments.trials import resolve_goal
+
+    d = animat.ArenaBuilder("corner", size=(5.0, 5.0)).robot(start=(2.5, 2.5, 0.0)).to_dict()
+    d["zones"] = [{"kind": "goal", "at": [4.95, 4.95], "radius": 0.5}]
+    arena = animat.Arena.from_dict(d)
+    x, y = resolve_goal(arena, "goal")
+    world = animat.World(arena)
+    assert world.is_free(x, y) and math.hypot(x - 4.95, y - 4.95) <= 0.5
+    assert (x, y) != (4.95, 4.95)
+    # A zone whose centre is free keeps its centre.
+    d["zones"][0]["at"] = [4.0, 4.0]
+    assert resolve_goal(animat.Arena.from_dict(d), "goal") == (4.0, 4.0)

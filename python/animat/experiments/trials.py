@@ -57,7 +57,7 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
                     f"the zone {goal!r} at ({z['at'][0]:g}, {z['at'][1]:g}) covers no free space "
                     "the robot can reach from its start",
                 )
-            return (float(z["at"][0]), float(z["at"][1]))
+            return _zone_point(arena, z)
         have = sorted({z.get("name") or z["kind"] for z in zones}) or ["no zones"]
         raise _arena_error(
             field, f"the arena {arena.name!r} has no zone {goal!r} (it has: {', '.join(have)})"
@@ -73,6 +73,22 @@ def resolve_goal(arena: Arena, goal: Sequence[float] | str | None, *, field: str
     if not World(arena).is_free(x, y):
         raise parameter_error(field, f"({x}, {y}) is not free space for the robot")
     return (x, y)
+
+
+def _zone_point(arena: Arena, zone: dict, finest: float = 0.05) -> tuple[float, float]:
+    """The zone's centre, or, where the robot cannot stand there (a zone in a corner),
+    the reachable free cell centre in the zone nearest to it."""
+    x, y = float(zone["at"][0]), float(zone["at"][1])
+    world = World(arena)
+    if world.is_free(x, y):
+        return (x, y)
+    resolution = grid(arena, finest)
+    free = world.free_space(resolution=resolution)
+    inside = free & zone_mask(zone, free.shape, resolution)
+    iy, ix = np.nonzero(inside)
+    cx, cy = (ix + 0.5) * resolution, (iy + 0.5) * resolution
+    k = int(np.argmin((cx - x) ** 2 + (cy - y) ** 2))
+    return (float(cx[k]), float(cy[k]))
 
 
 def zone_reachable(arena: Arena, zone: dict, finest: float = 0.05) -> bool:
