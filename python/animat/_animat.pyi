@@ -282,7 +282,9 @@ class World:
 
         Returns:
             The length (m); inf when `a` and `b` are not connected. The exact Euclidean
-            distance when the straight segment is free.
+            distance when the straight segment is free. An end within two grid cells of
+            the reachable free space (a zone's centre by a wall) is taken from its nearest
+            free cell; an end farther from it gives inf.
 
         Raises:
             ParameterError: When the grid would exceed `MAX_GRID_CELLS`.

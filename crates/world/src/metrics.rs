@@ -48,8 +48,9 @@ impl World {
     }
 
     /// Shortest collision-free path length from `a` to `b` for the robot (m), or `None`
-    /// when one of them is not free or they are not connected. A point outside the
-    /// arena's frame is an error.
+    /// when they are not connected or one of them lies more than two grid cells from the
+    /// reachable free space (an end nearer is taken from its nearest free cell, as a
+    /// zone's centre by a wall). A point outside the arena's frame is an error.
     pub fn geodesic_distance(
         &self,
         a: [f64; 2],
