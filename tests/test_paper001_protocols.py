@@ -5,6 +5,7 @@ lacks is refused, and a goal given as a point or a zone is honoured."""
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
@@ -159,9 +160,12 @@ def test_a_goal_zone_the_robot_cannot_reach_is_refused_before_the_walk(experimen
     with pytest.raises(animat.ArenaError, match="covers no free space") as e:
         run(experiment, arena=str(path), protocol={"goal": "g"})
     assert e.value.field == "protocol.goal"
-    # On the robot's side, even a zone whose centre sits against the wall is reachable.
+    # On the robot's side, even a zone whose centre sits against the wall is reachable:
+    # its goal point is the reachable free cell in it nearest to its centre.
     near = animat.Arena.parse(SEALED.format(name="g", x=2.9))
-    assert animat.experiments.trials.resolve_goal(near, "g") == (2.9, 2.0)
+    x, y = animat.experiments.trials.resolve_goal(near, "g")
+    assert animat.World(near).is_free(x, y) and math.hypot(x - 2.9, y - 2.0) <= 0.3
+    assert x == pytest.approx(2.775) and abs(y - 2.0) <= 0.025 + 1e-9
 
 
 @pytest.mark.parametrize("experiment", ["perac", "detour"])
