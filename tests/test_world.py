@@ -255,3 +255,13 @@ def test_explore_runs_in_an_arena_too_large_for_a_tenth_of_a_metre(tmp_path):
     path.write_text("[arena]\nsize = [300.0, 300.0]\n[robot]\nstart = [1.0, 1.0, 0.0]\n")
     s = animat.run("explore", arena=str(path), protocol={"steps": 200}, progress=False)
     assert 89_000 < s["explore.free_area_m2"] < 90_000 and 0 < s["explore.coverage"] < 1e-3
+
+
+def test_the_thinnest_obstacle_the_protocols_assume_is_the_worlds():
+    # experiments.common.MIN_FEATURE mirrors MIN_FEATURE in crates/world/src/limits.rs.
+    from animat.experiments.common import MIN_FEATURE
+
+    world = animat.World(animat.Arena.preset("open-field"), seed=0)
+    world.add_obstacle((1.0, 1.0), (2.0, 1.0), thickness=MIN_FEATURE)
+    with pytest.raises(animat.ParameterError):
+        world.add_obstacle((1.0, 2.0), (2.0, 2.0), thickness=MIN_FEATURE * 0.9)

@@ -12,6 +12,7 @@ from animat.arenas import from_spec
 
 __all__ = [
     "GRID_CELLS",
+    "MIN_FEATURE",
     "arena_error",
     "brain_period",
     "geodesic",
@@ -23,6 +24,10 @@ __all__ = [
 #: The most cells of one of the world's grids (`MAX_GRID_CELLS` in
 #: crates/world/src/bounds.rs; tests/test_world.py checks the two agree).
 GRID_CELLS = 4_194_304
+
+#: The thinnest and shortest wall or obstacle the world takes (m): `MIN_FEATURE` in
+#: crates/world/src/limits.rs; tests/test_world.py checks the two agree.
+MIN_FEATURE = 0.02
 
 
 def grid(world_or_arena: World | Arena, finest: float) -> float:

@@ -22,7 +22,7 @@ from pydantic import Field
 
 from animat._animat import Arena, ArenaError, ParameterError, World
 from animat.config import Protocol, parameter_error
-from animat.experiments.common import brain_period, grid
+from animat.experiments.common import MIN_FEATURE, brain_period, grid
 from animat.experiments.registry import experiment
 from animat.experiments.trials import (
     GOAL_RADIUS,
@@ -35,8 +35,6 @@ from animat.experiments.trials import (
 
 __all__ = ["PerAcProtocol", "default_goals", "perac", "teach", "with_obstacle"]
 
-#: The shortest wall the world takes (m): `MIN_FEATURE` in crates/world/src/limits.rs.
-MIN_WALL = 0.02
 #: The obstacle wall's thickness (m), and the fractions of its length tried in turn (it is
 #: shortened where it would cut the goals apart).
 THICKNESS = 0.1
@@ -47,7 +45,7 @@ def obstacle_separation(arena: Arena) -> float:
     """How far apart the goals must be for the obstacle (m): the robot, put at A, clears
     the wall midway, and the shortest wall tried (16 % of |AB|) is one the world takes."""
     radius = float(arena.to_dict()["robot"]["radius"])
-    return max(2 * radius + THICKNESS, MIN_WALL / (0.4 * _SCALES[-1]))
+    return max(2 * radius + THICKNESS, MIN_FEATURE / (0.4 * _SCALES[-1]))
 
 
 class PerAcProtocol(Protocol):
@@ -163,7 +161,7 @@ def with_obstacle(arena: Arena, a: tuple[float, float], b: tuple[float, float]) 
     # A wall that cuts the goals apart (across a corridor) is shortened until it does not.
     for scale in _SCALES:
         lo, hi = -scale * reach[0], scale * reach[1]
-        if hi - lo < MIN_WALL:
+        if hi - lo < MIN_FEATURE:
             continue
         wall = {
             "from": [mx + lo * px, my + lo * py],

@@ -10,21 +10,16 @@ import numpy as np
 
 from animat._animat import World
 from animat.config import parameter_error
-from animat.experiments.common import arena_error, grid
+from animat.experiments.common import MIN_FEATURE, arena_error, grid
 from animat.experiments.trials import zone_mask
 
 __all__ = [
-    "MIN_FEATURE",
     "check_obstacle_size",
     "check_person_reachable",
     "check_reach",
     "check_separation",
     "needs",
 ]
-
-#: The thinnest and shortest obstacle the world takes (m): `MIN_FEATURE` in
-#: crates/world/src/limits.rs.
-MIN_FEATURE = 0.02
 
 
 def needs(world: World, arena: Any) -> None:
