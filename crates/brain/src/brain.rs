@@ -161,3 +161,61 @@ impl<B: Brain + ?Sized> Brain for Box<B> {
         (**self).place_needs()
     }
 }
+
+/// Whether a network iterating at its own period, next due at `next_time` (s), runs at
+/// this step (within 1e-9 s of its time).
+pub(crate) fn iteration_due(senses: &Senses, next_time: f64) -> bool {
+    senses.time + 1e-9 >= next_time
+}
+
+/// After an iteration at `senses.time`: the next one a `period` later on the network's
+/// own clock, or a period from now if the clock fell a whole period behind (a world step
+/// longer than the period). Returns whether it falls within the next world step (a brain
+/// asks for its costly senses, the panorama, only then).
+pub(crate) fn schedule_next(next_time: &mut f64, senses: &Senses, period: f64) -> bool {
+    *next_time += period;
+    if *next_time <= senses.time {
+        *next_time = senses.time + period;
+    }
+    next_due(senses, *next_time)
+}
+
+/// Whether an iteration due at `next_time` falls within the next world step.
+pub(crate) fn next_due(senses: &Senses, next_time: f64) -> bool {
+    senses.time + senses.dt + 1e-9 >= next_time
+}
+
+#[cfg(test)]
+mod clock_tests {
+    use super::*;
+
+    fn at(time: f64, dt: f64) -> Senses {
+        Senses {
+            time,
+            dt,
+            ..Senses::default()
+        }
+    }
+
+    #[test]
+    fn the_clock_keeps_its_period_and_catches_up_a_whole_period_behind() {
+        let mut next = 0.0;
+        assert!(iteration_due(&at(0.0, 0.5), next));
+        // 0.9 s period, 0.5 s steps: due at 0.9, run at 1.0, next at 1.8 (not 1.9).
+        assert!(!schedule_next(&mut next, &at(0.0, 0.5), 0.9));
+        assert_eq!(next, 0.9);
+        assert!(!iteration_due(&at(0.5, 0.5), next) && iteration_due(&at(1.0, 0.5), next));
+        assert!(
+            !schedule_next(&mut next, &at(1.0, 0.5), 0.9),
+            "1.8 is past 1.5"
+        );
+        assert!((next - 1.8).abs() < 1e-12);
+        assert!(
+            next_due(&at(1.5, 0.5), next),
+            "the step from 1.5 reaches 1.8"
+        );
+        // A step of 3 s leaves the clock behind: it restarts a period from now.
+        schedule_next(&mut next, &at(5.0, 3.0), 0.9);
+        assert!((next - 5.9).abs() < 1e-12);
+    }
+}

@@ -371,18 +371,16 @@ impl Brain for MapBrain {
 
     fn step(&mut self, senses: &Senses) -> Result<Motor, BrainError> {
         let p = self.params;
-        if senses.time + 1e-9 >= self.next_time {
+        if crate::brain::iteration_due(senses, self.next_time) {
             let held = self.target;
             self.iterate(senses);
             if senses.time < self.hold_until {
                 self.target = held;
             }
-            self.next_time += p.period;
-            if self.next_time <= senses.time {
-                self.next_time = senses.time + p.period;
-            }
+            self.pending = crate::brain::schedule_next(&mut self.next_time, senses, p.period);
+        } else {
+            self.pending = crate::brain::next_due(senses, self.next_time);
         }
-        self.pending = senses.time + senses.dt + 1e-9 >= self.next_time;
 
         // The obstacle behaviour has priority over everything the network proposes.
         let target = self.target.unwrap_or(senses.compass as f32) as f64;
