@@ -46,8 +46,9 @@ layers:
 rust-test:
 	cargo test
 
+# On every core: the tests are independent (each writes under its own tmp_path).
 py-test: develop
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto
 
 # The documentation site in site/, strict: a broken link, reference or anchor fails; the
 # tutorials' code runs while it builds and their figures are the ones it draws.
