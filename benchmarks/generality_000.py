@@ -8,7 +8,8 @@ Run from the repository root with the project's venv:
 For each seed it builds a `generated:rooms:SEED` arena of 2, 3 or 4 rooms in turn (1 x 2,
 1 x 3 with the doors at alternating ends, 2 x 2; rooms of 3.5 x 3.5 m) with a goal zone
 placed by the generator as far as it can from the start, and runs `animat run homing
---goal goal` with the default protocol (3,000 iterations of latent learning, 16 trials
+--goal goal` with the default protocol (a walk of 267 iterations per m² of reachable free
+space, at least 3,000, with latent learning; 16 trials
 from starts at least 1 m from the goal along the free path) for each front end. It
 prints, per experiment x family x front end, the mean and the spread (standard deviation,
 minimum) over the arenas of the success rate and of the walk's coverage of the reachable

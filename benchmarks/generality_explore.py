@@ -9,10 +9,10 @@ For each family (`clutter`, `maze`) and seed it runs each brain's standard explo
 on `generated:FAMILY:SEED` and measures the coverage of the reachable free space (10 cm
 cells) and the longest unbroken contact (s, a run of steps with the bump sensor on):
 
-- paper 000: `homing`'s walk (3,000 iterations of `brain.period` = 0.9 s, the paper's
-  45 minutes; the protocol does not scale it with the area unless asked) through
-  `animat run explore --brain TransitionBrain`, with each front end (`landmarks`,
-  `visual`);
+- paper 000: `homing`'s walk (`iterations_per_m2` = 267 iterations of `brain.period` =
+  0.9 s per square metre of reachable free space, 240 s per m², and at least the paper's
+  3,000) through `animat run explore --brain TransitionBrain`, with each front end
+  (`landmarks`, `visual`); `--paper-walk` walks the paper's 3,000 whatever the area;
 - paper 001: `animat run explore --brain MapBrain` for the detour protocol's walk,
   `explore_per_m2` (480) iterations per square metre of reachable free space, one every
   `brain.period` s.
@@ -34,15 +34,23 @@ from typing import Any
 from generality_000 import _spread  # benchmarks/ is on the path of a script run from it
 
 import animat
-from animat.experiments.paper000.homing import HomingProtocol
+from animat.experiments.paper000.homing import (
+    PAPER_ITERATIONS,
+    HomingProtocol,
+    walk_iterations,
+)
 from animat.experiments.paper001.detour import DetourProtocol
 
 
-def run_000(spec: str, seed: int, front_end: str, sets: Sequence[str] = ()) -> dict[str, Any]:
-    """Paper 000's standard walk (homing's 3,000 iterations of 0.9 s), through `explore`;
-    `sets` are `brain.*` overrides (`brain.explore_turn=1.0`)."""
+def run_000(
+    spec: str, seed: int, front_end: str, sets: Sequence[str] = (), paper_walk: bool = False
+) -> dict[str, Any]:
+    """Paper 000's standard walk (homing's), through `explore`; `sets` are `brain.*`
+    overrides (`brain.explore_turn=1.0`); `paper_walk`: the paper's 3,000 iterations."""
     period = float(animat.TransitionBrain().params["period"])
-    steps = int(round(HomingProtocol().iterations * period / 0.05))
+    walk = HomingProtocol(iterations=PAPER_ITERATIONS if paper_walk else None)
+    iterations = walk_iterations(walk, animat.World(animat.arenas.from_spec(spec)))
+    steps = int(round(iterations * period / 0.05))
     s = animat.run(
         "explore",
         arena=spec,
@@ -70,15 +78,15 @@ def run_001(spec: str, seed: int) -> dict[str, Any]:
     return {"coverage": s["explore.coverage"], "contact_s": s["explore.longest_contact_s"]}
 
 
-def one(job: tuple[str, int, str, tuple[str, ...]]) -> dict[str, Any]:
-    family, seed, brain, sets = job
+def one(job: tuple[str, int, str, tuple[str, ...], bool]) -> dict[str, Any]:
+    family, seed, brain, sets, paper_walk = job
     spec = f"generated:{family}:{seed}"
     t0 = time.perf_counter()
     try:
         if brain == "MapBrain":
             r = run_001(spec, seed)
         else:
-            r = run_000(spec, seed, brain, sets)
+            r = run_000(spec, seed, brain, sets, paper_walk)
     except animat.AnimatError as e:
         print(f"{spec} {brain}: {e}", file=sys.stderr)
         r = {"coverage": float("nan"), "contact_s": float("nan"), "error": str(e)}
@@ -106,11 +114,16 @@ def main(argv: list[str] | None = None) -> int:
         metavar="KEY=VALUE",
         help="a `brain.*` override for paper 000's runs (brain.explore_turn=1.0), repeatable",
     )
+    ap.add_argument(
+        "--paper-walk",
+        action="store_true",
+        help="paper 000 walks the paper's 3,000 iterations whatever the area",
+    )
     args = ap.parse_args(argv)
     a, _, b = args.seeds.partition(":")
     seeds = list(range(int(a), int(b))) if b else [int(a)]
     jobs = [
-        (f, s, br, tuple(args.set))
+        (f, s, br, tuple(args.set), args.paper_walk)
         for f in args.families.split(",")
         for s in seeds
         for br in args.brains.split(",")

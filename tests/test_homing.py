@@ -462,7 +462,8 @@ def test_path_integration_takes_the_visual_map_through_three_look_alike_rooms():
 
     def success(radius):
         brain = {"front_end": "visual", "path_integration": radius}
-        protocol = {"goal": "goal", "trials": 8}
+        # The paper's walk, under which the look-alike rooms were measured.
+        protocol = {"goal": "goal", "trials": 8, "iterations": 3000}
         s = animat.run("homing", arena=spec, seed=101, brain=brain, protocol=protocol)
         return s["homing.success_rate"]
 
@@ -491,3 +492,31 @@ def test_a_walk_past_a_billion_steps_names_the_period():
                 progress=False,
             )
         assert e.value.field == "brain.period", e.value
+
+
+def test_the_default_walk_scales_with_the_reachable_area_and_keeps_the_papers_floor():
+    from animat.experiments.paper000.homing import (
+        ITERATIONS_PER_M2,
+        PAPER_ITERATIONS,
+        HomingProtocol,
+        walk_iterations,
+    )
+
+    def area(world):
+        res = 0.1
+        x, y, _ = world.pose
+        return float(np.isfinite(world.distance_field((x, y), resolution=res)).sum()) * res**2
+
+    big = animat.World(animat.Arena.preset("open-field"))  # 43.8 m² reachable
+    assert walk_iterations(HomingProtocol(), big) == int(np.ceil(ITERATIONS_PER_M2 * area(big)))
+    assert walk_iterations(HomingProtocol(), big) > 3 * PAPER_ITERATIONS
+    small = animat.World(animat.Arena.preset("t-maze"))  # 5.9 m²: the paper's walk
+    assert ITERATIONS_PER_M2 * area(small) < PAPER_ITERATIONS
+    assert walk_iterations(HomingProtocol(), small) == PAPER_ITERATIONS
+    # A given count is the walk; the rate 0 of older configurations means the same.
+    assert walk_iterations(HomingProtocol(iterations=500), big) == 500
+    assert walk_iterations(HomingProtocol(iterations=500, iterations_per_m2=0), big) == 500
+    assert walk_iterations(HomingProtocol(iterations_per_m2=0), big) == PAPER_ITERATIONS
+    with pytest.raises(animat.ParameterError) as e:
+        walk_iterations(HomingProtocol(iterations=500, iterations_per_m2=100), big)
+    assert e.value.field == "protocol.iterations_per_m2"

@@ -1,7 +1,9 @@
 """`animat run homing`: paper 000's experiment (Giovannangeli & Gaussier, Section IV).
 
-A random walk of `protocol.iterations` brain iterations with latent learning (place cells,
-transitions, the cognitive map, movements). The goal is discovered where the walk ends
+A random walk with latent learning (place cells, transitions, the cognitive map,
+movements): `protocol.iterations` brain iterations, or by default 267 per m² of the free
+space reachable from the start (240 s per m² at the default period) and at least the
+paper's 3,000 (45 minutes). The goal is discovered where the walk ends
 (`protocol.goal` unset, as in the paper), or, for a goal given as a point or a zone's
 name, the first time the robot passes within `protocol.discovery_radius` of it (the walk
 goes on afterwards, and is extended if it has not passed there). Then the drive is
@@ -34,35 +36,46 @@ from animat.experiments.trials import (
 
 __all__ = [
     "DEFAULT_PERIOD",
+    "ITERATIONS_PER_M2",
+    "PAPER_ITERATIONS",
     "HomingProtocol",
     "check_arena",
     "discovery_radius",
     "homing",
+    "walk_iterations",
     "walk_steps",
 ]
 
 #: A brain without a `period` parameter is taken to iterate this often (s): the paper's
 #: 3,000 iterations in 45 minutes.
 DEFAULT_PERIOD = 0.9
+#: The paper's walk (iterations), the shortest default walk.
+PAPER_ITERATIONS = 3000
+#: The default walk's iterations per m² of reachable free space: 240 simulated seconds per
+#: m² at the default period, the detour's exploration (paper 001: 480 iterations of 0.5 s).
+#: The paper's 3,000 in its 7 x 7 m room are 68 per m²: that walk covers 0.84 of the room
+#: and 0.77-0.86 of generated mazes (docs/reproduction.md, Generality).
+ITERATIONS_PER_M2 = 267.0
 
 
 class HomingProtocol(Protocol):
     """The walk, the goal and the homing trials."""
 
-    iterations: int = Field(
-        3000,
+    iterations: int | None = Field(
+        None,
         gt=0,
         le=10**7,
-        description="brain iterations of the exploration walk (one every brain.period s: "
-        "3,000 x 0.9 s = the paper's 45 minutes)",
+        description="brain iterations of the exploration walk (one every brain.period s); "
+        "none: iterations_per_m2 times the free area reachable from the start, and at least "
+        "the paper's 3,000 (45 minutes at 0.9 s)",
     )
     iterations_per_m2: float = Field(
-        0.0,
+        ITERATIONS_PER_M2,
         ge=0,
         le=10**5,
-        description="with more than 0, the walk lasts at least this many iterations per "
-        "square metre of the free space reachable from the start (iterations/m^2; 0: "
-        "iterations alone)",
+        description="without iterations, the walk's iterations per square metre of the free "
+        "space reachable from the start (267 x 0.9 s = 240 s per m^2, the detour's "
+        "exploration), at least 3,000; 0: the paper's 3,000 whatever the area",
     )
     trials: int = Field(16, gt=0, le=10**4, description="homing trials, one from each start")
     timeout: float = Field(
@@ -106,10 +119,29 @@ class HomingProtocol(Protocol):
 MAX_WALK_STEPS = 10**9
 
 
+def walk_iterations(p: HomingProtocol, world: Any) -> int:
+    """The walk's brain iterations: `p.iterations` if given, else `p.iterations_per_m2`
+    times the free area reachable from the robot's pose in `world`, and at least the
+    paper's 3,000."""
+    if p.iterations is not None:
+        # A run folder's config.toml writes the default rate beside a given count; 0 (the
+        # rate of configurations written before the walk was scaled) means the same.
+        if p.iterations_per_m2 not in (0.0, ITERATIONS_PER_M2):
+            raise parameter_error(
+                "protocol.iterations_per_m2", "give iterations or iterations_per_m2, not both"
+            )
+        return p.iterations
+    x, y, _ = world.pose
+    res = grid(world, 0.1)
+    reach = np.isfinite(world.distance_field((x, y), resolution=res))
+    area = float(reach.sum()) * res * res
+    return max(PAPER_ITERATIONS, int(np.ceil(p.iterations_per_m2 * area)))
+
+
 def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
-    """The exploration's length: (iterations, world steps). `protocol.iterations`, or
-    `protocol.iterations_per_m2` times the free area reachable from the start if that is
-    more."""
+    """The exploration's length: (iterations, world steps). `protocol.iterations` if given,
+    else `protocol.iterations_per_m2` times the free area reachable from the start, and at
+    least the paper's 3,000."""
     p: HomingProtocol = run.protocol
     period = brain_period(
         run.config.dt,
@@ -117,13 +149,7 @@ def walk_steps(run: Any, brain: Any, world: Any) -> tuple[int, int]:
         "the walk would run fewer iterations than protocol.iterations",
         default=DEFAULT_PERIOD,
     )
-    iterations = p.iterations
-    if p.iterations_per_m2 > 0:
-        x, y, _ = world.pose
-        res = grid(world, 0.1)
-        reach = np.isfinite(world.distance_field((x, y), resolution=res))
-        area = float(reach.sum()) * res * res
-        iterations = max(iterations, int(np.ceil(p.iterations_per_m2 * area)))
+    iterations = walk_iterations(p, world)
     steps = iterations * period / run.config.dt
     if not steps <= MAX_WALK_STEPS:
         # Past a float's integers (brain.period = 1e30) the count is no count at all.
