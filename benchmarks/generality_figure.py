@@ -2,7 +2,7 @@
 
 Run from the repository root, after the benchmarks have written their rows:
 
-    .venv/bin/python benchmarks/generality_walk.py --per-m2 120 --json walk.json
+    .venv/bin/python benchmarks/generality_walk.py --json walk.json
     .venv/bin/python benchmarks/generality_explore.py --json explore.json
     .venv/bin/python benchmarks/generality_000.py --json homing.json
     .venv/bin/python benchmarks/generality_001.py --json detour.json

@@ -4,15 +4,15 @@ Run from the repository root with the project's venv:
 
     .venv/bin/python benchmarks/generality_walk.py                 # seeds 100-109
     .venv/bin/python benchmarks/generality_walk.py --seeds 0:10 --per-m2 60
-    .venv/bin/python benchmarks/generality_walk.py --per-m2 120 --json walk.json
+    .venv/bin/python benchmarks/generality_walk.py --json walk.json
 
 For each family (`rooms` of 2-4 rooms in turn, `clutter`, `maze`) and seed it walks
 `RandomWalk` for `--per-m2` simulated seconds per square metre of reachable free space
-(at least `--min-s`; `animat run explore --set protocol.seconds_per_m2=S` is the same
-walk), and prints the coverage of that space (10 cm cells) and the
-longest unbroken contact (s; a run of steps with the bump sensor on, so the longest
-contact with any one obstacle is at most that). Issue 13's targets: coverage >= 0.8 and
-no contact with the same obstacle for more than 10 s.
+(by default 120, `animat run explore`'s default walk; each row is `animat run explore
+--arena SPEC --seed SEED --set protocol.seconds_per_m2=S`), and prints the coverage of
+that space (10 cm cells) and the longest unbroken contact (s; a run of steps with the
+bump sensor on, so the longest contact with any one obstacle is at most that). Issue 13's
+targets: coverage >= 0.8 and no contact with the same obstacle for more than 10 s.
 """
 
 from __future__ import annotations
@@ -22,8 +22,7 @@ import json
 import statistics
 
 import animat
-from animat.arenas import from_spec
-from animat.experiments.explore import RESOLUTION, free_area, longest_contact
+from animat.experiments.explore import SECONDS_PER_M2
 
 ROOMS = {2: "rows=1,cols=2", 3: "rows=1,cols=3,door_at=alternate", 4: "rows=2,cols=2"}
 
@@ -35,27 +34,27 @@ def spec(family: str, seed: int, k: int) -> str:
     return f"generated:{family}:{seed}"
 
 
-def walk(arena_spec: str, seed: int, per_m2: float, min_s: float) -> dict[str, float]:
-    """One walk's coverage and longest contact."""
-    world = animat.World(from_spec(arena_spec), seed=seed)
-    res = RESOLUTION
-    area = free_area(world)
-    seconds = max(min_s, per_m2 * area)
-    steps = int(round(seconds / world.dt))
-    trace = animat.simulate(world, animat.RandomWalk(seed=seed), steps, record_range=False)
+def walk(arena_spec: str, seed: int, per_m2: float) -> dict[str, float]:
+    """One walk's coverage and longest contact: `animat run explore` itself."""
+    s = animat.run(
+        "explore",
+        arena=arena_spec,
+        seed=seed,
+        protocol={"seconds_per_m2": per_m2},
+        progress=False,
+    )
     return {
-        "area_m2": area,
-        "walk_s": seconds,
-        "coverage": world.coverage(trace.pose, resolution=res),
-        "contact_s": longest_contact(trace.bump, world.dt),
+        "area_m2": s["explore.free_area_m2"],
+        "walk_s": s["explore.sim_time_s"],
+        "coverage": s["explore.coverage"],
+        "contact_s": s["explore.longest_contact_s"],
     }
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", default="100:110")
-    ap.add_argument("--per-m2", type=float, default=30.0, help="walk seconds per m²")
-    ap.add_argument("--min-s", type=float, default=300.0, help="shortest walk (s)")
+    ap.add_argument("--per-m2", type=float, default=SECONDS_PER_M2, help="walk seconds per m²")
     ap.add_argument("--families", default="rooms,clutter,maze")
     ap.add_argument("--json", help="also write every row here")
     args = ap.parse_args()
@@ -68,7 +67,7 @@ def main() -> None:
     for family in args.families.split(","):
         covs, contacts = [], []
         for k, seed in enumerate(seeds):
-            r = walk(spec(family, seed, k), seed, args.per_m2, args.min_s)
+            r = walk(spec(family, seed, k), seed, args.per_m2)
             rows.append({"family": family, "seed": seed, "brain": "RandomWalk", **r})
             covs.append(r["coverage"])
             contacts.append(r["contact_s"])

@@ -97,8 +97,8 @@ def test_explore_is_deterministic():
 
 def test_a_walk_scaled_with_the_reachable_area(tmp_path):
     """`seconds_per_m2` makes the walk last that long per m² of the space the robot can
-    reach: a room sealed off by walls adds nothing; steps and seconds_per_m2 together are
-    refused by name."""
+    reach (120 s without steps): a room sealed off by walls adds nothing; steps and another
+    rate together are refused by name; steps beside the default rate is the walk."""
     from animat.experiments import run
 
     box = "[arena]\nsize = [3.0, 2.0]\n[robot]\nstart = [0.5, 1.0, 0.0]\n"
@@ -117,13 +117,19 @@ def test_a_walk_scaled_with_the_reachable_area(tmp_path):
     assert a["explore.free_area_m2"] == pytest.approx(2.7 * 1.7, abs=0.1 * 2 * (2.7 + 1.7))
     assert b["explore.free_area_m2"] == pytest.approx(1.65 * 1.7, abs=0.1 * 2 * (1.65 + 1.7))
     assert b["explore.free_area_m2"] < 0.7 * a["explore.free_area_m2"]
+    default = run("explore", arena=closed, seed=1)
+    assert default["steps"] == round(120.0 * b["explore.free_area_m2"] / 0.05)
+    assert default["explore.coverage"] > b["explore.coverage"]
     with pytest.raises(animat.ParameterError, match="seconds_per_m2"):
         run("explore", arena=open_, protocol={"steps": 100, "seconds_per_m2": 1.0})
-    # The run folder's config.toml repeats the scaled walk (it held steps = 6000 too).
-    out = tmp_path / "scaled"
-    run("explore", arena=open_, protocol={"seconds_per_m2": 10.0}, seed=1, out=out)
-    again = run(config=out / "config.toml", out=tmp_path / "again")
-    assert again["steps"] == a["steps"] and again["explore.distance_m"] == a["explore.distance_m"]
+    given = run("explore", arena=open_, protocol={"steps": 100, "seconds_per_m2": 120.0})
+    assert given["steps"] == 100
+    # The run folder's config.toml repeats the walk, scaled or given.
+    for protocol in ({"seconds_per_m2": 10.0}, {"steps": 100}):
+        first = run("explore", arena=open_, protocol=protocol, seed=1, out=tmp_path / "first")
+        again = run(config=tmp_path / "first" / "config.toml", out=tmp_path / "again")
+        assert again["steps"] == first["steps"]
+        assert again["explore.distance_m"] == first["explore.distance_m"]
 
 
 @pytest.mark.parametrize(

@@ -94,7 +94,8 @@ def test_print_config_shows_every_default(capsys):
     assert main(["run", "explore", "--print-config", "--set", "brain.speed=0.1"]) == 0
     d = tomllib.loads(capsys.readouterr().out)
     assert d["experiment"] == "explore" and d["brain"]["speed"] == 0.1
-    assert d["protocol"]["steps"] == 6000 and d["record"]["dpi"] == 200
+    assert d["protocol"]["seconds_per_m2"] == 120.0 and d["record"]["dpi"] == 200
+    assert "steps" not in d["protocol"]  # none: the walk scaled with the area
 
 
 def cli(*args):

@@ -21,28 +21,29 @@ __all__ = ["ExploreProtocol", "explore"]
 #: arena too large for it: `common.grid`).
 RESOLUTION = 0.1
 
-#: The walk's steps when neither `steps` nor `seconds_per_m2` is given.
-DEFAULT_STEPS = 6000
+#: The default walk's simulated seconds per m² of reachable free space: at 60 s mazes stay
+#: near 0.65 covered, at 240 s clutter's longest contact grows towards 10 s
+#: (docs/reproduction.md, Generality, "The random walk").
+SECONDS_PER_M2 = 120.0
 
 
 class ExploreProtocol(Protocol):
-    """The walk: `steps` steps, or `seconds_per_m2` simulated seconds per square metre of
-    the reachable free space (a walk scaled with the arena; `steps` must then keep its
-    default, as a run folder's config.toml writes it)."""
+    """The walk: `steps` steps if given, else `seconds_per_m2` simulated seconds per square
+    metre of the free space reachable from the start (a walk scaled with the arena)."""
 
-    steps: int = Field(
-        DEFAULT_STEPS,
-        gt=0,
-        le=10**9,
-        description="simulation steps of the walk (not with seconds_per_m2, but for the "
-        "default a run folder's config.toml writes beside it)",
-    )
-    seconds_per_m2: float | None = Field(
+    steps: int | None = Field(
         None,
         gt=0,
+        le=10**9,
+        description="simulation steps of the walk; none: seconds_per_m2 times the free area "
+        "reachable from the start, over dt",
+    )
+    seconds_per_m2: float = Field(
+        SECONDS_PER_M2,
+        gt=0,
         le=10_000,
-        description="walk this many simulated seconds per m² of reachable free space "
-        "(instead of steps)",
+        description="without steps, the walk's simulated seconds per m² of the free space "
+        "reachable from the start",
     )
 
 
@@ -53,18 +54,20 @@ def free_area(world: Any) -> float:
 
 
 def walk_steps(p: ExploreProtocol, area: float, dt: float) -> int:
-    """The walk's steps: `p.steps`, or scaled with the reachable free `area` (m²)."""
-    if p.seconds_per_m2 is None:
+    """The walk's steps: `p.steps` if given, else scaled with the reachable free `area`
+    (m²), at least one."""
+    if p.steps is not None:
+        # A run folder's config.toml writes the default rate beside a given count.
+        if p.seconds_per_m2 != SECONDS_PER_M2:
+            raise parameter_error(
+                "protocol.seconds_per_m2", "give steps or seconds_per_m2, not both"
+            )
         return p.steps
-    # A run folder's config.toml writes every default, steps = 6000 among them: that one
-    # stands beside seconds_per_m2, so that --config repeats the scaled walk.
-    if p.steps != DEFAULT_STEPS:
-        raise parameter_error("protocol.seconds_per_m2", "give steps or seconds_per_m2, not both")
-    steps = int(round(p.seconds_per_m2 * area / dt))
-    if not 0 < steps <= 10**9:
+    steps = max(1, int(round(p.seconds_per_m2 * area / dt)))
+    if steps > 10**9:
         raise parameter_error(
             "protocol.seconds_per_m2",
-            f"{p.seconds_per_m2} s per m² of {area:.2f} m² is {steps} steps, not in 1..=10⁹",
+            f"{p.seconds_per_m2} s per m² of {area:.2f} m² is {steps} steps, more than 10⁹",
         )
     return steps
 
@@ -89,7 +92,8 @@ def longest_contact(bump: np.ndarray, dt: float) -> float:
     needs="nothing: any arena",
 )
 def explore(run: Any) -> dict[str, Any]:
-    """Walks for `protocol.steps` steps (or scaled with the reachable free area). The
+    """Walks `protocol.steps` steps, or by default 120 simulated seconds per m² of the
+    reachable free area. The
     summary: steps, simulated time, distance travelled, the fraction of the reachable free
     space the robot's body swept, the fraction of steps in contact and the longest
     contact, the mean speed."""
