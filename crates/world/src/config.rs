@@ -272,9 +272,14 @@ fn default_sky() -> Rgb {
 fn default_period() -> f64 {
     0.25
 }
+/// A pillar's radius when none is given (m).
+pub const DEFAULT_PILLAR_RADIUS: f64 = 0.1;
+/// A card's width when none is given (m).
+pub const DEFAULT_CARD_WIDTH: f64 = 0.5;
+
 fn default_pillar_radius() -> f64 {
-    0.1
+    DEFAULT_PILLAR_RADIUS
 }
 fn default_card_width() -> f64 {
-    0.5
+    DEFAULT_CARD_WIDTH
 }

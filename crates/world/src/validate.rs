@@ -1,7 +1,9 @@
 //! Semantic checks of an arena after parsing: every error names its field.
 
 use crate::bounds::{self, arena as check, items, FEATURE, HEIGHT0, LENGTH, PERIOD, SIZE};
-use crate::config::{ArenaConfig, LandmarkKind, Pattern};
+use crate::config::{
+    ArenaConfig, LandmarkKind, Pattern, DEFAULT_CARD_WIDTH, DEFAULT_PILLAR_RADIUS,
+};
 use crate::error::{Error, Result};
 use crate::geometry::point_segment_distance;
 use crate::glyph::Glyph;
@@ -121,7 +123,14 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
         }
         match l.kind {
             LandmarkKind::Pillar => {
-                check(&format!("{f}.width"), l.width, &LENGTH)?;
+                // The key has a default, so a saved arena writes it: only another value is
+                // someone's mistake (it would be ignored).
+                if l.width != DEFAULT_CARD_WIDTH {
+                    return Err(Error::arena(
+                        format!("{f}.width"),
+                        "only a card has a width (a pillar's size is its radius)",
+                    ));
+                }
                 let r = check(&format!("{f}.radius"), l.radius, &bounds::PILLAR_RADIUS)?;
                 inside(&format!("{f}.at"), at, size, r)?;
                 crate::outline::check_inside(cfg, &format!("{f}.at"), at)?;
@@ -143,8 +152,12 @@ pub fn validate(cfg: &ArenaConfig) -> Result<()> {
             }
             LandmarkKind::Card => {
                 inside(&format!("{f}.at"), at, size, 0.0)?;
-                // A card has no radius, but the key is in the file: keep it a number.
-                check(&format!("{f}.radius"), l.radius, &LENGTH)?;
+                if l.radius != DEFAULT_PILLAR_RADIUS {
+                    return Err(Error::arena(
+                        format!("{f}.radius"),
+                        "only a pillar has a radius (a card's size is its width, bottom and height)",
+                    ));
+                }
                 check(&format!("{f}.width"), l.width, &LENGTH)?;
                 let top = l.height.unwrap_or(0.8 * a.wall_height);
                 let bottom = check(

@@ -83,3 +83,25 @@ fn with_an_outline_a_card_lies_on_the_outline_wall() {
     let (field, message) = refused(&l_room("[3.0, 4.0]"));
     assert_eq!(field, "landmarks[0].at", "{message}");
 }
+
+#[test]
+fn a_key_of_the_other_kind_is_refused_unless_it_keeps_its_default() {
+    // A card's radius would be ignored: refused, but the default a saved arena writes loads.
+    let (field, message) = refused(&room("at = [0.0, 2.0]\nradius = 0.3"));
+    assert_eq!(field, "landmarks[0].radius");
+    assert!(message.contains("only a pillar has a radius"), "{message}");
+    ArenaConfig::from_toml(&room("at = [0.0, 2.0]\nradius = 0.1")).unwrap();
+    // Likewise a pillar's width.
+    let pillar = |extra: &str| {
+        room("at = [0.0, 2.0]").replace(
+            "[robot]",
+            &format!("[[landmarks]]\nkind = \"pillar\"\nat = [1.5, 2.5]\ncolor = \"#ff0000\"\n{extra}\n\n[robot]"),
+        )
+    };
+    let (field, message) = refused(&pillar("width = 0.2"));
+    assert_eq!(field, "landmarks[1].width");
+    assert!(message.contains("only a card has a width"), "{message}");
+    ArenaConfig::from_toml(&pillar("width = 0.5")).unwrap();
+    let saved = ArenaConfig::from_toml(&pillar("radius = 0.2")).unwrap();
+    ArenaConfig::from_toml(&saved.to_toml()).unwrap();
+}
