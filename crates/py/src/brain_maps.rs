@@ -93,10 +93,10 @@ fn brain_map(
 #[pyo3(signature = (world, brain, resolution = 0.05, *, heading = 0.0))]
 pub fn brain_rate_map<'py>(
     py: Python<'py>,
-    world: &World,
+    #[pyo3(from_py_with = crate::args::world)] world: &World,
     brain: &Bound<'py, PyAny>,
-    resolution: f64,
-    heading: f64,
+    #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
+    #[pyo3(from_py_with = crate::args::heading)] heading: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     if !crate::native::is_native(brain) {
         return Err(Error::parameter(

@@ -109,7 +109,10 @@ impl Commands {
     /// last one the robot stands still, or starts over if `repeat`.
     #[new]
     #[pyo3(signature = (commands, *, repeat = false))]
-    fn new(commands: &Bound<'_, PyAny>, repeat: bool) -> PyResult<Self> {
+    fn new(
+        commands: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::args::repeat)] repeat: bool,
+    ) -> PyResult<Self> {
         let commands = crate::convert::f64_2d(commands, "commands")?;
         let a = commands.as_array();
         if a.ncols() != 2 {

@@ -166,7 +166,7 @@ macro_rules! population_methods {
             fn rates<'py>(
                 &self,
                 py: Python<'py>,
-                world: &World,
+                #[pyo3(from_py_with = crate::args::world)] world: &World,
             ) -> Result<Bound<'py, PyArray1<f32>>> {
                 let w = world.lock()?;
                 self.inner.check_world(&w, "world")?;
@@ -184,12 +184,12 @@ macro_rules! population_methods {
             fn rate_map<'py>(
                 &self,
                 py: Python<'py>,
-                world: &World,
-                resolution: f64,
-                heading: f64,
-                threads: i128,
+                #[pyo3(from_py_with = crate::args::world)] world: &World,
+                #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
+                #[pyo3(from_py_with = crate::args::heading)] heading: f64,
+                #[pyo3(from_py_with = crate::args::threads)] threads: i64,
             ) -> PyResult<Bound<'py, PyAny>> {
-                let threads = crate::convert::index(threads, "threads")?;
+                let threads = crate::convert::index(threads.into(), "threads")?;
                 rate_map_of(py, &self.inner, world, resolution, heading, threads)
             }
 
@@ -202,7 +202,7 @@ macro_rules! population_methods {
                 &self,
                 py: Python<'py>,
                 rates: &Bound<'py, PyAny>,
-                dt: f64,
+                #[pyo3(from_py_with = crate::args::dt)] dt: f64,
             ) -> PyResult<Bound<'py, PyArrayDyn<u32>>> {
                 let (r, shape) = rates_arg(rates)?;
                 let n = self.inner.cells.peek().map(|c| c.len());
@@ -263,7 +263,7 @@ impl PlaceCells {
     #[new]
     #[pyo3(signature = (world, *, centres = None, **params))]
     fn new(
-        world: &World,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
         centres: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> Result<Self> {
@@ -357,7 +357,10 @@ impl GridCells {
     /// `max_fr`, `seed`, `name`.
     #[new]
     #[pyo3(signature = (world, **params))]
-    fn new(world: &World, params: Option<&Bound<'_, PyDict>>) -> Result<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> Result<Self> {
         let p = crate::params::from_kwargs(&GridCellParams::default(), params)?;
         let w = world.lock()?;
         let cells = RustGrid::new(p.clone(), &w)?;
@@ -387,7 +390,10 @@ impl BoundaryVectorCells {
     /// `max_fr`, `seed`, `name`.
     #[new]
     #[pyo3(signature = (world, **params))]
-    fn new(world: &World, params: Option<&Bound<'_, PyDict>>) -> Result<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> Result<Self> {
         let p = crate::params::from_kwargs(&BoundaryVectorParams::default(), params)?;
         let w = world.lock()?;
         let cells = RustBvc::new(p.clone(), &w)?;
@@ -415,7 +421,7 @@ impl HeadDirectionCells {
     #[new]
     #[pyo3(signature = (world, *, seed = None, **params))]
     fn new(
-        world: &World,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
         seed: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
@@ -451,7 +457,10 @@ impl ObjectVectorCells {
     /// `*_distribution`, `min_fr`, `max_fr`, `seed`, `name`.
     #[new]
     #[pyo3(signature = (world, **params))]
-    fn new(world: &World, params: Option<&Bound<'_, PyDict>>) -> Result<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> Result<Self> {
         let p = crate::params::from_kwargs(&ObjectVectorParams::default(), params)?;
         let w = world.lock()?;
         let cells = RustOvc::new(p.clone(), &w)?;

@@ -209,7 +209,12 @@ impl HippocampusBrain {
     /// 13 cycles with BCM learning (none if not `learn`: a probe), add Mhdg to the
     /// decision's sum.
     #[pyo3(signature = (image, compass, *, learn = true))]
-    fn view(&self, image: &Bound<'_, PyAny>, compass: f64, learn: bool) -> PyResult<()> {
+    fn view(
+        &self,
+        image: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::args::compass)] compass: f64,
+        #[pyo3(from_py_with = crate::args::learn)] learn: bool,
+    ) -> PyResult<()> {
         let img = self::image(image, "image")?;
         Ok(self
             .inner
@@ -264,7 +269,12 @@ impl HippocampusBrain {
 
     /// At the end of the chosen arm: perceive `image` at `compass`, then 13 cycles of
     /// BCM + TD learning with a positive reward if `found`, else a negative one.
-    fn reward(&self, image: &Bound<'_, PyAny>, compass: f64, found: bool) -> PyResult<()> {
+    fn reward(
+        &self,
+        image: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::args::compass)] compass: f64,
+        #[pyo3(from_py_with = crate::args::found)] found: bool,
+    ) -> PyResult<()> {
         let img = self::image(image, "image")?;
         Ok(self
             .inner

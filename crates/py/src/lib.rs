@@ -4,6 +4,7 @@
 use pyo3::prelude::*;
 
 mod arena;
+mod args;
 mod brain_maps;
 mod brains;
 mod cells;

@@ -126,7 +126,11 @@ impl MapBrain {
 
     /// Sets the level of a motivation (0 switches it off).
     #[pyo3(signature = (motivation = 0, level = 1.0))]
-    fn motivate(&self, motivation: i128, level: f64) -> Result<()> {
+    fn motivate(
+        &self,
+        #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
+        #[pyo3(from_py_with = crate::args::level)] level: f64,
+    ) -> Result<()> {
         let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
@@ -138,7 +142,11 @@ impl MapBrain {
 
     /// Marks `place` as a goal of `motivation`.
     #[pyo3(signature = (place, motivation = 0))]
-    fn set_goal(&self, place: i128, motivation: i128) -> Result<()> {
+    fn set_goal(
+        &self,
+        #[pyo3(from_py_with = crate::args::place)] place: i128,
+        #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
+    ) -> Result<()> {
         let place = convert::index(place, "place")?;
         let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
@@ -156,8 +164,8 @@ impl MapBrain {
     #[pyo3(signature = (world, motivation, goal))]
     fn learn_goal_place(
         &self,
-        world: &World,
-        motivation: i128,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
         goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
         let motivation = convert::index(motivation, "motivation")?;
@@ -175,7 +183,11 @@ impl MapBrain {
     /// simulation starts) marks the current place as a goal of `motivation` (None: no zone
     /// discovers goals any more).
     #[pyo3(signature = (zone, motivation = 0))]
-    fn set_goal_zone(&self, zone: Option<i128>, motivation: i128) -> Result<()> {
+    fn set_goal_zone(
+        &self,
+        #[pyo3(from_py_with = crate::args::zone)] zone: Option<i128>,
+        #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
+    ) -> Result<()> {
         let zone = zone_index(zone)?;
         let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
@@ -193,14 +205,17 @@ impl MapBrain {
     }
 
     /// Learning (recruitment, links, movement directions) on or off.
-    fn set_learning(&self, on: bool) -> Result<()> {
+    fn set_learning(&self, #[pyo3(from_py_with = crate::args::on)] on: bool) -> Result<()> {
         self.lock()?.learning = on;
         Ok(())
     }
 
     /// (place, activity): the most recognised place where the robot of `world` stands,
     /// without learning.
-    fn recognise(&self, world: &World) -> Result<(Option<usize>, f32)> {
+    fn recognise(
+        &self,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+    ) -> Result<(Option<usize>, f32)> {
         self.inner.with(|b| {
             let s = crate::world::landmark_senses(world, b.input.is_visual())?;
             Ok(b.recognise(&s))
@@ -246,7 +261,11 @@ impl MapBrain {
     }
 
     /// The learned movement direction from place `i` to place `j` (rad), or None.
-    fn link_direction(&self, i: i128, j: i128) -> Result<Option<f32>> {
+    fn link_direction(
+        &self,
+        #[pyo3(from_py_with = crate::args::i)] i: i128,
+        #[pyo3(from_py_with = crate::args::j)] j: i128,
+    ) -> Result<Option<f32>> {
         let (i, j) = (convert::index(i, "i")?, convert::index(j, "j")?);
         Ok(self.lock()?.direction(i, j))
     }

@@ -120,7 +120,11 @@ impl PerAcBrain {
 
     /// Sets the level of a motivation (0 switches it off).
     #[pyo3(signature = (motivation = 0, level = 1.0))]
-    fn motivate(&self, motivation: i128, level: f64) -> Result<()> {
+    fn motivate(
+        &self,
+        #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
+        #[pyo3(from_py_with = crate::args::level)] level: f64,
+    ) -> Result<()> {
         let motivation = convert::index(motivation, "motivation")?;
         self.inner.with(|b| {
             index("motivation", motivation, b.motivation.len())?;
@@ -136,8 +140,8 @@ impl PerAcBrain {
     #[pyo3(signature = (world, motivation, goal))]
     fn learn_place(
         &self,
-        world: &World,
-        motivation: i128,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
         goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
         let motivation = convert::index(motivation, "motivation")?;
@@ -153,7 +157,10 @@ impl PerAcBrain {
 
     /// (potential, winner, direction) where the robot of `world` stands, under the
     /// current motivations, without learning or changing the episode.
-    fn evaluate(&self, world: &World) -> Result<(f32, Option<usize>, Option<f32>)> {
+    fn evaluate(
+        &self,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+    ) -> Result<(f32, Option<usize>, Option<f32>)> {
         self.inner.with(|b| {
             let s = crate::world::landmark_senses(world, b.input.is_visual())?;
             let e = b.evaluate(&s);

@@ -14,7 +14,11 @@ use crate::world::World;
 /// native brain or a Python object with `step(senses)`. Sensing draws from the world's
 /// noise stream, as a simulation's does.
 #[pyfunction]
-pub fn decide(py: Python<'_>, world: &World, brain: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
+pub fn decide(
+    py: Python<'_>,
+    #[pyo3(from_py_with = crate::args::world)] world: &World,
+    brain: &Bound<'_, PyAny>,
+) -> PyResult<(f64, f64)> {
     let arg = brain_arg(brain)?;
     let mut w = world.lock()?;
     let mut percept = Percept::default();

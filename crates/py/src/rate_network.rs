@@ -65,7 +65,12 @@ impl RateNetwork {
     /// Runs `cycles` cycles (eqs 2–5, at most 1,000,000 a call); with `learn`, one
     /// learning step after each with `reward` (None, "none", "positive", "negative").
     #[pyo3(signature = (cycles = 1, *, learn = false, reward = None))]
-    fn run(&self, cycles: i64, learn: bool, reward: Option<&str>) -> Result<()> {
+    fn run(
+        &self,
+        #[pyo3(from_py_with = crate::args::cycles)] cycles: i64,
+        #[pyo3(from_py_with = crate::args::learn)] learn: bool,
+        reward: Option<&str>,
+    ) -> Result<()> {
         animat_brain::check::count("cycles", cycles, 0, MAX_RUN_CYCLES)?;
         let r = reward_of(reward)?;
         if !learn && !matches!(reward, None | Some("none")) {

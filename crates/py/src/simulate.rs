@@ -97,15 +97,15 @@ fn lock_cells<'a>(
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
-    world: &World,
+    #[pyo3(from_py_with = crate::args::world)] world: &World,
     brain: &Bound<'_, PyAny>,
     steps: &Bound<'_, PyAny>,
-    record_every: i64,
-    camera_every: i64,
-    record_range: bool,
+    #[pyo3(from_py_with = crate::args::record_every)] record_every: i64,
+    #[pyo3(from_py_with = crate::args::camera_every)] camera_every: i64,
+    #[pyo3(from_py_with = crate::args::record_range)] record_range: bool,
     stop_at: Option<Bound<'_, PyAny>>,
     progress: Option<Bound<'_, PyAny>>,
-    chunk: i64,
+    #[pyo3(from_py_with = crate::args::chunk)] chunk: i64,
     cells: Vec<Bound<'_, PyAny>>,
 ) -> PyResult<Trace> {
     let steps = steps_arg(steps)?;
@@ -190,10 +190,10 @@ pub fn run_batch(
     worlds: Vec<Bound<'_, World>>,
     brains: Vec<Bound<'_, PyAny>>,
     steps: &Bound<'_, PyAny>,
-    threads: i64,
-    record_every: i64,
-    camera_every: i64,
-    record_range: bool,
+    #[pyo3(from_py_with = crate::args::threads)] threads: i64,
+    #[pyo3(from_py_with = crate::args::record_every)] record_every: i64,
+    #[pyo3(from_py_with = crate::args::camera_every)] camera_every: i64,
+    #[pyo3(from_py_with = crate::args::record_range)] record_range: bool,
 ) -> PyResult<Vec<Trace>> {
     let steps = steps_arg(steps)?;
     let opts = options(record_every, camera_every, record_range)?;

@@ -133,7 +133,7 @@ impl SurvivalBrain {
 
     /// Lets the needs run (True) or holds them with every motivation off (False: the
     /// map only explores and learns).
-    fn set_living(&self, living: bool) -> Result<()> {
+    fn set_living(&self, #[pyo3(from_py_with = crate::args::living)] living: bool) -> Result<()> {
         self.inner.with(|b| {
             b.set_living(living);
             Ok(())
@@ -147,7 +147,7 @@ impl SurvivalBrain {
     }
 
     /// Learning (recruitment, links, movement directions) on or off.
-    fn set_learning(&self, on: bool) -> Result<()> {
+    fn set_learning(&self, #[pyo3(from_py_with = crate::args::on)] on: bool) -> Result<()> {
         self.lock()?.map.learning = on;
         Ok(())
     }

@@ -171,14 +171,22 @@ impl TransitionBrain {
 
     /// Sets the motivation of a drive (0 switches it off).
     #[pyo3(signature = (drive = 0, level = 1.0))]
-    fn motivate(&self, drive: i128, level: f64) -> Result<()> {
+    fn motivate(
+        &self,
+        #[pyo3(from_py_with = crate::args::drive)] drive: i128,
+        #[pyo3(from_py_with = crate::args::level)] level: f64,
+    ) -> Result<()> {
         let drive = convert::index(drive, "drive")?;
         self.inner.with(|b| Ok(b.motivate(drive, level as f32)?))
     }
 
     /// Discovers the goal of `drive` where the robot of `world` stands now.
     #[pyo3(signature = (world, drive = 0))]
-    fn discover_goal(&self, world: &World, drive: i128) -> Result<()> {
+    fn discover_goal(
+        &self,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::args::drive)] drive: i128,
+    ) -> Result<()> {
         let drive = convert::index(drive, "drive")?;
         self.inner.with(|b| {
             animat_brain::check::index("drive", drive, b.motivation.len())?;
@@ -189,7 +197,10 @@ impl TransitionBrain {
 
     /// Discover drive 0's goal on first entering zone `zone` (an index into the arena's
     /// zones, checked when a simulation starts), or never (None).
-    fn set_goal_zone(&self, zone: Option<i128>) -> Result<()> {
+    fn set_goal_zone(
+        &self,
+        #[pyo3(from_py_with = crate::args::zone)] zone: Option<i128>,
+    ) -> Result<()> {
         self.lock()?.goal_zone = zone_index(zone)?;
         Ok(())
     }
@@ -201,7 +212,7 @@ impl TransitionBrain {
     }
 
     /// Switches learning on or off.
-    fn set_learning(&self, on: bool) -> Result<()> {
+    fn set_learning(&self, #[pyo3(from_py_with = crate::args::on)] on: bool) -> Result<()> {
         self.lock()?.learning = on;
         Ok(())
     }
@@ -210,7 +221,7 @@ impl TransitionBrain {
     fn place_activities<'py>(
         &self,
         py: Python<'py>,
-        world: &World,
+        #[pyo3(from_py_with = crate::args::world)] world: &World,
     ) -> Result<Bound<'py, PyArray1<f32>>> {
         let a = self.inner.with(|b| {
             let s = sense_for(world, b)?;

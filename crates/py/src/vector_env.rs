@@ -78,9 +78,9 @@ impl NavigateVector {
     #[pyo3(signature = (arena, num_envs, *, threads = 0, **params))]
     fn new(
         py: Python<'_>,
-        arena: &Arena,
-        num_envs: i64,
-        threads: i64,
+        #[pyo3(from_py_with = crate::args::arena)] arena: &Arena,
+        #[pyo3(from_py_with = crate::args::num_envs)] num_envs: i64,
+        #[pyo3(from_py_with = crate::args::threads)] threads: i64,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let n = usize::try_from(num_envs)
@@ -268,7 +268,11 @@ impl NavigateVector {
 
     /// World `index`'s goal zone as a dict (`kind`, `at`, and `radius` or `size`), None
     /// before its first reset.
-    fn goal_zone<'py>(&self, py: Python<'py>, index: i128) -> PyResult<Bound<'py, PyAny>> {
+    fn goal_zone<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::index)] index: i128,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let index = crate::convert::index(index, "index")?;
         let nav = self.nav.lock()?;
         let Some(e) = nav.episodes().get(index) else {

@@ -82,7 +82,11 @@ impl World {
     /// A world built from `arena`; `seed` seeds the sensor noise, `dt` is the time step (s).
     #[new]
     #[pyo3(signature = (arena, *, seed = None, dt = 0.05))]
-    fn new(arena: &Arena, seed: Option<&Bound<'_, PyAny>>, dt: f64) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::arena)] arena: &Arena,
+        seed: Option<&Bound<'_, PyAny>>,
+        #[pyo3(from_py_with = crate::args::dt)] dt: f64,
+    ) -> PyResult<Self> {
         let seed = seed
             .map(|s| crate::convert::seed(s, "seed"))
             .transpose()?
@@ -152,18 +156,31 @@ impl World {
     }
 
     /// Advances one step: forward speed (m/s) and turn rate (rad/s), clamped to the limits.
-    fn step(&self, forward: f64, turn: f64) -> Result<()> {
+    fn step(
+        &self,
+        #[pyo3(from_py_with = crate::args::forward)] forward: f64,
+        #[pyo3(from_py_with = crate::args::turn)] turn: f64,
+    ) -> Result<()> {
         Ok(self.lock()?.step(forward, turn)?)
     }
 
     /// Moves the robot to (x, y, heading) and stops it; odometry restarts there.
-    fn teleport(&self, x: f64, y: f64, heading: f64) -> Result<()> {
+    fn teleport(
+        &self,
+        #[pyo3(from_py_with = crate::args::x)] x: f64,
+        #[pyo3(from_py_with = crate::args::y)] y: f64,
+        #[pyo3(from_py_with = crate::args::heading)] heading: f64,
+    ) -> Result<()> {
         Ok(self.lock()?.teleport(x, y, heading)?)
     }
 
     /// Whether the robot fits with its centre at (x, y) (forgiving the 5 mm a robot
     /// pushed against a wall may sink into it).
-    fn is_free(&self, x: f64, y: f64) -> Result<bool> {
+    fn is_free(
+        &self,
+        #[pyo3(from_py_with = crate::args::x)] x: f64,
+        #[pyo3(from_py_with = crate::args::y)] y: f64,
+    ) -> Result<bool> {
         finite(&[("x", x), ("y", y)])?;
         Ok(self.lock()?.is_free(x, y))
     }
@@ -173,9 +190,9 @@ impl World {
     fn sense(
         &self,
         py: Python<'_>,
-        camera: bool,
-        landmarks: bool,
-        range: bool,
+        #[pyo3(from_py_with = crate::args::camera)] camera: bool,
+        #[pyo3(from_py_with = crate::args::landmarks)] landmarks: bool,
+        #[pyo3(from_py_with = crate::args::range)] range: bool,
     ) -> PyResult<Senses> {
         let mut w = self.lock()?;
         let p = w.sense(SenseRequest {
@@ -205,7 +222,7 @@ impl World {
         &self,
         a: &Bound<'_, PyAny>,
         b: &Bound<'_, PyAny>,
-        resolution: f64,
+        #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
     ) -> Result<f64> {
         let (a, b) = (convert::floats(a, "a")?, convert::floats(b, "b")?);
         let w = self.lock()?;
@@ -220,7 +237,7 @@ impl World {
         &self,
         py: Python<'py>,
         goal: &Bound<'_, PyAny>,
-        resolution: f64,
+        #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
         let goal = convert::floats(goal, "goal")?;
         let (grid, field) = self
@@ -234,7 +251,11 @@ impl World {
 
     /// The free space as an (ny, nx) bool array at `resolution` (same layout as `distance_field`).
     #[pyo3(signature = (*, resolution = 0.1))]
-    fn free_space<'py>(&self, py: Python<'py>, resolution: f64) -> PyResult<Bound<'py, PyAny>> {
+    fn free_space<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let grid = self.lock()?.free_grid(resolution).map_err(Error::from)?;
         let a = Array2::from_shape_vec((grid.ny, grid.nx), grid.free)
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
@@ -244,7 +265,11 @@ impl World {
     /// Fraction of the free space reachable from the path's start that the robot's body
     /// swept along `path` (an (N, 2+) array of positions).
     #[pyo3(signature = (path, *, resolution = 0.1))]
-    fn coverage(&self, path: &Bound<'_, PyAny>, resolution: f64) -> PyResult<f64> {
+    fn coverage(
+        &self,
+        path: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
+    ) -> PyResult<f64> {
         let path = crate::convert::f64_2d(path, "path")?;
         let a = path.as_array();
         if a.ncols() < 2 {
@@ -293,12 +318,20 @@ impl World {
     }
 
     /// Puts the person at (x, y), standing still.
-    fn set_person_stand(&self, x: f64, y: f64) -> Result<()> {
+    fn set_person_stand(
+        &self,
+        #[pyo3(from_py_with = crate::args::x)] x: f64,
+        #[pyo3(from_py_with = crate::args::y)] y: f64,
+    ) -> Result<()> {
         Ok(self.lock()?.set_person_stand(x, y)?)
     }
 
     /// Sends the person to (x, y) along a geodesic; it stands there once arrived.
-    fn set_person_target(&self, x: f64, y: f64) -> Result<()> {
+    fn set_person_target(
+        &self,
+        #[pyo3(from_py_with = crate::args::x)] x: f64,
+        #[pyo3(from_py_with = crate::args::y)] y: f64,
+    ) -> Result<()> {
         Ok(self.lock()?.set_person_target(x, y)?)
     }
 
@@ -319,8 +352,8 @@ impl World {
         &self,
         start: &Bound<'_, PyAny>,
         end: &Bound<'_, PyAny>,
-        thickness: f64,
-        height: Option<f64>,
+        #[pyo3(from_py_with = crate::args::thickness)] thickness: f64,
+        #[pyo3(from_py_with = crate::args::height)] height: Option<f64>,
         blocks: Option<&Bound<'_, PyAny>>,
         color: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<usize> {
@@ -370,7 +403,11 @@ impl World {
 
     /// The ceiling camera's noise-free image point (u, v px) of the floor point (x, y),
     /// or None when the arena has no ceiling camera (for evaluation, not for brains).
-    fn ceiling_project(&self, x: f64, y: f64) -> Result<Option<(f64, f64)>> {
+    fn ceiling_project(
+        &self,
+        #[pyo3(from_py_with = crate::args::x)] x: f64,
+        #[pyo3(from_py_with = crate::args::y)] y: f64,
+    ) -> Result<Option<(f64, f64)>> {
         finite(&[("x", x), ("y", y)])?;
         Ok(self.lock()?.ceiling_camera().map(|c| {
             let p = c.project([x, y]);

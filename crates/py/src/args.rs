@@ -1,0 +1,133 @@
+//! Named argument extractors for `#[pyo3(from_py_with = args::NAME)]`: a number, flag or
+//! integer argument of the wrong type is a `ParameterError` naming it. pyo3's own
+//! conversion raised a bare `TypeError` ("must be real number, not str") that named
+//! nothing but in a note.
+
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyInt};
+
+use crate::errors::Error;
+
+/// A real number (an int or float, a numpy scalar; not a bool).
+pub fn real(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<f64> {
+    let number = (!obj.is_instance_of::<PyBool>())
+        .then(|| obj.extract::<f64>().ok())
+        .flatten();
+    number.ok_or_else(|| {
+        Error::parameter(field, format!("must be a number, got {}", show(obj))).into()
+    })
+}
+
+/// A real number or None.
+pub fn optional_real(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<f64>> {
+    if obj.is_none() {
+        return Ok(None);
+    }
+    real(obj, field).map(Some)
+}
+
+/// True or False (or a numpy bool).
+pub fn flag(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<bool> {
+    obj.extract::<bool>().map_err(|_| {
+        Error::parameter(field, format!("must be True or False, got {}", show(obj))).into()
+    })
+}
+
+/// An integer in [-2^63, 2^63) (not a bool); its range is the caller's to check.
+pub fn integer(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<i64> {
+    let number = (!obj.is_instance_of::<PyBool>())
+        .then(|| obj.extract::<i64>().ok())
+        .flatten();
+    number.ok_or_else(|| not_an_integer(obj, field, "[-2**63, 2**63)"))
+}
+
+/// A wide integer (not a bool): an index or count whose range the caller checks, so that
+/// a negative or huge one is named there, not Python's `OverflowError`.
+pub fn wide(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<i128> {
+    let number = (!obj.is_instance_of::<PyBool>())
+        .then(|| obj.extract::<i128>().ok())
+        .flatten();
+    number.ok_or_else(|| not_an_integer(obj, field, "[-2**127, 2**127)"))
+}
+
+/// The error for a value that is not an integer, or one past `range`.
+fn not_an_integer(obj: &Bound<'_, PyAny>, field: &str, range: &str) -> PyErr {
+    let what = if obj.is_instance_of::<PyInt>() && !obj.is_instance_of::<PyBool>() {
+        format!("must be an integer in {range}")
+    } else {
+        "must be an integer".to_string()
+    };
+    Error::parameter(field, format!("{what}, got {}", show(obj))).into()
+}
+
+/// A wide integer or None.
+pub fn optional_wide(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<i128>> {
+    if obj.is_none() {
+        return Ok(None);
+    }
+    wide(obj, field).map(Some)
+}
+
+/// The value as Python shows it, cut short.
+fn show(obj: &Bound<'_, PyAny>) -> String {
+    let r = obj
+        .repr()
+        .map(|r| r.to_string())
+        .unwrap_or_else(|_| "an unprintable value".into());
+    match r.char_indices().nth(80) {
+        Some((i, _)) => format!("{}…", &r[..i]),
+        None => r,
+    }
+}
+
+/// One extractor per argument name and kind.
+macro_rules! named {
+    ($kind:ident -> $t:ty: $($name:ident),* $(,)?) => {
+        $(
+            #[doc = concat!("The argument `", stringify!($name), "`.")]
+            pub fn $name(obj: &Bound<'_, PyAny>) -> PyResult<$t> {
+                $kind(obj, stringify!($name))
+            }
+        )*
+    };
+}
+
+named!(real -> f64: compass, dt, forward, heading, level, resolution, thickness, turn, x, y);
+named!(optional_real -> Option<f64>: height);
+named!(flag -> bool: camera, found, landmarks, learn, living, on, range, record_range, repeat);
+named!(integer -> i64: camera_every, chunk, cycles, num_envs, record_every, threads);
+named!(wide -> i128: drive, i, index, j, motivation, place);
+named!(optional_wide -> Option<i128>: zone);
+
+/// A native object of class `T`, borrowed for the call.
+fn object<'a, T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + Sync>(
+    obj: &'a Bound<'_, PyAny>,
+    field: &str,
+) -> PyResult<&'a T> {
+    match obj.cast::<T>() {
+        Ok(b) => Ok(b.get()),
+        Err(_) => {
+            let want = T::NAME;
+            let got = obj
+                .get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_else(|_| "?".into());
+            Err(Error::parameter(
+                field,
+                format!("must be an animat {want}, got {} of type {got}", show(obj)),
+            )
+            .into())
+        }
+    }
+}
+
+/// The argument `world`.
+pub fn world<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a crate::world::World> {
+    object(obj, "world")
+}
+
+/// The argument `arena`.
+pub fn arena<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a crate::arena::Arena> {
+    object(obj, "arena")
+}
