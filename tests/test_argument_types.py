@@ -9,6 +9,7 @@ import animat
 from animat import _animat
 
 ARENA = animat.Arena.preset("open-field")
+NETWORK = '[[areas]]\nname = "X"\nrows = 1\ncols = 1\nrole = "input"\n'
 
 
 def world():
@@ -37,6 +38,14 @@ CASES = [
     ("world", lambda: animat.MapBrain().recognise(3)),
     ("repeat", lambda: animat.Commands([(0.1, 0.0)], repeat="yes")),
     ("num_envs", lambda: _animat.NavigateVector(ARENA, "4")),
+    ("cells", lambda: animat.simulate(world(), animat.RandomWalk(), 10, cells="place")),
+    ("worlds", lambda: animat.run_batch("worlds", [animat.RandomWalk()], 10)),
+    ("brains", lambda: animat.run_batch([world()], animat.RandomWalk(), 10)),
+    ("name", lambda: animat.simulate(world(), animat.RandomWalk(), 5).channel_steps(3)),
+    ("area", lambda: animat.RateNetwork(NETWORK).set_input(0, [1.0])),
+    ("values", lambda: animat.RateNetwork(NETWORK).set_input("X", "1.0")),
+    ("reward", lambda: animat.RateNetwork(NETWORK).run(1, learn=True, reward=5)),
+    ("source", lambda: animat.RateNetwork(NETWORK).weights(None, "X")),
 ]
 
 

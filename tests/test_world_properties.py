@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import animat
@@ -160,6 +160,14 @@ PERSON_SETTINGS = settings(SETTINGS, max_examples=20)
     st.one_of(anything, st.floats(0.0, 0.5)),
     st.one_of(st.none(), anything),
     commands,
+)
+@example(  # the person pinned the robot against the wall, 5.6 mm inside it (fixed)
+    (0.0, 0.0),
+    (0.0, 0.0),
+    0.0,
+    None,
+    [(0.0, 0.0), (0.0, 5.5), (0.0, -13.0), (1.0, 13.0), (0.0, 13.0)]
+    + [(0.0, 13.0), (0.0, 1.25), (0.0, 0.5), (0.0, -13.0), (-10.0, -13.0)],
 )
 def test_any_obstacle(start, end, thickness, height, steps):
     world = room(person=True)

@@ -88,6 +88,8 @@ def _cells(cells: Any) -> list[Any]:
     """The cell populations to read: None reads none; anything else must be a sequence."""
     if cells is None:
         return []
+    if isinstance(cells, (str, bytes)):  # a sequence of letters, not of populations
+        raise parameter_error("cells", f"must be a sequence of cell populations, got {cells!r}")
     try:
         return list(cells)
     except TypeError:

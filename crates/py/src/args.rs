@@ -1,7 +1,8 @@
-//! Named argument extractors for `#[pyo3(from_py_with = args::NAME)]`: a number, flag or
-//! integer argument of the wrong type is a `ParameterError` naming it. pyo3's own
-//! conversion raised a bare `TypeError` ("must be real number, not str") that named
-//! nothing but in a note.
+//! Named argument extractors for `#[pyo3(from_py_with = args::NAME)]`: a number, flag,
+//! integer, string, list, world or arena argument of the wrong type is a `ParameterError`
+//! naming it. pyo3's own conversion raised a bare `TypeError` ("must be real number, not
+//! str", "'str' object is not an instance of 'Arena'") that named the argument only in a
+//! note.
 
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyInt};
@@ -68,6 +69,38 @@ pub fn optional_wide(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<i12
     wide(obj, field).map(Some)
 }
 
+/// A string.
+pub fn text(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<String> {
+    obj.extract::<String>()
+        .map_err(|_| Error::parameter(field, format!("must be a string, got {}", show(obj))).into())
+}
+
+/// A string or None.
+pub fn optional_text(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<String>> {
+    if obj.is_none() {
+        return Ok(None);
+    }
+    text(obj, field).map(Some)
+}
+
+/// A list (any sequence but a string) of items of type `T`, as `what` says.
+fn list<'py, T: for<'a> FromPyObject<'a, 'py>>(
+    obj: &Bound<'py, PyAny>,
+    field: &str,
+    what: &str,
+) -> PyResult<Vec<T>> {
+    let items = (!obj.is_instance_of::<pyo3::types::PyString>())
+        .then(|| obj.extract::<Vec<T>>().ok())
+        .flatten();
+    items.ok_or_else(|| {
+        Error::parameter(
+            field,
+            format!("must be a list of {what}, got {}", show(obj)),
+        )
+        .into()
+    })
+}
+
 /// The value as Python shows it, cut short.
 fn show(obj: &Bound<'_, PyAny>) -> String {
     let r = obj
@@ -98,6 +131,8 @@ named!(flag -> bool: camera, found, landmarks, learn, living, on, range, record_
 named!(integer -> i64: camera_every, chunk, cycles, num_envs, record_every, threads);
 named!(wide -> i128: drive, i, index, j, motivation, place);
 named!(optional_wide -> Option<i128>: zone);
+named!(text -> String: area, name, source, target);
+named!(optional_text -> Option<String>: reward);
 
 /// A native object of class `T`, borrowed for the call.
 fn object<'a, T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + Sync>(
@@ -130,4 +165,29 @@ pub fn world<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a crate::world::World>
 /// The argument `arena`.
 pub fn arena<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a crate::arena::Arena> {
     object(obj, "arena")
+}
+
+/// The argument `values`: numbers.
+pub fn values(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f32>> {
+    list(obj, "values", "numbers")
+}
+
+/// The argument `samples`: (x, y) pairs.
+pub fn samples(obj: &Bound<'_, PyAny>) -> PyResult<Vec<(f32, f32)>> {
+    list(obj, "samples", "(x, y) pairs")
+}
+
+/// The argument `cells`: cell populations.
+pub fn cells<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    list(obj, "cells", "cell populations")
+}
+
+/// The argument `brains`: brains.
+pub fn brains<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    list(obj, "brains", "brains")
+}
+
+/// The argument `worlds`: animat Worlds.
+pub fn worlds<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, crate::world::World>>> {
+    list(obj, "worlds", "animat Worlds")
 }

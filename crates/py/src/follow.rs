@@ -172,7 +172,10 @@ impl FollowPersonBrain {
 
     /// The GNG's quantization error over `samples` (px): the mean squared distance to
     /// the nearest neuron (px²).
-    fn quantization_error(&self, samples: Vec<(f32, f32)>) -> Result<f32> {
+    fn quantization_error(
+        &self,
+        #[pyo3(from_py_with = crate::args::samples)] samples: Vec<(f32, f32)>,
+    ) -> Result<f32> {
         let b = self.lock()?;
         let s: Vec<[f32; 2]> = samples.iter().map(|p| [p.0, p.1]).collect();
         Ok(b.gng

@@ -282,18 +282,22 @@ impl HippocampusBrain {
     }
 
     /// The activity of an area, shaped (rows, columns).
-    fn activity<'py>(&self, py: Python<'py>, area: &str) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        activity(py, self.lock()?.network(), area)
+    fn activity<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::area)] area: String,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        activity(py, self.lock()?.network(), &area)
     }
 
     /// The weights `source` → `target` as a dense (post, pre) matrix.
     fn weights<'py>(
         &self,
         py: Python<'py>,
-        source: &str,
-        target: &str,
+        #[pyo3(from_py_with = crate::args::source)] source: String,
+        #[pyo3(from_py_with = crate::args::target)] target: String,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        weights(py, self.lock()?.network(), source, target)
+        weights(py, self.lock()?.network(), &source, &target)
     }
 
     /// The area names, in the description's order.

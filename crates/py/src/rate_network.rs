@@ -47,9 +47,13 @@ impl RateNetwork {
     }
 
     /// Sets an input area's activity (values in its row-major order).
-    fn set_input(&self, area: &str, values: Vec<f32>) -> Result<()> {
+    fn set_input(
+        &self,
+        #[pyo3(from_py_with = crate::args::area)] area: String,
+        #[pyo3(from_py_with = crate::args::values)] values: Vec<f32>,
+    ) -> Result<()> {
         self.inner.with(|n| {
-            n.set_input(area, &values).map_err(|e| {
+            n.set_input(&area, &values).map_err(|e| {
                 let field = match e {
                     animat_brain::rate::NetworkError::NotFinite { index, .. } => {
                         format!("values[{index}]")
@@ -69,8 +73,9 @@ impl RateNetwork {
         &self,
         #[pyo3(from_py_with = crate::args::cycles)] cycles: i64,
         #[pyo3(from_py_with = crate::args::learn)] learn: bool,
-        reward: Option<&str>,
+        #[pyo3(from_py_with = crate::args::reward)] reward: Option<String>,
     ) -> Result<()> {
+        let reward = reward.as_deref();
         animat_brain::check::count("cycles", cycles, 0, MAX_RUN_CYCLES)?;
         let r = reward_of(reward)?;
         if !learn && !matches!(reward, None | Some("none")) {
@@ -94,18 +99,22 @@ impl RateNetwork {
     }
 
     /// The activity of an area, shaped (rows, columns).
-    fn activity<'py>(&self, py: Python<'py>, area: &str) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        activity(py, &*self.lock()?, area)
+    fn activity<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::area)] area: String,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        activity(py, &*self.lock()?, &area)
     }
 
     /// The weights `source` → `target` as a dense (post, pre) matrix.
     fn weights<'py>(
         &self,
         py: Python<'py>,
-        source: &str,
-        target: &str,
+        #[pyo3(from_py_with = crate::args::source)] source: String,
+        #[pyo3(from_py_with = crate::args::target)] target: String,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        weights(py, &*self.lock()?, source, target)
+        weights(py, &*self.lock()?, &source, &target)
     }
 
     /// The area names, in the description's order.

@@ -106,7 +106,7 @@ pub fn simulate(
     stop_at: Option<Bound<'_, PyAny>>,
     progress: Option<Bound<'_, PyAny>>,
     #[pyo3(from_py_with = crate::args::chunk)] chunk: i64,
-    cells: Vec<Bound<'_, PyAny>>,
+    #[pyo3(from_py_with = crate::args::cells)] cells: Vec<Bound<'_, PyAny>>,
 ) -> PyResult<Trace> {
     let steps = steps_arg(steps)?;
     let mut opts = options(record_every, camera_every, record_range)?;
@@ -187,8 +187,8 @@ pub fn simulate(
 #[allow(clippy::too_many_arguments)]
 pub fn run_batch(
     py: Python<'_>,
-    worlds: Vec<Bound<'_, World>>,
-    brains: Vec<Bound<'_, PyAny>>,
+    #[pyo3(from_py_with = crate::args::worlds)] worlds: Vec<Bound<'_, World>>,
+    #[pyo3(from_py_with = crate::args::brains)] brains: Vec<Bound<'_, PyAny>>,
     steps: &Bound<'_, PyAny>,
     #[pyo3(from_py_with = crate::args::threads)] threads: i64,
     #[pyo3(from_py_with = crate::args::record_every)] record_every: i64,

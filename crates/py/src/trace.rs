@@ -169,9 +169,9 @@ impl Trace {
     fn channel_steps<'py>(
         &self,
         py: Python<'py>,
-        name: &str,
+        #[pyo3(from_py_with = crate::args::name)] name: String,
     ) -> PyResult<Bound<'py, PyArray1<i64>>> {
-        let c = self.inner.channels.get(name).ok_or_else(|| {
+        let c = self.inner.channels.get(&name).ok_or_else(|| {
             let known: Vec<&String> = self.inner.channels.keys().collect();
             PyErr::from(Error::parameter(
                 "name",

@@ -39,7 +39,7 @@ pub(crate) fn substep(
     let (mut last, mut turned) = (before, 0.0);
     for _ in 0..n {
         physics.step();
-        depenetrate(physics, robot, radius);
+        depenetrate(physics, robot, radius, [last[0], last[1]]);
         let now = pose(physics, robot);
         // Each sub-step turns less than half a turn: its wrapped rotation is exact.
         turned += wrap_angle(now[2] - last[2]);
@@ -52,11 +52,21 @@ pub(crate) fn substep(
 /// Puts the robot (of `radius` m) back on the surface of any obstacle (or the person) it
 /// lies more than [`CONTACT_TOLERANCE`] inside; a few passes for corners. Only the
 /// colliders whose boxes overlap the robot's are looked at: next to nothing at rest.
-pub(crate) fn depenetrate(physics: &mut PhysicsWorld, robot: RigidBodyHandle, radius: f64) {
+/// Wedged in a gap narrower than itself (between the person and a wall, say), where no
+/// pass gets it out of both sides, the robot goes back to `fallback`, where it was before
+/// the physics step (and fitted).
+pub(crate) fn depenetrate(
+    physics: &mut PhysicsWorld,
+    robot: RigidBodyHandle,
+    radius: f64,
+    fallback: [f64; 2],
+) {
     let radius = radius as f32;
     let start = physics.bodies[robot].translation();
     let mut at = start;
-    for _ in 0..4 {
+    let mut settled = false;
+    // Four passes, and a fifth that only looks.
+    for pass in 0..5 {
         let qp =
             physics.query_pipeline_with_filter(QueryFilter::default().exclude_rigid_body(robot));
         let aabb = Aabb::from_half_extents(at, Vector::splat(radius));
@@ -75,8 +85,17 @@ pub(crate) fn depenetrate(physics: &mut PhysicsWorld, robot: RigidBodyHandle, ra
                 deepest = Some((depth, out));
             }
         }
-        let Some((depth, out)) = deepest else { break };
+        let Some((depth, out)) = deepest else {
+            settled = true;
+            break;
+        };
+        if pass == 4 {
+            break;
+        }
         at += out * (depth / out.length());
+    }
+    if !settled {
+        at = Vector::new(fallback[0] as f32, fallback[1] as f32);
     }
     if at != start {
         physics.bodies[robot].set_translation(at, true);

@@ -260,7 +260,12 @@ impl World {
                 && self.free.step(&mut self.physics, self.robot, radius as f32);
             if !free {
                 self.physics.step();
-                substep::depenetrate(&mut self.physics, self.robot, radius);
+                substep::depenetrate(
+                    &mut self.physics,
+                    self.robot,
+                    radius,
+                    [before[0], before[1]],
+                );
             }
             let after = self.pose();
             self.odometry

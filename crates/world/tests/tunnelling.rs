@@ -285,3 +285,67 @@ fn a_start_heading_of_1e300_degrees_is_the_exact_wrap() {
     w.step(0.3, 0.1).unwrap();
     assert!(w.pose().iter().all(|v| v.is_finite()));
 }
+
+#[test]
+fn the_fastest_robot_never_wedges_into_a_gap_narrower_than_itself() {
+    // A wall across the room with a door 0.28 m wide, less than the robot's 0.3 m, and a
+    // pillar 0.28 m from the wall: driven straight at the door, or thrashed about next to
+    // it, the robot stops in front of it and is never left inside a wall or the pillar
+    // (it goes back where it fitted when no projection gets it out of both sides).
+    for dt in [0.05, MAX_DT] {
+        let text = format!(
+            "[arena]\nsize = [4.0, 3.0]\n\
+             [[walls]]\nfrom = [2.0, 0.0]\nto = [2.0, 1.2]\n\
+             [[walls]]\nfrom = [2.0, 1.48]\nto = [2.0, 3.0]\n\
+             [[landmarks]]\nkind = \"pillar\"\nat = [1.53, 2.5]\nradius = 0.14\ncolor = \"#00ff00\"\n\
+             [robot]\nstart = [1.0, 1.34, 0.0]\nmax_speed = {MAX_SPEED}\nmax_turn = {MAX_TURN}\n"
+        );
+        let mut w = world(&text, dt);
+        for k in 0..200 {
+            w.step(1e9, 0.0).unwrap();
+            let [x, y, _] = w.pose();
+            let c = clearance(&w);
+            assert!(
+                c >= -CONTACT_TOLERANCE,
+                "dt {dt}, step {k}: {c} at ({x}, {y})"
+            );
+            assert!(w.is_free(x, y), "dt {dt}, step {k}: ({x}, {y})");
+            assert!(x < 2.0, "dt {dt}, step {k}: through the gap to ({x}, {y})");
+        }
+        thrash(&mut w, 2000, 7);
+    }
+}
+
+#[test]
+fn a_robot_the_person_pins_against_a_wall_is_never_left_inside_it() {
+    // Found by the Python property test (tests/test_world_properties.py): the person
+    // walked up beside a robot against the wall, and the robot, reversing at 10 m/s into
+    // the gap between them (narrower than itself), was left 5.6 mm inside the wall.
+    let text = "[arena]\nsize = [6.0, 5.0]\n\
+        [[walls]]\nfrom = [3.0, 0.0]\nto = [3.0, 3.0]\n\
+        [[landmarks]]\nkind = \"pillar\"\nat = [1.5, 3.5]\nradius = 0.2\ncolor = \"#d02020\"\n\
+        [robot]\nstart = [1.0, 1.0, 0.0]\nmax_speed = 10.0\nmax_turn = 720.0\n\
+        [person]\nstart = [5.0, 4.0]\nspeed = 2.0\n[ceiling_camera]\n";
+    let cfg = ArenaConfig::from_toml(text).unwrap();
+    let mut w = World::new(cfg, WorldOptions { seed: 0, dt: 0.05 }).unwrap();
+    let commands = [
+        (0.0, 0.0),
+        (0.0, 5.5),
+        (0.0, -13.0),
+        (1.0, 13.0),
+        (0.0, 13.0),
+        (0.0, 13.0),
+        (0.0, 1.25),
+        (0.0, 0.5),
+        (0.0, -13.0),
+        (-10.0, -13.0),
+    ];
+    for k in 0..300 {
+        let (v, turn) = commands[k % commands.len()];
+        w.step(v, turn).unwrap();
+        let [x, y, _] = w.pose();
+        let c = clearance(&w);
+        assert!(c >= -CONTACT_TOLERANCE, "step {k}: {c} at ({x}, {y})");
+        assert!(w.is_free(x, y), "step {k}: ({x}, {y})");
+    }
+}
