@@ -84,7 +84,7 @@ pub fn optional_text(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<Str
 }
 
 /// A list (any sequence but a string) of items of type `T`, as `what` says.
-fn list<'py, T: for<'a> FromPyObject<'a, 'py>>(
+pub(crate) fn list<'py, T: for<'a> FromPyObject<'a, 'py>>(
     obj: &Bound<'py, PyAny>,
     field: &str,
     what: &str,
@@ -135,7 +135,7 @@ named!(text -> String: area, name, source, target);
 named!(optional_text -> Option<String>: reward);
 
 /// A native object of class `T`, borrowed for the call.
-fn object<'a, T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + Sync>(
+pub(crate) fn object<'a, T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + Sync>(
     obj: &'a Bound<'_, PyAny>,
     field: &str,
 ) -> PyResult<&'a T> {
@@ -155,11 +155,6 @@ fn object<'a, T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + S
             .into())
         }
     }
-}
-
-/// The argument `world`.
-pub fn world<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a crate::world::World> {
-    object(obj, "world")
 }
 
 /// The argument `arena`.
@@ -185,9 +180,4 @@ pub fn cells<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, PyAny>>> {
 /// The argument `brains`: brains.
 pub fn brains<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, PyAny>>> {
     list(obj, "brains", "brains")
-}
-
-/// The argument `worlds`: animat Worlds.
-pub fn worlds<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, crate::world::World>>> {
-    list(obj, "worlds", "animat Worlds")
 }

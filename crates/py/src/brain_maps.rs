@@ -93,7 +93,7 @@ fn brain_map(
 #[pyo3(signature = (world, brain, resolution = 0.05, *, heading = 0.0))]
 pub fn brain_rate_map<'py>(
     py: Python<'py>,
-    #[pyo3(from_py_with = crate::args::world)] world: &World,
+    #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
     brain: &Bound<'py, PyAny>,
     #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
     #[pyo3(from_py_with = crate::args::heading)] heading: f64,

@@ -166,7 +166,7 @@ macro_rules! population_methods {
             fn rates<'py>(
                 &self,
                 py: Python<'py>,
-                #[pyo3(from_py_with = crate::args::world)] world: &World,
+                #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
             ) -> Result<Bound<'py, PyArray1<f32>>> {
                 let w = world.lock()?;
                 self.inner.check_world(&w, "world")?;
@@ -184,7 +184,7 @@ macro_rules! population_methods {
             fn rate_map<'py>(
                 &self,
                 py: Python<'py>,
-                #[pyo3(from_py_with = crate::args::world)] world: &World,
+                #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
                 #[pyo3(from_py_with = crate::args::resolution)] resolution: f64,
                 #[pyo3(from_py_with = crate::args::heading)] heading: f64,
                 #[pyo3(from_py_with = crate::args::threads)] threads: i64,
@@ -263,7 +263,7 @@ impl PlaceCells {
     #[new]
     #[pyo3(signature = (world, *, centres = None, **params))]
     fn new(
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         centres: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> Result<Self> {
@@ -358,7 +358,7 @@ impl GridCells {
     #[new]
     #[pyo3(signature = (world, **params))]
     fn new(
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         params: Option<&Bound<'_, PyDict>>,
     ) -> Result<Self> {
         let p = crate::params::from_kwargs(&GridCellParams::default(), params)?;
@@ -391,7 +391,7 @@ impl BoundaryVectorCells {
     #[new]
     #[pyo3(signature = (world, **params))]
     fn new(
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         params: Option<&Bound<'_, PyDict>>,
     ) -> Result<Self> {
         let p = crate::params::from_kwargs(&BoundaryVectorParams::default(), params)?;
@@ -421,7 +421,7 @@ impl HeadDirectionCells {
     #[new]
     #[pyo3(signature = (world, *, seed = None, **params))]
     fn new(
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         seed: Option<&Bound<'_, PyAny>>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
@@ -458,7 +458,7 @@ impl ObjectVectorCells {
     #[new]
     #[pyo3(signature = (world, **params))]
     fn new(
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         params: Option<&Bound<'_, PyDict>>,
     ) -> Result<Self> {
         let p = crate::params::from_kwargs(&ObjectVectorParams::default(), params)?;

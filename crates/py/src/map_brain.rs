@@ -164,7 +164,7 @@ impl MapBrain {
     #[pyo3(signature = (world, motivation, goal))]
     fn learn_goal_place(
         &self,
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
         goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
@@ -214,7 +214,7 @@ impl MapBrain {
     /// without learning.
     fn recognise(
         &self,
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
     ) -> Result<(Option<usize>, f32)> {
         self.inner.with(|b| {
             let s = crate::world::landmark_senses(world, b.input.is_visual())?;

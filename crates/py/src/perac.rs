@@ -140,7 +140,7 @@ impl PerAcBrain {
     #[pyo3(signature = (world, motivation, goal))]
     fn learn_place(
         &self,
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         #[pyo3(from_py_with = crate::args::motivation)] motivation: i128,
         goal: &Bound<'_, PyAny>,
     ) -> Result<usize> {
@@ -159,7 +159,7 @@ impl PerAcBrain {
     /// current motivations, without learning or changing the episode.
     fn evaluate(
         &self,
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
     ) -> Result<(f32, Option<usize>, Option<f32>)> {
         self.inner.with(|b| {
             let s = crate::world::landmark_senses(world, b.input.is_visual())?;

@@ -16,7 +16,7 @@ use crate::world::World;
 #[pyfunction]
 pub fn decide(
     py: Python<'_>,
-    #[pyo3(from_py_with = crate::args::world)] world: &World,
+    #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
     brain: &Bound<'_, PyAny>,
 ) -> PyResult<(f64, f64)> {
     let arg = brain_arg(brain)?;

@@ -97,7 +97,7 @@ fn lock_cells<'a>(
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
-    #[pyo3(from_py_with = crate::args::world)] world: &World,
+    #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
     brain: &Bound<'_, PyAny>,
     steps: &Bound<'_, PyAny>,
     #[pyo3(from_py_with = crate::args::record_every)] record_every: i64,
@@ -187,7 +187,7 @@ pub fn simulate(
 #[allow(clippy::too_many_arguments)]
 pub fn run_batch(
     py: Python<'_>,
-    #[pyo3(from_py_with = crate::args::worlds)] worlds: Vec<Bound<'_, World>>,
+    #[pyo3(from_py_with = crate::world::worlds_arg)] worlds: Vec<Bound<'_, World>>,
     #[pyo3(from_py_with = crate::args::brains)] brains: Vec<Bound<'_, PyAny>>,
     steps: &Bound<'_, PyAny>,
     #[pyo3(from_py_with = crate::args::threads)] threads: i64,

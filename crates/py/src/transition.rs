@@ -184,7 +184,7 @@ impl TransitionBrain {
     #[pyo3(signature = (world, drive = 0))]
     fn discover_goal(
         &self,
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
         #[pyo3(from_py_with = crate::args::drive)] drive: i128,
     ) -> Result<()> {
         let drive = convert::index(drive, "drive")?;
@@ -221,7 +221,7 @@ impl TransitionBrain {
     fn place_activities<'py>(
         &self,
         py: Python<'py>,
-        #[pyo3(from_py_with = crate::args::world)] world: &World,
+        #[pyo3(from_py_with = crate::world::world_arg)] world: &World,
     ) -> Result<Bound<'py, PyArray1<f32>>> {
         let a = self.inner.with(|b| {
             let s = sense_for(world, b)?;

@@ -458,3 +458,14 @@ pub(crate) fn landmark_senses(world: &World, camera: bool) -> Result<animat_brai
     s.camera_fov = w.camera().config().fov.to_radians() as f32;
     Ok(s)
 }
+
+/// The argument `world` (`#[pyo3(from_py_with = world::world_arg)]`): anything but a
+/// `World` is a `ParameterError` naming it.
+pub fn world_arg<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a World> {
+    crate::args::object(obj, "world")
+}
+
+/// The argument `worlds`: a list of `World`s.
+pub fn worlds_arg<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, World>>> {
+    crate::args::list(obj, "worlds", "animat Worlds")
+}
