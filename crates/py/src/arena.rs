@@ -257,3 +257,9 @@ impl Arena {
         )
     }
 }
+
+/// The argument `arena` (`#[pyo3(from_py_with = arena::arena_arg)]`): anything but an
+/// `Arena` is a `ParameterError` naming it.
+pub fn arena_arg<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a Arena> {
+    crate::args::object(obj, "arena")
+}

@@ -1,8 +1,8 @@
 //! Named argument extractors for `#[pyo3(from_py_with = args::NAME)]`: a number, flag,
-//! integer, string, list, world or arena argument of the wrong type is a `ParameterError`
-//! naming it. pyo3's own conversion raised a bare `TypeError` ("must be real number, not
-//! str", "'str' object is not an instance of 'Arena'") that named the argument only in a
-//! note.
+//! integer, string or list argument of the wrong type is a `ParameterError` naming it
+//! (`object` serves `world.rs`'s and `arena.rs`'s extractors). pyo3's own conversion
+//! raised a bare `TypeError` ("must be real number, not str", "'str' object is not an
+//! instance of 'Arena'") that named the argument only in a note.
 
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyInt};
@@ -11,20 +11,36 @@ use crate::errors::Error;
 
 /// A real number (an int or float, a numpy scalar; not a bool).
 pub fn real(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<f64> {
-    let number = (!obj.is_instance_of::<PyBool>())
-        .then(|| obj.extract::<f64>().ok())
-        .flatten();
-    number.ok_or_else(|| {
+    not_a_bool(obj).ok_or_else(|| {
         Error::parameter(field, format!("must be a number, got {}", show(obj))).into()
     })
 }
 
-/// A real number or None.
-pub fn optional_real(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<f64>> {
+/// `obj` as a `T` when it is one, and not a bool (which Python counts as an int).
+pub(crate) fn not_a_bool<'py, T: for<'a> FromPyObject<'a, 'py>>(
+    obj: &Bound<'py, PyAny>,
+) -> Option<T> {
+    if obj.is_instance_of::<PyBool>() {
+        return None;
+    }
+    obj.extract::<T>().ok()
+}
+
+/// None, or what `extract` makes of `obj`.
+fn optional<T>(
+    obj: &Bound<'_, PyAny>,
+    field: &str,
+    extract: fn(&Bound<'_, PyAny>, &str) -> PyResult<T>,
+) -> PyResult<Option<T>> {
     if obj.is_none() {
         return Ok(None);
     }
-    real(obj, field).map(Some)
+    extract(obj, field).map(Some)
+}
+
+/// A real number or None.
+pub fn optional_real(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<f64>> {
+    optional(obj, field, real)
 }
 
 /// True or False (or a numpy bool).
@@ -36,19 +52,13 @@ pub fn flag(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<bool> {
 
 /// An integer in [-2^63, 2^63) (not a bool); its range is the caller's to check.
 pub fn integer(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<i64> {
-    let number = (!obj.is_instance_of::<PyBool>())
-        .then(|| obj.extract::<i64>().ok())
-        .flatten();
-    number.ok_or_else(|| not_an_integer(obj, field, "[-2**63, 2**63)"))
+    not_a_bool(obj).ok_or_else(|| not_an_integer(obj, field, "[-2**63, 2**63)"))
 }
 
 /// A wide integer (not a bool): an index or count whose range the caller checks, so that
 /// a negative or huge one is named there, not Python's `OverflowError`.
 pub fn wide(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<i128> {
-    let number = (!obj.is_instance_of::<PyBool>())
-        .then(|| obj.extract::<i128>().ok())
-        .flatten();
-    number.ok_or_else(|| not_an_integer(obj, field, "[-2**127, 2**127)"))
+    not_a_bool(obj).ok_or_else(|| not_an_integer(obj, field, "[-2**127, 2**127)"))
 }
 
 /// The error for a value that is not an integer, or one past `range`.
@@ -63,10 +73,7 @@ fn not_an_integer(obj: &Bound<'_, PyAny>, field: &str, range: &str) -> PyErr {
 
 /// A wide integer or None.
 pub fn optional_wide(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<i128>> {
-    if obj.is_none() {
-        return Ok(None);
-    }
-    wide(obj, field).map(Some)
+    optional(obj, field, wide)
 }
 
 /// A string.
@@ -77,10 +84,7 @@ pub fn text(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<String> {
 
 /// A string or None.
 pub fn optional_text(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Option<String>> {
-    if obj.is_none() {
-        return Ok(None);
-    }
-    text(obj, field).map(Some)
+    optional(obj, field, text)
 }
 
 /// A list (any sequence but a string) of items of type `T`, as `what` says.
@@ -155,11 +159,6 @@ pub(crate) fn object<'a, T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct
             .into())
         }
     }
-}
-
-/// The argument `arena`.
-pub fn arena<'a>(obj: &'a Bound<'_, PyAny>) -> PyResult<&'a crate::arena::Arena> {
-    object(obj, "arena")
 }
 
 /// The argument `values`: numbers.

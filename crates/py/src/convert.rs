@@ -60,10 +60,7 @@ pub fn without_numpy<'py>(v: &Bound<'py, PyAny>, depth: usize) -> PyResult<Bound
 /// A seed: any integer in [0, 2^64).
 pub fn seed(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<u64> {
     // A bool is an int to Python; as a seed it is a mistake.
-    let number = (!obj.is_instance_of::<pyo3::types::PyBool>())
-        .then(|| obj.extract::<u64>().ok())
-        .flatten();
-    number.ok_or_else(|| {
+    crate::args::not_a_bool::<u64>(obj).ok_or_else(|| {
         Error::parameter(
             field,
             format!("must be an integer in [0, 2**64), got {obj}"),

@@ -78,7 +78,7 @@ impl NavigateVector {
     #[pyo3(signature = (arena, num_envs, *, threads = 0, **params))]
     fn new(
         py: Python<'_>,
-        #[pyo3(from_py_with = crate::args::arena)] arena: &Arena,
+        #[pyo3(from_py_with = crate::arena::arena_arg)] arena: &Arena,
         #[pyo3(from_py_with = crate::args::num_envs)] num_envs: i64,
         #[pyo3(from_py_with = crate::args::threads)] threads: i64,
         params: Option<&Bound<'_, PyDict>>,

@@ -83,7 +83,7 @@ impl World {
     #[new]
     #[pyo3(signature = (arena, *, seed = None, dt = 0.05))]
     fn new(
-        #[pyo3(from_py_with = crate::args::arena)] arena: &Arena,
+        #[pyo3(from_py_with = crate::arena::arena_arg)] arena: &Arena,
         seed: Option<&Bound<'_, PyAny>>,
         #[pyo3(from_py_with = crate::args::dt)] dt: f64,
     ) -> PyResult<Self> {
